@@ -47,7 +47,7 @@ from ..params import Tire, spec, validate
 from .modal import _hub_n1
 from .results import DynamicResult, edge_lever
 from .static import METHODS, harmonics_grid_size, static_harmonics
-from .unilateral import CYCLE_TOL, GridOperator, collapsed_mask, solve_grid
+from .unilateral import CYCLE_TOL, DIRECT_SOLVE_CONTRACTION, GridOperator, collapsed_mask, solve_grid
 
 __all__ = ["solve_dynamic", "MIN_STEPS_PER_TIME_SCALE"]
 
@@ -271,6 +271,52 @@ def _contact_step(
     return f, p, chi, act, hist
 
 
+class _UnilateralKernel:
+    """The compiled loop of :func:`ringtire.solvers._kernels.unilateral_steps`, with its buffers.
+
+    Holds the step's fixed data in the layouts the kernel is compiled for (C-contiguous complex128 and
+    float64), and passes the Python loop's state in and out around each call.
+    """
+
+    def __init__(
+        self, step_matrix, load_gain, q_t, comp_gain, syn_scale, dec_scale, op, trig, basis_out, k_r, c_r, dt,
+        method, rtol, limit, displacements, first, comp, iterations, collapsed, snap_steps, snap_coeffs,
+    ) -> None:  # fmt: skip
+        from . import _kernels
+
+        self._run = _kernels.unilateral_steps
+        c128 = lambda a: np.ascontiguousarray(a, dtype=np.complex128)  # noqa: E731
+        f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
+        snap_index = np.full(q_t.shape[0], -1, dtype=np.int64)
+        for k, i in snap_steps.items():
+            snap_index[k] = i
+        self._fixed = (
+            c128(step_matrix), c128(load_gain), f64(q_t), c128(comp_gain), f64(syn_scale), f64(dec_scale),
+            c128(op.transfer), c128(op._law), f64(trig), c128(basis_out),
+        )  # fmt: skip
+        self._scalars = (
+            float(op.alpha), float(op.gamma), float(op.u0), float(k_r), float(c_r), float(dt),
+            op.kind == "collapsible", method == "compensation", float(rtol), int(limit),
+            float(op.contraction), float(op.gain), SET_CHECKS, float(CYCLE_TOL),
+        )  # fmt: skip
+        self._outputs = (displacements, first, comp, iterations, collapsed, snap_index, snap_coeffs)
+        self._state = np.empty(step_matrix.shape[:2], dtype=np.complex128)
+        self._grid = np.empty((4, op.m))
+        self._chi = np.empty(op.m, dtype=bool)
+
+    def run(self, start, stop, state, w_g, wd_g, f_prev, f_prev2, chi):
+        """Steps start..stop; returns the next step to do and the state after the last finished one."""
+        self._state[:] = state
+        for row, value in zip(self._grid, (w_g, wd_g, f_prev, f_prev2), strict=True):
+            row[:] = value
+        self._chi[:] = chi
+        nxt, _ = self._run(
+            start, stop, self._state, self._grid, self._chi, *self._fixed, *self._scalars, *self._outputs
+        )
+        g = self._grid
+        return nxt, self._state.copy(), g[0].copy(), g[1].copy(), g[2].copy(), g[3].copy(), self._chi.copy()
+
+
 def _check_time(dt: float, t_end: float, forcings: Sequence[Forcing]) -> int:
     if not (isinstance(dt, (int, float)) and dt > 0 and math.isfinite(dt)):
         raise ParameterError(f"dt = {dt!r} s: must be a finite time step > 0")
@@ -342,6 +388,7 @@ def solve_dynamic(
     rotation: Any = None,
     contact: RoadContact | None = None,
     progress: bool | None = None,
+    compiled: bool = True,
 ) -> DynamicResult:
     """Time response of ``tire`` to ``excitation`` by Newmark with the unilateral foundation in each step.
 
@@ -381,6 +428,10 @@ def solve_dynamic(
         (``initial`` must be ``"static"``). Results gain the road force history.
     progress
         Show a progress bar (default: for long runs on a terminal).
+    compiled
+        Run the steps by the compiled kernels of :mod:`ringtire.solvers._kernels` where they apply (the
+        unilateral foundation); False runs the Python reference loop. Both give the same results to
+        round-off; steps that need the threshold safeguard or fail always go through the Python code.
 
     Returns
     -------
@@ -545,7 +596,26 @@ def solve_dynamic(
     chunk = max(1, n_steps // 100)
     q_flat = q_terms.reshape(len(forcings), -1)
     load_flat = load_gain.reshape(len(forcings), -1)  # (terms, (N+1)·9): one matmul per step
-    for step in range(1, n_steps + 1):
+    kernel = None
+    if compiled and unilateral and contact is None and energies is None:
+        if method == "compensation" or op.contraction <= DIRECT_SOLVE_CONTRACTION:
+            kernel = _UnilateralKernel(
+                step_matrix, load_gain, q_t, comp_gain, syn_scale, dec_scale, op, trig, basis_out, k_r, c_r, dt,
+                method, rtol, limit, displacements, first, comp, iterations, collapsed_hist, snap_steps,
+                snap_coeffs,
+            )  # fmt: skip
+    step = 0
+    while step < n_steps:
+        step += 1
+        if kernel is not None:
+            stop = min(n_steps, (step // chunk + 1) * chunk)
+            nxt, state, w_g, wd_g, f_prev, f_prev2, chi = kernel.run(step, stop, state, w_g, wd_g, f_prev, f_prev2, chi)
+            if bar is not None:
+                bar.update(nxt - step)
+            if nxt > stop:
+                step = stop
+                continue
+            step = nxt  # this step needs the Python path (safeguard, or the error with its detail)
         s1 = np.einsum("nij,nj->ni", step_matrix, state) + (q_t[step] @ load_flat).reshape(state.shape)
         if contact is not None:
             beta = k_r * u0 - c_r * ((2 / dt) * w_g + wd_g) if unilateral else 0.0
@@ -616,8 +686,8 @@ def solve_dynamic(
             q_b = (q_t[step] @ q_flat).reshape(n_max + 1, 3)
             account(step, state, s1, q_a, q_b)
         state = s1
-        if bar is not None and step % chunk == 0:
-            bar.update(chunk)
+        if bar is not None and (kernel is not None or step % chunk == 0):
+            bar.update(1 if kernel is not None else chunk)
     if bar is not None:
         bar.close()
 

@@ -1,0 +1,247 @@
+"""Compiled time-stepping kernels: the Newmark loop with the unilateral foundation inside each step.
+
+The Python loop of :func:`ringtire.solvers.dynamic.solve_dynamic` is the reference; these kernels run the
+same arithmetic, step for step, without the interpreter (numba, with numpy's FFT inside compiled code from
+rocket-fft). A step costs a few small FFTs (~1 µs each) where the interpreter spent ~100 µs on calls.
+
+Each kernel runs steps ``start..stop`` and returns the first step it could not finish by the cheap path,
+with a status: a set that cycles (the threshold safeguard), a step whose iteration does not converge, or a
+set that does not settle. The caller repeats that one step by the Python path (which settles it or raises
+the error with its history) and calls the kernel again from the next step. A kernel changes its state
+buffers only when a step is finished, so the Python path restarts the step from the same state.
+
+Both kernels mirror the Python code line by line; tests run every case both ways and compare.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+try:  # rocket-fft registers numpy.fft for numba when imported (it is also found by numba's entry points)
+    import rocket_fft  # noqa: F401
+except ImportError:  # pragma: no cover - a dependency; numba then refuses np.fft with a clear typing error
+    pass
+
+__all__ = ["DONE", "NEEDS_PYTHON", "unilateral_steps"]
+
+#: Kernel status: the steps up to ``stop`` are done.
+DONE = 0
+#: Kernel status: the returned step needs the Python path (safeguard, error reporting).
+NEEDS_PYTHON = 1
+
+
+@njit(cache=True)
+def _mask(collapsible: bool, d: np.ndarray) -> np.ndarray:
+    """:func:`ringtire.solvers.unilateral.collapsed_mask`."""
+    return d < 0 if collapsible else d > 0
+
+
+@njit(cache=True)
+def _apply(f: np.ndarray, transfer: np.ndarray, m: int) -> np.ndarray:
+    """H f (:meth:`GridOperator.apply`)."""
+    return np.fft.irfft(np.fft.rfft(f) * transfer, m)
+
+
+@njit(cache=True)
+def _law(w: np.ndarray, alpha: float, gamma: float, law_spec: np.ndarray, m: int) -> np.ndarray:
+    """(α + γ∂θ) w (:meth:`GridOperator.law`)."""
+    if gamma == 0.0:
+        return alpha * w
+    return np.fft.irfft(np.fft.rfft(w) * law_spec, m)
+
+
+@njit(cache=True)
+def _active_set(w_lin, beta, chi0, f0, transfer, law_spec, m, alpha, gamma, u0, collapsible, rtol, limit, rho, gain):
+    """:func:`ringtire.solvers.unilateral.solve_grid`, method 'active-set', fixed point on the set
+    (the Newmark regime, contraction <= DIRECT_SOLVE_CONTRACTION), consistent=False.
+
+    Returns (ok, f, chi, iterations); not ok: a cycle or no convergence (the caller hands over to Python).
+    """
+    chi = chi0.copy()
+    f = f0.copy()
+    seen = np.empty((limit + 1, m), dtype=np.bool_)
+    seen[0] = chi
+    n_seen = 1
+    scale = max(np.abs(w_lin).max(), abs(u0), 1e-300)
+    tol = (rtol * scale * (1 - rho) / (rho * gain)) ** 2
+    for it in range(limit):
+        if not chi.any():
+            w = w_lin.copy()
+            f = np.zeros(m)
+        else:
+            f = np.where(chi, f, 0.0)
+            ok = False
+            for _ in range(10 * limit):
+                w = w_lin + _apply(f, transfer, m)
+                f_new = np.where(chi, _law(w, alpha, gamma, law_spec, m) + beta, 0.0)
+                delta = f_new - f
+                f = f_new
+                if delta @ delta <= tol:
+                    ok = True
+                    break
+            if not ok:
+                return False, f, chi, it + 1
+        new = _mask(collapsible, w + u0)
+        if not np.any(new != chi):
+            return True, f, chi, it + 1
+        for k in range(n_seen):
+            if np.all(seen[k] == new):
+                return False, f, chi, it + 1  # a cycle: the threshold safeguard is Python's
+        seen[n_seen] = new
+        n_seen += 1
+        chi = new
+    return False, f, chi, limit
+
+
+@njit(cache=True)
+def _compensation(w_lin, beta, f0, transfer, law_spec, m, alpha, gamma, u0, collapsible, rtol, limit):
+    """The thesis's compensation iteration (:func:`ringtire.solvers.unilateral._fixed_point`)."""
+    f = f0.copy()
+    w = w_lin + _apply(f, transfer, m) if f.any() else w_lin.copy()
+    chi_old = np.zeros(m, dtype=np.bool_)
+    chi_older = np.zeros(m, dtype=np.bool_)
+    for it in range(limit):
+        chi = _mask(collapsible, w + u0)
+        if it >= 2 and np.all(chi == chi_older) and np.any(chi != chi_old):
+            return False, f, chi, it  # a cycle of two sets: the threshold safeguard is Python's
+        f = np.where(chi, _law(w, alpha, gamma, law_spec, m) + beta, 0.0)
+        w_new = w_lin + _apply(f, transfer, m)
+        change = np.abs(w_new - w).max() / max(np.abs(w_new).max(), 1e-300)
+        w = w_new
+        chi_older = chi_old
+        chi_old = chi
+        if change <= rtol:
+            return True, f, _mask(collapsible, w + u0), it + 1
+    return False, f, chi_old, limit
+
+
+@njit(cache=True)
+def _to_grid(c, syn_scale, spectrum, m):
+    n1 = c.size
+    spectrum[:n1] = c * syn_scale
+    return np.fft.irfft(spectrum, m)
+
+
+@njit(cache=True)
+def unilateral_steps(
+    start,
+    stop,
+    state,
+    grid,
+    chi,
+    step_matrix,
+    load,
+    q_t,
+    comp_gain,
+    syn_scale,
+    dec_scale,
+    transfer,
+    law_spec,
+    trig,
+    basis_out,
+    alpha,
+    gamma,
+    u0,
+    k_r,
+    c_r,
+    dt,
+    collapsible,
+    compensation,
+    rtol,
+    limit,
+    rho,
+    gain,
+    set_checks,
+    cycle_tol,
+    displacements,
+    first,
+    comp,
+    iterations,
+    collapsed,
+    snap_index,
+    snap_coeffs,
+):
+    """Newmark steps ``start..stop`` on the unilateral foundation without contact (the loop of solve_dynamic).
+
+    ``state`` (N+1, 9) is the harmonic state (x, v, a); ``grid`` (4, m) holds w, ẇ and the last two
+    compensation forces on the grid; ``chi`` the collapsed set. All three are updated in place after each
+    finished step, as are the outputs. Returns (step, status): (stop + 1, DONE), or (step, NEEDS_PYTHON).
+    """
+    n1 = state.shape[0]
+    m = chi.size
+    spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
+    s1 = np.empty_like(state)
+    for step in range(start, stop + 1):
+        # linear Newmark map of every harmonic, plus the loads at the new time
+        q = q_t[step]
+        for n in range(n1):
+            for i in range(9):
+                acc = 0j
+                for j in range(9):
+                    acc += step_matrix[n, i, j] * state[n, j]
+                for k in range(q.size):
+                    acc += q[k] * load[k, n, i]
+                s1[n, i] = acc
+        w_g = grid[0]
+        wd_g = grid[1]
+        beta = k_r * u0 - c_r * ((2 / dt) * w_g + wd_g)
+        w_lin = _to_grid(s1[:, 0].copy(), syn_scale, spectrum, m)
+        base = s1.copy()
+        guess = 2 * grid[2] - grid[3]
+        chi_cur = chi.copy()
+        its = 0
+        if not chi.any() and not _mask(collapsible, w_lin + u0).any():
+            f = np.zeros(m)
+            w1 = w_lin
+        else:
+            for attempt in range(set_checks):
+                if compensation:
+                    ok, f, chi_new, nh = _compensation(
+                        w_lin, beta, guess, transfer, law_spec, m, alpha, gamma, u0, collapsible, rtol, limit
+                    )
+                else:
+                    ok, f, chi_new, nh = _active_set(
+                        w_lin, beta, chi_cur, guess, transfer, law_spec, m, alpha, gamma, u0, collapsible,
+                        rtol, limit, rho, gain,
+                    )  # fmt: skip
+                if not ok:
+                    return step, NEEDS_PYTHON
+                chi_cur = chi_new
+                its += nh
+                fk = np.fft.rfft(f)[:n1] * dec_scale
+                for n in range(n1):
+                    for i in range(9):
+                        s1[n, i] = base[n, i] + comp_gain[n, i] * fk[n]
+                w1 = _to_grid(s1[:, 0].copy(), syn_scale, spectrum, m)
+                off = _mask(collapsible, w1 + u0) != chi_cur
+                if compensation or not off.any():
+                    break
+                worst = np.abs(w1[off] + u0).max() / max(np.abs(w1).max(), 1e-300)
+                if attempt == set_checks - 1 and worst > cycle_tol:
+                    return step, NEEDS_PYTHON  # the set does not settle: Python raises with the detail
+                chi_cur = chi_cur ^ off
+                guess = f
+        # the step is finished: commit the state and the outputs
+        grid[1] = (2 / dt) * (w1 - w_g) - wd_g
+        grid[0] = w1
+        f_k = np.where(chi_cur, k_r * (w1 + u0), 0.0)
+        for r in range(2):
+            comp[step, 0, r] = trig[r] @ f_k
+            comp[step, 1, r] = trig[r] @ (f - f_k)
+        grid[3] = grid[2]
+        grid[2] = f
+        chi[:] = chi_cur
+        collapsed[step] = chi_cur
+        iterations[step] = its
+        state[:] = s1
+        first[step] = s1[1]
+        for a in range(basis_out.shape[0]):
+            for d in range(3):
+                acc = 0j
+                for n in range(n1):
+                    acc += basis_out[a, n] * s1[n, d]
+                displacements[step, a, d] = acc.real
+        if snap_index[step] >= 0:
+            snap_coeffs[snap_index[step]] = s1[:, :3]
+    return stop + 1, DONE

@@ -1,0 +1,137 @@
+"""The compiled Newmark kernels against the Python reference loop they mirror (ringtire.solvers._kernels).
+
+The kernel does the same arithmetic in the same order, with the same FFT library (pocketfft), so the two
+runs agree to round-off, and the discrete decisions (collapsed sets, iteration counts) are identical.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import ringtire as rt
+import ringtire.solvers.dynamic as dyn
+import ringtire.solvers.unilateral as uni
+from ringtire.excitations import Constant, Forcing, HalfSine, Sine
+from ringtire.model.rotating import Rotation
+from ringtire.solvers.dynamic import solve_dynamic
+
+#: Compiled and Python runs: the same operations on the same data; differences are FFT/summation-order
+#: round-off (1e-16 relative per step) grown over a few hundred steps of a stable scheme.
+SAME_RUN_RTOL = 1e-12
+
+RING = rt.Ring(radius=0.30, thickness=0.02, width=0.10, E_theta=2.0e9, G=7.7e8, density=1100.0)
+PULSE = Forcing(rt.GaussianLoad(radial=-3000.0, sigma=0.02), HalfSine(duration=0.01))
+
+
+def both(tire, forcing, **kw):
+    runs = [solve_dynamic(tire, forcing, compiled=c, **kw) for c in (False, True)]
+    return runs
+
+
+def assert_same(a, b):
+    assert np.array_equal(a.collapsed, b.collapsed)
+    assert np.array_equal(a.iterations, b.iterations)
+    for name in ("displacements", "hub_force", "hub_force_stiffness", "hub_force_damping", "snapshot_coeffs"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert x.shape == y.shape, name
+        if x.size:
+            assert np.abs(x - y).max() <= SAME_RUN_RTOL * max(np.abs(x).max(), 1e-300), name
+    # Newmark forms v and a from x1 − x0 scaled by 2/Δt and 4/Δt² (and the scheme does not damp a's
+    # round-off), so theirs is measured on that scale of the displacement.
+    x = np.abs(a.final_state[0]).max()
+    for y, z, scale in zip(a.final_state, b.final_state, (x, 2 * x / a.dt, 4 * x / a.dt**2), strict=True):
+        assert np.abs(y - z).max() <= SAME_RUN_RTOL * scale
+
+
+@pytest.mark.parametrize("method", ["active-set", "compensation"])
+@pytest.mark.parametrize(
+    "foundation",
+    [
+        dict(kind="collapsible", c_r=5.0),
+        dict(kind="collapsible", c_r=5.0, pre_deformation=1e-3, k_theta=2e4, c_theta=3.0),
+        dict(kind="tensionless", c_r=5.0, pre_deformation=-1e-3),
+    ],
+    ids=["collapsible", "pretensioned", "tensionless"],
+)
+def test_compiled_run_equals_the_python_loop(method, foundation):
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, **foundation))
+    sign = 1.0 if foundation["kind"] == "collapsible" else -1.0
+    forcing = Forcing(rt.GaussianLoad(radial=-3000.0 * sign, sigma=0.02), HalfSine(duration=0.01))
+    a, b = both(
+        tire, forcing, t_end=0.03, dt=1e-4, harmonics=30, method=method, outputs=[0.3, np.pi], snapshots=[0.005, 0.02]
+    )
+    assert a.collapsed[1:].any(axis=1).mean() > 0.5  # the kernel's unilateral path is what ran
+    assert_same(a, b)
+
+
+def test_compiled_run_with_a_preload_and_two_forcings():
+    """Thesis Fig. 10: a static offset (initial='static') under a sine; two forcing terms."""
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=5.0, pre_deformation=2e-3))
+    load = rt.GaussianLoad(radial=-1000.0, sigma=0.02)
+    forcings = [Forcing(load, Constant(value=2.0)), Forcing(load, Sine(frequency=40.0))]
+    assert_same(*both(tire, forcings, t_end=0.05, dt=1e-4, harmonics=25, initial="static"))
+
+
+def test_compiled_run_on_a_rotating_ring():
+    """γ = C_Er Ω ≠ 0: the convective damping of the collapsed springs, Ĥ not symmetric."""
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=20.0))
+    for method in ("active-set", "compensation"):
+        a, b = both(tire, PULSE, t_end=0.02, dt=1e-4, harmonics=30, method=method, rotation=Rotation(speed=40.0))
+        assert a.collapsed.any()
+        assert_same(a, b)
+
+
+def test_steps_the_kernel_hands_over_are_settled_by_the_safeguard(monkeypatch):
+    """c_r = 200: damped arc edges cycle in a few steps; those steps run in Python, the rest compiled."""
+    cycles, python_steps = [], []
+    break_cycle, step_solver = uni._break_cycle, dyn.solve_grid
+    monkeypatch.setattr(uni, "_break_cycle", lambda *a, **k: cycles.append(1) or break_cycle(*a, **k))
+    monkeypatch.setattr(dyn, "solve_grid", lambda *a, **k: python_steps.append(1) or step_solver(*a, **k))
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=200.0))
+    for method in ("active-set", "compensation"):
+        cycles.clear()
+        a = solve_dynamic(tire, PULSE, t_end=0.05, dt=2e-4, harmonics=30, method=method, compiled=False)
+        n_cycles = len(cycles)
+        assert n_cycles >= 1  # the case does exercise the safeguard
+        cycles.clear()
+        python_steps.clear()
+        b = solve_dynamic(tire, PULSE, t_end=0.05, dt=2e-4, harmonics=30, method=method)
+        assert len(cycles) == n_cycles  # the same steps needed the safeguard ...
+        assert len(python_steps) == n_cycles  # ... and only those ran in Python
+        assert_same(a, b)
+
+
+def test_kernel_runs_without_the_python_solver(monkeypatch):
+    """The dispatch really goes to the kernel: with the Python step solver broken, the run still works."""
+
+    def broken(*args, **kwargs):
+        raise AssertionError("the Python step solver ran")
+
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=5.0))
+    monkeypatch.setattr(dyn, "solve_grid", broken)
+    res = solve_dynamic(tire, PULSE, t_end=0.02, dt=1e-4, harmonics=20)
+    assert res.collapsed.any()
+    with pytest.raises(AssertionError, match="Python step solver"):
+        solve_dynamic(tire, PULSE, t_end=0.02, dt=1e-4, harmonics=20, compiled=False)
+
+
+@pytest.mark.parametrize("method", ["active-set", "compensation"])
+def test_a_step_that_cannot_be_settled_raises_the_same_error_both_ways(method):
+    """c_r = 2000 with 1 mm pre-tension: the threshold points cannot be settled at step 143 (t = 0.0286 s)."""
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=2000.0, pre_deformation=1e-3))
+    messages = []
+    for compiled in (False, True):
+        with pytest.raises(rt.ConvergenceError, match=r"step \d+ at t = .* s: the collapsed set cycles") as info:
+            solve_dynamic(tire, PULSE, t_end=0.05, dt=2e-4, harmonics=30, method=method, compiled=compiled)
+        assert info.value.history
+        messages.append(str(info.value))
+    assert messages[0] == messages[1]
+
+
+def test_non_converging_compiled_step_reports_its_history():
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible"))
+    for method, limit in (("compensation", 1), ("active-set", 1)):
+        with pytest.raises(rt.ConvergenceError, match=r"step \d+ at t = .* s") as info:
+            solve_dynamic(tire, PULSE, t_end=0.01, dt=1e-4, harmonics=30, method=method, max_iter=limit)
+        assert info.value.history
