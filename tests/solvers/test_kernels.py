@@ -14,6 +14,9 @@ import ringtire.solvers.dynamic as dyn
 import ringtire.solvers.unilateral as uni
 from ringtire.excitations import Constant, Forcing, HalfSine, Sine
 from ringtire.model.rotating import Rotation
+from ringtire.params import Tread
+from ringtire.roads import Cleat, Flat, Profile
+from ringtire.roads import Sine as SineRoad
 from ringtire.solvers.dynamic import solve_dynamic
 
 #: Compiled and Python runs: the same operations on the same data; differences are FFT/summation-order
@@ -135,3 +138,114 @@ def test_non_converging_compiled_step_reports_its_history():
         with pytest.raises(rt.ConvergenceError, match=r"step \d+ at t = .* s") as info:
             solve_dynamic(tire, PULSE, t_end=0.01, dt=1e-4, harmonics=30, method=method, max_iter=limit)
         assert info.value.history
+
+
+# ------------------------------------------------------------------------------------------ rolling contact
+#: Compiled and Python rolling runs: the kernel solves every fixed set pair by the sweeps, the Python loop
+#: recurring pairs by the exact Schur complement; both stop within SWEEP_RTOL = 1e-11 of max|w|, which the
+#: contact pressure's stiffness K_t amplifies by up to ~1e2 relative to its peak.
+ROLLING_RTOL = 1e-8
+
+TREAD = Tread(thickness=0.01, modulus=1.0e7)
+CLEAT = Cleat(shape="rectangular", height=0.01, width=0.02)
+
+
+def roll(tire, road, speed, compiled, *, dt=4e-4, t_end=0.05, start=0.15, harmonics=48, deflection=0.02):
+    from ringtire.solvers.dynamic import RoadContact
+
+    return solve_dynamic(
+        tire,
+        Forcing((), Constant(value=0.0)),
+        t_end=t_end,
+        dt=dt,
+        harmonics=harmonics,
+        initial="static",
+        rotation=Rotation(speed=-speed / (tire.outer_radius - deflection)),
+        contact=RoadContact(road=road, deflection=deflection, travel_speed=speed, start=start),
+        outputs=[0.2],
+        snapshots=[0.01],
+        compiled=compiled,
+    )
+
+
+def assert_same_roll(a, b):
+    assert np.array_equal(a.iterations, b.iterations)
+    if a.collapsed is not None:
+        assert np.array_equal(a.collapsed, b.collapsed)
+    for name in ("road_force", "hub_force", "contact_pressure", "displacements", "snapshot_coeffs"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert np.abs(x - y).max() <= ROLLING_RTOL * np.abs(x).max(), name
+
+
+@pytest.mark.parametrize("kind", ["linear", "collapsible"])
+def test_compiled_cleat_pass_equals_the_python_loop(kind):
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind=kind, c_r=36.0), tread=TREAD)
+    a, b = (roll(tire, CLEAT, 60 / 3.6, c) for c in (False, True))
+    assert a.road_force[:, 1].max() > 1.2 * a.road_force[0, 1]  # the cleat was hit
+    assert_same_roll(a, b)
+
+
+def test_compiled_roll_over_a_sampled_profile_equals_the_python_loop():
+    x = np.linspace(-0.5, 0.5, 201)
+    bump = Profile(x=x, z=0.004 * np.exp(-((x / 0.03) ** 2)))
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=36.0), tread=TREAD)
+    a, b = (roll(tire, bump, 10.0, c, start=0.1) for c in (False, True))
+    assert np.ptp(a.road_force[:, 1]) > 0.05 * a.road_force[0, 1]
+    assert_same_roll(a, b)
+
+
+def test_compiled_roll_hands_cycling_steps_to_the_safeguard(monkeypatch):
+    """At 25 m/s and dt = 2e-4 s the damped arc edges cycle in one step of the impact: the kernel hands that
+    step to the Python path (its threshold safeguard) and takes the run back."""
+    import ringtire.contact.solver as cs
+
+    held, python_steps = [], []
+    threshold_sets, contact_step = cs._threshold_sets, dyn._contact_step
+    monkeypatch.setattr(cs, "_threshold_sets", lambda *a, **k: held.append(1) or threshold_sets(*a, **k))
+    monkeypatch.setattr(dyn, "_contact_step", lambda *a, **k: python_steps.append(1) or contact_step(*a, **k))
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=36.0), tread=TREAD)
+    kw = dict(dt=2e-4, t_end=0.036)
+    a = roll(tire, CLEAT, 25.0, False, **kw)
+    n_held = len(held)
+    held.clear()
+    python_steps.clear()
+    b = roll(tire, CLEAT, 25.0, True, **kw)
+    assert n_held >= 1 and len(held) == n_held
+    assert len(python_steps) == n_held  # only the cycling steps ran in Python
+    assert_same_roll(a, b)
+
+
+def test_contact_pressure_history_starts_from_the_steady_contact():
+    """Row 0 of the pressure history is the steady state at t = 0 (it used to repeat the last step's)."""
+    from ringtire.contact import solve_contact
+
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=36.0), tread=TREAD)
+    speed = 60 / 3.6
+    for compiled in (False, True):
+        res = roll(tire, CLEAT, speed, compiled, t_end=0.02)
+        steady = solve_contact(
+            tire, deflection=0.02, harmonics=48, rotation=Rotation(speed=-speed / (tire.outer_radius - 0.02))
+        )
+        p0 = np.interp(res.contact_theta, steady.theta, steady.pressure_force)
+        np.testing.assert_allclose(res.contact_pressure[0], p0, atol=1e-9 * p0.max())
+
+
+@pytest.mark.parametrize("road", ["cleat", "step", "profile", "sine", "flat"])
+def test_road_gaps_of_a_moving_road_equal_the_per_step_rays(road):
+    """_road_gaps (all shifts at once) against _road_distance of each shifted road."""
+    from ringtire.contact.solver import _road_distance, _road_gaps
+
+    x = np.linspace(-0.5, 0.5, 201)
+    roads = {
+        "cleat": CLEAT,
+        "step": Cleat(shape="step-up", height=0.01),
+        "profile": Profile(x=x, z=0.004 * np.exp(-((x / 0.03) ** 2))),
+        "sine": SineRoad(amplitude=0.002, wavelength=0.2),
+        "flat": Flat(),
+    }
+    theta = np.linspace(-0.6, 0.6, 97)
+    shifts = np.linspace(0.3, -0.3, 151)
+    gaps = _road_gaps(roads[road], theta, 0.31, shifts)
+    each = np.array([_road_distance(roads[road].shifted(float(s)), theta, 0.31) for s in shifts])
+    assert np.array_equal(np.isfinite(gaps), np.isfinite(each))
+    assert np.abs(gaps - each)[np.isfinite(each)].max() <= 1e-15

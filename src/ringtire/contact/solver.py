@@ -252,6 +252,42 @@ def _road_distance(road: Any, theta: NDArray[np.float64], z0: float) -> NDArray[
     return out
 
 
+def _road_gaps(road: Any, theta: NDArray[np.float64], z0: float, shifts: NDArray[np.float64]) -> NDArray[np.float64]:
+    """ρ_road of the rays ``theta`` for the road moved by each of ``shifts``: row k is
+    ``_road_distance(road.shifted(shifts[k]), theta, z0)``, for a whole stretch of a rolling run at once.
+
+    The test of which rays must be marched (a breakpoint or a non-zero height in the ray's footprint) is
+    done for all shifts together in the road's own frame, where the shifted road's x is the road's x − shift;
+    only the shifts with such rays march them, one call each (few: an obstacle is under the tire briefly).
+    """
+    shifts = np.asarray(shifts, dtype=float)
+    c = np.cos(theta)
+    with np.errstate(divide="ignore"):
+        flat = np.where(c > 0, z0 / np.where(c > 0, c, 1.0), np.inf)
+    out = np.tile(flat, (shifts.size, 1))
+    if road is None or type(road).__name__ == "Flat" or not shifts.size:
+        return out
+    if not hasattr(road, "breakpoints"):
+        for k, dx in enumerate(shifts):
+            out[k] = _road_distance(road.shifted(float(dx)), theta, z0)
+        return out
+    from ..roads import ray_distance
+
+    tan = np.tan(np.where(c > 0, theta, 0.0))
+    xa, xb = (z0 - float(road.max_height)) * tan, (z0 - float(road.min_height)) * tan
+    visible = c > 0
+    lo, hi = np.minimum(xa, xb)[visible], np.maximum(xa, xb)[visible]
+    lo_k, hi_k = lo[None, :] - shifts[:, None], hi[None, :] - shifts[:, None]  # footprints in the road's frame
+    bp = np.asarray(road.breakpoints(float(lo_k.min()), float(hi_k.max())), dtype=float)
+    crosses = (np.searchsorted(bp, hi_k, side="right") - np.searchsorted(bp, lo_k, side="left")) > 0
+    raised = (road.elevation(lo_k) != 0) | (road.elevation(hi_k) != 0)
+    march = np.zeros(out.shape, dtype=bool)
+    march[:, visible] = crosses | raised
+    for k in np.flatnonzero(march.any(axis=1)):
+        out[k, march[k]] = np.asarray(ray_distance(road.shifted(float(shifts[k])), theta[march[k]], z0), dtype=float)
+    return out
+
+
 # ------------------------------------------------------------------------------------------------ kernels
 @dataclass
 class _Problem:

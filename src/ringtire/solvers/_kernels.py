@@ -23,7 +23,7 @@ try:  # rocket-fft registers numpy.fft for numba when imported (it is also found
 except ImportError:  # pragma: no cover - a dependency; numba then refuses np.fft with a clear typing error
     pass
 
-__all__ = ["DONE", "NEEDS_PYTHON", "unilateral_steps"]
+__all__ = ["DONE", "NEEDS_PYTHON", "contact_steps", "unilateral_steps"]
 
 #: Kernel status: the steps up to ``stop`` are done.
 DONE = 0
@@ -242,6 +242,260 @@ def unilateral_steps(
                 for n in range(n1):
                     acc += basis_out[a, n] * s1[n, d]
                 displacements[step, a, d] = acc.real
+        if snap_index[step] >= 0:
+            snap_coeffs[snap_index[step]] = s1[:, :3]
+    return stop + 1, DONE
+
+
+@njit(cache=True)
+def _pair(f, transfer, ik, m, with_derivative):
+    """(H f, ∂θ(H f)) from one forward transform (:meth:`GridOperator.apply_pair`)."""
+    spectrum = np.fft.rfft(f) * transfer
+    hf = np.fft.irfft(spectrum, m)
+    if not with_derivative:
+        return hf, hf
+    return hf, np.fft.irfft(spectrum * ik, m)
+
+
+@njit(cache=True)
+def _sweeps(w_lin, dw_lin, g0, beta, chi, iidx, f, p, a_inv, h_ii, transfer, law_transfer, kernel, m, unilateral,
+            rho, gain, sweep_rtol, limit):  # fmt: skip
+    """:func:`ringtire.solvers.dynamic._sweeps` with (H_II + I/K_t)⁻¹ given, in two FFTs a sweep.
+
+    A sweep needs (H(f − P))_I, on the few contact points, and ((α + γ∂θ) H(f − P))_C on the collapsed set:
+    the first as a direct sum over the support C ∪ I of f − P, the second by one transform pair with the
+    law folded into the transfer function. The stopping bound's scale max|w| is taken at the start
+    (it changes by the sweeps' own tolerance). ``dw_lin`` is (α + γ∂θ) w_lin. Returns (ok, f, P, H(f − P)).
+    """
+    f = np.where(chi, f, 0.0) if unilateral else np.zeros(m)
+    p_old = p
+    p = np.zeros(m)
+    ni = iidx.size
+    for r in range(ni):
+        p[iidx[r]] = p_old[iidx[r]]
+    rho = min(rho, 0.5)
+    spectrum = np.fft.rfft(f - p)
+    if not unilateral and ni == 0:
+        return True, f, p, np.fft.irfft(spectrum * transfer, m)
+    hw = np.fft.irfft(spectrum * transfer, m)
+    wmax = max(np.abs(hw + w_lin).max(), 1e-300)
+    law_hw = np.fft.irfft(spectrum * law_transfer, m) if unilateral else hw
+    in_support = chi.copy()  # f − P lives on C ∪ I
+    in_support[iidx] = True
+    support = np.flatnonzero(in_support)
+    k_is = np.empty((ni, support.size))
+    for r in range(ni):
+        for c in range(support.size):
+            k_is[r, c] = kernel[(iidx[r] - support[c]) % m]
+    hw_i = np.empty(ni)
+    for r in range(ni):
+        hw_i[r] = hw[iidx[r]]
+    rhs = np.empty(ni)
+    p_i = np.empty(ni)
+    step = np.zeros(m)
+    for _ in range(limit):
+        # P_I exactly from (H_II + I/K_t) P_I = w_lin,I + (H f)_I − g0_I, with (H f)_I = (H(f − P))_I + H_II P_I
+        for r in range(ni):
+            i = iidx[r]
+            acc = w_lin[i] + hw_i[r] - g0[i]
+            for c in range(ni):
+                acc += h_ii[r, c] * p[iidx[c]]
+            rhs[r] = acc
+        for r in range(ni):
+            acc = 0.0
+            for c in range(ni):
+                acc += a_inv[r, c] * rhs[c]
+            p_i[r] = acc
+        # f = χ((α + γ∂θ) w + β) on the collapsed set; the step (Δf − ΔP) for the stopping bound
+        if unilateral:
+            for i in range(m):
+                if chi[i]:
+                    fn = dw_lin[i] + law_hw[i] + beta[i]
+                    step[i] = fn - f[i]
+                    f[i] = fn
+                else:
+                    step[i] = 0.0
+        for r in range(ni):
+            i = iidx[r]
+            step[i] -= p_i[r] - p[i]
+            p[i] = p_i[r]
+        if not unilateral:
+            return True, f, p, np.fft.irfft(np.fft.rfft(f - p) * transfer, m)  # P_I is exact in one solve
+        spectrum = np.fft.rfft(f - p)
+        if gain * rho / (1 - rho) * np.sqrt(step @ step) <= sweep_rtol * wmax:
+            return True, f, p, np.fft.irfft(spectrum * transfer, m)
+        law_hw = np.fft.irfft(spectrum * law_transfer, m)
+        for r in range(ni):
+            acc = 0.0
+            for c in range(support.size):
+                acc += k_is[r, c] * (f[support[c]] - p[support[c]])
+            hw_i[r] = acc
+    return False, f, p, np.fft.irfft(spectrum * transfer, m)
+
+
+@njit(cache=True)
+def contact_steps(
+    start,
+    stop,
+    state,
+    grid,
+    chi,
+    act,
+    gaps,
+    window,
+    step_matrix,
+    load,
+    q_t,
+    comp_gain,
+    syn_scale,
+    dec_scale,
+    transfer,
+    kernel,
+    law,
+    trig,
+    basis_out,
+    alpha,
+    gamma,
+    u0,
+    k_r,
+    c_r,
+    k_t,
+    dt,
+    wq,
+    unilateral,
+    collapsible,
+    limit,
+    rho,
+    gain,
+    sweep_rtol,
+    displacements,
+    first,
+    comp,
+    iterations,
+    collapsed,
+    snap_index,
+    snap_coeffs,
+    road_force,
+    pressure,
+):
+    """Newmark steps ``start..stop`` rolling over a road (the contact branch of solve_dynamic's loop).
+
+    ``grid`` (4, m) holds w, ẇ and the last step's f and P on the grid; ``chi``, ``act`` the collapsed and
+    contact sets; ``gaps`` (stop − start + 1, n_window) the undeformed gap g0 of the window's rays at each
+    step. The sets are iterated as in :func:`ringtire.solvers.dynamic._contact_step`, each fixed pair solved
+    by the sweeps (the Python path also uses cached exact Schur solves on recurring pairs; both are exact to
+    the sweep tolerance). Returns (step, status) as :func:`unilateral_steps`.
+    """
+    n1 = state.shape[0]
+    m = chi.size
+    nw = window.size
+    spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
+    s1 = np.empty_like(state)
+    window_mask = np.zeros(m, dtype=np.bool_)
+    window_mask[window] = True
+    law_transfer = law * transfer
+    seen_chi = np.empty((limit, m), dtype=np.bool_)
+    seen_act = np.empty((limit, m), dtype=np.bool_)
+    a_key = np.zeros(m, dtype=np.bool_)  # the contact set whose (H_II + I/K_t)⁻¹ is held
+    a_inv = np.zeros((0, 0))
+    h_ii = np.zeros((0, 0))
+    have_inv = False
+    for step in range(start, stop + 1):
+        q = q_t[step]
+        for n in range(n1):
+            for i in range(9):
+                acc = 0j
+                for j in range(9):
+                    acc += step_matrix[n, i, j] * state[n, j]
+                for k in range(q.size):
+                    acc += q[k] * load[k, n, i]
+                s1[n, i] = acc
+        w_g = grid[0]
+        wd_g = grid[1]
+        if unilateral:
+            beta = k_r * u0 - c_r * ((2 / dt) * w_g + wd_g)
+        else:
+            beta = np.zeros(m)
+        w_lin = _to_grid(s1[:, 0].copy(), syn_scale, spectrum, m)
+        law_lin = np.fft.irfft(np.fft.rfft(w_lin) * law, m) if gamma != 0.0 else alpha * w_lin
+        g0 = np.full(m, np.inf)
+        g0[window] = gaps[step - start]
+        chi_cur = chi.copy() if unilateral else np.zeros(m, dtype=np.bool_)
+        act_cur = act & window_mask
+        f = grid[2].copy()
+        p = grid[3].copy()
+        n_seen = 0
+        its = 0
+        settled = False
+        for _ in range(limit):
+            iidx = np.flatnonzero(act_cur)
+            if iidx.size and not (have_inv and np.all(a_key == act_cur)):
+                h_ii = np.empty((iidx.size, iidx.size))
+                for r in range(iidx.size):
+                    for c in range(iidx.size):
+                        h_ii[r, c] = kernel[(iidx[r] - iidx[c]) % m]
+                a = h_ii.copy()
+                for r in range(iidx.size):
+                    a[r, r] += 1.0 / k_t
+                a_inv = np.ascontiguousarray(np.linalg.inv(a))
+                a_key[:] = act_cur
+                have_inv = True
+            ok, f, p, hw = _sweeps(
+                w_lin, law_lin, g0, beta, chi_cur, iidx, f, p, a_inv, h_ii, transfer, law_transfer, kernel, m,
+                unilateral, rho, gain, sweep_rtol, 20 * limit,
+            )  # fmt: skip
+            if not ok:
+                return step, NEEDS_PYTHON
+            w = w_lin + hw
+            new_chi = _mask(collapsible, w + u0) if unilateral else chi_cur
+            new_act = np.zeros(m, dtype=np.bool_)
+            for r in range(nw):
+                i = window[r]
+                new_act[i] = (p[i] / k_t - (g0[i] - w[i] + p[i] / k_t)) > 0
+            its += 1
+            if np.all(new_chi == chi_cur) and np.all(new_act == act_cur):
+                settled = True
+                break
+            for k in range(n_seen):
+                if np.all(seen_chi[k] == new_chi) and np.all(seen_act[k] == new_act):
+                    return step, NEEDS_PYTHON  # the sets cycle: the threshold safeguard is Python's
+            seen_chi[n_seen] = new_chi
+            seen_act[n_seen] = new_act
+            n_seen += 1
+            chi_cur = new_chi
+            act_cur = new_act
+        if not settled or act_cur[window[0]] or act_cur[window[-1]]:
+            return step, NEEDS_PYTHON  # no convergence, or contact at the window's edge: Python raises
+        # the step is finished: commit the state and the outputs
+        fk = np.fft.rfft(f - p)[:n1] * dec_scale
+        for n in range(n1):
+            for i in range(9):
+                s1[n, i] += comp_gain[n, i] * fk[n]
+        w1 = _to_grid(s1[:, 0].copy(), syn_scale, spectrum, m)
+        road_force[step, 0] = -wq * (p @ trig[0])
+        road_force[step, 1] = wq * (p @ trig[1])
+        pressure[step] = p[window]
+        if unilateral:
+            grid[1] = (2 / dt) * (w1 - w_g) - wd_g
+            f_k = np.where(chi_cur, k_r * (w1 + u0), 0.0)
+            for r in range(2):
+                comp[step, 0, r] = trig[r] @ f_k
+                comp[step, 1, r] = trig[r] @ (f - f_k)
+            collapsed[step] = chi_cur
+            chi[:] = chi_cur
+        grid[0] = w1
+        grid[2] = f
+        grid[3] = p
+        act[:] = act_cur
+        iterations[step] = its
+        state[:] = s1
+        first[step] = s1[1]
+        for a_ in range(basis_out.shape[0]):
+            for d in range(3):
+                acc = 0j
+                for n in range(n1):
+                    acc += basis_out[a_, n] * s1[n, d]
+                displacements[step, a_, d] = acc.real
         if snap_index[step] >= 0:
             snap_coeffs[snap_index[step]] = s1[:, :3]
     return stop + 1, DONE

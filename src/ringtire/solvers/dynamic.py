@@ -58,6 +58,9 @@ MIN_STEPS_PER_TIME_SCALE = 10
 SET_CHECKS = 3
 #: Steps above which a progress bar is shown by default (when stderr is a terminal).
 PROGRESS_MIN_STEPS = 20_000
+#: Fewest steps a compiled kernel runs per call: each call costs ~0.3 ms in Python (state copies, the road
+#: gaps of its steps), ~2 steps' worth; the progress bar advances per call.
+KERNEL_MIN_SPAN = 256
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -271,50 +274,44 @@ def _contact_step(
     return f, p, chi, act, hist
 
 
-class _UnilateralKernel:
-    """The compiled loop of :func:`ringtire.solvers._kernels.unilateral_steps`, with its buffers.
+class _CompiledLoop:
+    """A compiled time loop of :mod:`ringtire.solvers._kernels`, its fixed data and its state buffers.
 
-    Holds the step's fixed data in the layouts the kernel is compiled for (C-contiguous complex128 and
-    float64), and passes the Python loop's state in and out around each call.
+    The fixed data are converted once to the layouts the kernels are compiled for (C-contiguous complex128
+    and float64); around each call the Python loop's state is copied into the buffers and back out (the
+    kernels update them in place, a step at a time).
     """
 
-    def __init__(
-        self, step_matrix, load_gain, q_t, comp_gain, syn_scale, dec_scale, op, trig, basis_out, k_r, c_r, dt,
-        method, rtol, limit, displacements, first, comp, iterations, collapsed, snap_steps, snap_coeffs,
-    ) -> None:  # fmt: skip
-        from . import _kernels
-
-        self._run = _kernels.unilateral_steps
-        c128 = lambda a: np.ascontiguousarray(a, dtype=np.complex128)  # noqa: E731
-        f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
-        snap_index = np.full(q_t.shape[0], -1, dtype=np.int64)
-        for k, i in snap_steps.items():
-            snap_index[k] = i
-        self._fixed = (
-            c128(step_matrix), c128(load_gain), f64(q_t), c128(comp_gain), f64(syn_scale), f64(dec_scale),
-            c128(op.transfer), c128(op._law), f64(trig), c128(basis_out),
-        )  # fmt: skip
-        self._scalars = (
-            float(op.alpha), float(op.gamma), float(op.u0), float(k_r), float(c_r), float(dt),
-            op.kind == "collapsible", method == "compensation", float(rtol), int(limit),
-            float(op.contraction), float(op.gain), SET_CHECKS, float(CYCLE_TOL),
-        )  # fmt: skip
-        self._outputs = (displacements, first, comp, iterations, collapsed, snap_index, snap_coeffs)
-        self._state = np.empty(step_matrix.shape[:2], dtype=np.complex128)
-        self._grid = np.empty((4, op.m))
-        self._chi = np.empty(op.m, dtype=bool)
-
-    def run(self, start, stop, state, w_g, wd_g, f_prev, f_prev2, chi):
-        """Steps start..stop; returns the next step to do and the state after the last finished one."""
-        self._state[:] = state
-        for row, value in zip(self._grid, (w_g, wd_g, f_prev, f_prev2), strict=True):
-            row[:] = value
-        self._chi[:] = chi
-        nxt, _ = self._run(
-            start, stop, self._state, self._grid, self._chi, *self._fixed, *self._scalars, *self._outputs
+    def __init__(self, function, shape, fixed, scalars, outputs, n_sets: int) -> None:
+        self._function = function
+        self._fixed = tuple(
+            np.ascontiguousarray(a, dtype=np.complex128 if np.iscomplexobj(a) else np.float64) for a in fixed
         )
-        g = self._grid
-        return nxt, self._state.copy(), g[0].copy(), g[1].copy(), g[2].copy(), g[3].copy(), self._chi.copy()
+        self._scalars, self._outputs = scalars, outputs
+        self._state = np.empty(shape, dtype=np.complex128)
+        self._grid = np.empty((4, outputs[4].shape[1]))
+        self._sets = np.empty((n_sets, outputs[4].shape[1]), dtype=bool)
+
+    def run(self, start, stop, state, grid, sets, extra=()):
+        """Steps start..stop; returns the next step to do and the state, grid rows and sets after the last
+        finished one (``extra``: per-call inputs placed after the buffers)."""
+        self._state[:] = state
+        for row, value in zip(self._grid, grid, strict=True):
+            row[:] = value
+        for row, value in zip(self._sets, sets, strict=True):
+            row[:] = value
+        nxt, _ = self._function(
+            start, stop, self._state, self._grid, *self._sets, *extra, *self._fixed, *self._scalars, *self._outputs
+        )
+        return nxt, self._state.copy(), list(self._grid.copy()), list(self._sets.copy())
+
+
+def _snap_index(size: int, snap_steps: dict[int, int]) -> NDArray[np.int64]:
+    """Per step, the index of its snapshot or −1 (the kernels' form of ``snap_steps``)."""
+    index = np.full(size, -1, dtype=np.int64)
+    for k, i in snap_steps.items():
+        index[k] = i
+    return index
 
 
 def _check_time(dt: float, t_end: float, forcings: Sequence[Forcing]) -> int:
@@ -541,8 +538,10 @@ def solve_dynamic(
         ctx = _contact_setup(
             tire, contact, theta, harmonics=n_max, grid_points=m, initial=initial, q0_loads=q0, rotation=rotation
         )
-        x0, chi, act, p_hist = ctx["x0"], ctx["chi"], ctx["act"], []
+        x0, chi, act = ctx["x0"], ctx["chi"], ctx["act"]
         road_force[0] = ctx["force"]
+        pressure = np.empty((n_steps + 1, ctx["window"].size))
+        pressure[0] = ctx["p"][ctx["window"]]
     if grid_work:
         w_g = to_grid(x0[:, UR])
         wd_g = np.zeros(m)
@@ -597,19 +596,67 @@ def solve_dynamic(
     q_flat = q_terms.reshape(len(forcings), -1)
     load_flat = load_gain.reshape(len(forcings), -1)  # (terms, (N+1)·9): one matmul per step
     kernel = None
-    if compiled and unilateral and contact is None and energies is None:
-        if method == "compensation" or op.contraction <= DIRECT_SOLVE_CONTRACTION:
-            kernel = _UnilateralKernel(
-                step_matrix, load_gain, q_t, comp_gain, syn_scale, dec_scale, op, trig, basis_out, k_r, c_r, dt,
-                method, rtol, limit, displacements, first, comp, iterations, collapsed_hist, snap_steps,
-                snap_coeffs,
+    span = max(chunk, KERNEL_MIN_SPAN)  # steps per kernel call (a progress-bar chunk, or more)
+    if compiled and grid_work and energies is None:
+        from . import _kernels
+
+        fixed = (step_matrix, load_gain, q_t, comp_gain, syn_scale, dec_scale, op.transfer)
+        outputs = (
+            displacements,
+            first,
+            comp,
+            iterations,
+            collapsed_hist,
+            _snap_index(n_steps + 1, snap_steps),
+            snap_coeffs,
+        )
+        if contact is None and (method == "compensation" or op.contraction <= DIRECT_SOLVE_CONTRACTION):
+            kernel = _CompiledLoop(
+                _kernels.unilateral_steps,
+                state.shape,
+                (*fixed, op._law, trig, basis_out),
+                (
+                    float(op.alpha), float(op.gamma), float(op.u0), float(k_r), float(c_r), float(dt),
+                    fnd.kind == "collapsible", method == "compensation", float(rtol), int(limit),
+                    float(op.contraction), float(op.gain), SET_CHECKS, float(CYCLE_TOL),
+                ),
+                outputs,
+                n_sets=1,
+            )  # fmt: skip
+        elif contact is not None and op.contraction < 1:
+            if collapsed_hist is None:
+                outputs = (*outputs[:4], np.zeros((1, m), dtype=bool), *outputs[5:])
+            kernel = _CompiledLoop(
+                _kernels.contact_steps,
+                state.shape,
+                (*fixed, op.kernel, op._law, trig, basis_out),
+                (
+                    float(op.alpha), float(op.gamma), float(op.u0), float(k_r), float(c_r), float(ctx["k_t"]),
+                    float(dt), float(wq), unilateral, fnd.kind == "collapsible", int(limit), float(op.contraction),
+                    float(op.gain), SWEEP_RTOL,
+                ),
+                (*outputs, road_force, pressure),
+                n_sets=2,
             )  # fmt: skip
     step = 0
     while step < n_steps:
         step += 1
         if kernel is not None:
-            stop = min(n_steps, (step // chunk + 1) * chunk)
-            nxt, state, w_g, wd_g, f_prev, f_prev2, chi = kernel.run(step, stop, state, w_g, wd_g, f_prev, f_prev2, chi)
+            stop = min(n_steps, (step // span + 1) * span)
+            if contact is None:
+                nxt, state, (w_g, wd_g, f_prev, f_prev2), (chi,) = kernel.run(
+                    step, stop, state, (w_g, wd_g, f_prev, f_prev2), (chi,)
+                )
+            else:
+                window = ctx["window"]
+                from ..contact.solver import _road_gaps
+
+                gaps = _road_gaps(
+                    contact.road, theta[window], ctx["z0"], contact.start - contact.travel_speed * t[step : stop + 1]
+                )
+                nxt, state, (w_g, wd_g, ctx["f"], ctx["p"]), (chi, act) = kernel.run(
+                    step, stop, state, (w_g, wd_g, ctx["f"], ctx["p"]), (chi, act), (gaps - ctx["r_t"], window)
+                )
             if bar is not None:
                 bar.update(nxt - step)
             if nxt > stop:
@@ -628,7 +675,7 @@ def solve_dynamic(
             s1 = s1 + comp_gain * from_grid(f - p_c)[:, None]
             w1 = to_grid(s1[:, UR])
             road_force[step] = wq * np.array([-(p_c @ trig[0]), p_c @ trig[1]])
-            p_hist.append(p_c[ctx["window"]].copy())
+            pressure[step] = p_c[ctx["window"]]
             if unilateral:
                 wd_g = (2 / dt) * (w1 - w_g) - wd_g
                 f_k = np.where(chi, k_r * (w1 + u0), 0.0)
@@ -718,6 +765,6 @@ def solve_dynamic(
         final_state=(state[:, :3], state[:, 3:6], state[:, 6:]),
         road_force=road_force,
         contact_theta=theta[ctx["window"]] if contact is not None else None,
-        contact_pressure=np.array([ctx["p"][ctx["window"]], *p_hist]) if contact is not None else None,
+        contact_pressure=pressure if contact is not None else None,
         wall_time=time.perf_counter() - t_wall,
     )
