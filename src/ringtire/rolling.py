@@ -83,7 +83,8 @@ NYQUIST_STEPS_ACROSS_FEATURE = 2
 MAX_RAYS_PER_STEP = 1.0
 #: Largest default time step [s]: 10 steps per period up to 200 Hz, i.e. the flexural modes n <= 4 of the
 #: documented rolling tire (examples/_rolling.py: 66, 119, 207 Hz); Newmark's period error is then
-#: below 3 % there. (benchmarks/bench_rolling.py: dt = 4e-4 s gives the peak force at 60 km/h to 0.2 %.)
+#: below 3 % there. (benchmarks/bench_rolling.py: dt = 4e-4 s gives the peak force at 60 km/h to 0.4 % of
+#: dt = 5e-5 s.)
 DEFAULT_STEP_CAP = 5e-4
 #: Fraction of the critical speed above which a run is warned about.
 NEAR_CRITICAL = 0.9
