@@ -124,6 +124,34 @@ def _to_grid(c, syn_scale, spectrum, m):
 
 
 @njit(cache=True)
+def _linear_step(step_matrix, state, q, load, s1):
+    """s1 = step_matrix · state + Σ_k q_k load_k per harmonic: the Newmark map of the linear ring (9 × 9 each)."""
+    for n in range(state.shape[0]):
+        for i in range(9):
+            acc = 0j
+            for j in range(9):
+                acc += step_matrix[n, i, j] * state[n, j]
+            for k in range(q.size):
+                acc += q[k] * load[k, n, i]
+            s1[n, i] = acc
+
+
+@njit(cache=True)
+def _record(step, s1, state, first, displacements, basis_out, snap_index, snap_coeffs):
+    """Commit the finished step's harmonic state and record it (harmonic 1, the output angles, snapshots)."""
+    state[:] = s1
+    first[step] = s1[1]
+    for a in range(basis_out.shape[0]):
+        for d in range(3):
+            acc = 0j
+            for n in range(s1.shape[0]):
+                acc += basis_out[a, n] * s1[n, d]
+            displacements[step, a, d] = acc.real
+    if snap_index[step] >= 0:
+        snap_coeffs[snap_index[step]] = s1[:, :3]
+
+
+@njit(cache=True)
 def unilateral_steps(
     start,
     stop,
@@ -173,16 +201,7 @@ def unilateral_steps(
     spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
     s1 = np.empty_like(state)
     for step in range(start, stop + 1):
-        # linear Newmark map of every harmonic, plus the loads at the new time
-        q = q_t[step]
-        for n in range(n1):
-            for i in range(9):
-                acc = 0j
-                for j in range(9):
-                    acc += step_matrix[n, i, j] * state[n, j]
-                for k in range(q.size):
-                    acc += q[k] * load[k, n, i]
-                s1[n, i] = acc
+        _linear_step(step_matrix, state, q_t[step], load, s1)  # the linear map, and the loads at the new time
         w_g = grid[0]
         wd_g = grid[1]
         beta = k_r * u0 - c_r * ((2 / dt) * w_g + wd_g)
@@ -234,16 +253,7 @@ def unilateral_steps(
         chi[:] = chi_cur
         collapsed[step] = chi_cur
         iterations[step] = its
-        state[:] = s1
-        first[step] = s1[1]
-        for a in range(basis_out.shape[0]):
-            for d in range(3):
-                acc = 0j
-                for n in range(n1):
-                    acc += basis_out[a, n] * s1[n, d]
-                displacements[step, a, d] = acc.real
-        if snap_index[step] >= 0:
-            snap_coeffs[snap_index[step]] = s1[:, :3]
+        _record(step, s1, state, first, displacements, basis_out, snap_index, snap_coeffs)
     return stop + 1, DONE
 
 
@@ -401,15 +411,7 @@ def contact_steps(
     h_ii = np.zeros((0, 0))
     have_inv = False
     for step in range(start, stop + 1):
-        q = q_t[step]
-        for n in range(n1):
-            for i in range(9):
-                acc = 0j
-                for j in range(9):
-                    acc += step_matrix[n, i, j] * state[n, j]
-                for k in range(q.size):
-                    acc += q[k] * load[k, n, i]
-                s1[n, i] = acc
+        _linear_step(step_matrix, state, q_t[step], load, s1)
         w_g = grid[0]
         wd_g = grid[1]
         if unilateral:
@@ -488,14 +490,5 @@ def contact_steps(
         grid[3] = p
         act[:] = act_cur
         iterations[step] = its
-        state[:] = s1
-        first[step] = s1[1]
-        for a_ in range(basis_out.shape[0]):
-            for d in range(3):
-                acc = 0j
-                for n in range(n1):
-                    acc += basis_out[a_, n] * s1[n, d]
-                displacements[step, a_, d] = acc.real
-        if snap_index[step] >= 0:
-            snap_coeffs[snap_index[step]] = s1[:, :3]
+        _record(step, s1, state, first, displacements, basis_out, snap_index, snap_coeffs)
     return stop + 1, DONE
