@@ -249,3 +249,25 @@ def test_road_gaps_of_a_moving_road_equal_the_per_step_rays(road):
     each = np.array([_road_distance(roads[road].shifted(float(s)), theta, 0.31) for s in shifts])
     assert np.array_equal(np.isfinite(gaps), np.isfinite(each))
     assert np.abs(gaps - each)[np.isfinite(each)].max() <= 1e-15
+
+
+def test_progress_counts_every_step_once(monkeypatch):
+    """The bar advances per kernel call and per handed-over step: n_steps in all (c_r = 200 hands some over)."""
+
+    class Bar:
+        n = 0
+
+        def update(self, k):
+            assert k >= 0
+            Bar.n += k
+
+        def close(self):
+            pass
+
+    monkeypatch.setattr(dyn, "_progress", lambda total, enabled: Bar())
+    monkeypatch.setattr(dyn, "KERNEL_MIN_SPAN", 7)  # several kernel calls in a short run
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=200.0))
+    for compiled in (True, False):
+        Bar.n = 0
+        res = solve_dynamic(tire, PULSE, t_end=0.05, dt=2e-4, harmonics=30, compiled=compiled, progress=True)
+        assert Bar.n == res.t.size - 1
