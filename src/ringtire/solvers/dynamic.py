@@ -19,6 +19,11 @@ form, Eqs. (3.22)-(3.31); the generalised coordinates in total form used here ar
 scheme with symmetric matrices, and do not let equilibrium drift when the compensation force is present
 (MODEL.md §5). The thesis's dangling "(?)" in Sec. 3.4.2 is the Newmark update of v and a, Eq. (3.28).
 
+The loop below is the reference implementation. With ``compiled=True`` (the default) the steps of a
+unilateral foundation, and of rolling contact, run in the compiled kernels of
+:mod:`ringtire.solvers._kernels`, which do the same arithmetic and hand back to this loop any step that
+needs the threshold safeguard or fails (so errors and their histories come from one place).
+
 References
 ----------
 .. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
