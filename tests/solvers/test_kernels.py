@@ -177,9 +177,17 @@ def assert_same_roll(a, b):
         assert np.abs(x - y).max() <= ROLLING_RTOL * np.abs(x).max(), name
 
 
-@pytest.mark.parametrize("kind", ["linear", "collapsible"])
-def test_compiled_cleat_pass_equals_the_python_loop(kind):
-    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, kind=kind, c_r=36.0), tread=TREAD)
+@pytest.mark.parametrize(
+    "foundation",
+    [
+        dict(kind="linear", c_r=36.0),
+        dict(kind="collapsible", c_r=36.0),
+        dict(kind="collapsible", pre_deformation=2e-3, k_theta=1e4),  # undamped (γ = 0), spoke pre-tension
+    ],
+    ids=["linear", "collapsible", "pretensioned-undamped"],
+)
+def test_compiled_cleat_pass_equals_the_python_loop(foundation):
+    tire = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e5, **foundation), tread=TREAD)
     a, b = (roll(tire, CLEAT, 60 / 3.6, c) for c in (False, True))
     assert a.road_force[:, 1].max() > 1.2 * a.road_force[0, 1]  # the cleat was hit
     assert_same_roll(a, b)
