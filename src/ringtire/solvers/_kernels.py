@@ -152,6 +152,30 @@ def _record(step, s1, state, first, displacements, basis_out, snap_index, snap_c
 
 
 @njit(cache=True)
+def _add_grid_force(base, force, comp_gain, dec_scale, syn_scale, spectrum, s1):
+    """s1 = base + the state increment of the radial grid force ``force``; returns the new w on the grid."""
+    n1 = base.shape[0]
+    fk = np.fft.rfft(force)[:n1] * dec_scale
+    for n in range(n1):
+        for i in range(9):
+            s1[n, i] = base[n, i] + comp_gain[n, i] * fk[n]
+    return _to_grid(s1[:, 0].copy(), syn_scale, spectrum, spectrum.size * 2 - 2)
+
+
+@njit(cache=True)
+def _commit_foundation(step, w1, f, chi_new, grid, k_r, u0, dt, trig, comp, collapsed, chi):
+    """A finished step's foundation: ẇ on the grid (Newmark, from grid rows w0 and ẇ0), the resultants of the
+    stiffness and damping parts of the compensation force, and the collapsed set."""
+    grid[1] = (2 / dt) * (w1 - grid[0]) - grid[1]
+    f_k = np.where(chi_new, k_r * (w1 + u0), 0.0)
+    for r in range(2):
+        comp[step, 0, r] = trig[r] @ f_k
+        comp[step, 1, r] = trig[r] @ (f - f_k)
+    collapsed[step] = chi_new
+    chi[:] = chi_new
+
+
+@njit(cache=True)
 def unilateral_steps(
     start,
     stop,
@@ -196,7 +220,6 @@ def unilateral_steps(
     compensation forces on the grid; ``chi`` the collapsed set. All three are updated in place after each
     finished step, as are the outputs. Returns (step, status): (stop + 1, DONE), or (step, NEEDS_PYTHON).
     """
-    n1 = state.shape[0]
     m = chi.size
     spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
     s1 = np.empty_like(state)
@@ -228,11 +251,7 @@ def unilateral_steps(
                     return step, NEEDS_PYTHON
                 chi_cur = chi_new
                 its += nh
-                fk = np.fft.rfft(f)[:n1] * dec_scale
-                for n in range(n1):
-                    for i in range(9):
-                        s1[n, i] = base[n, i] + comp_gain[n, i] * fk[n]
-                w1 = _to_grid(s1[:, 0].copy(), syn_scale, spectrum, m)
+                w1 = _add_grid_force(base, f, comp_gain, dec_scale, syn_scale, spectrum, s1)
                 off = _mask(collapsible, w1 + u0) != chi_cur
                 if compensation or not off.any():
                     break
@@ -242,29 +261,13 @@ def unilateral_steps(
                 chi_cur = chi_cur ^ off
                 guess = f
         # the step is finished: commit the state and the outputs
-        grid[1] = (2 / dt) * (w1 - w_g) - wd_g
+        _commit_foundation(step, w1, f, chi_cur, grid, k_r, u0, dt, trig, comp, collapsed, chi)
         grid[0] = w1
-        f_k = np.where(chi_cur, k_r * (w1 + u0), 0.0)
-        for r in range(2):
-            comp[step, 0, r] = trig[r] @ f_k
-            comp[step, 1, r] = trig[r] @ (f - f_k)
         grid[3] = grid[2]
         grid[2] = f
-        chi[:] = chi_cur
-        collapsed[step] = chi_cur
         iterations[step] = its
         _record(step, s1, state, first, displacements, basis_out, snap_index, snap_coeffs)
     return stop + 1, DONE
-
-
-@njit(cache=True)
-def _pair(f, transfer, ik, m, with_derivative):
-    """(H f, ∂θ(H f)) from one forward transform (:meth:`GridOperator.apply_pair`)."""
-    spectrum = np.fft.rfft(f) * transfer
-    hf = np.fft.irfft(spectrum, m)
-    if not with_derivative:
-        return hf, hf
-    return hf, np.fft.irfft(spectrum * ik, m)
 
 
 @njit(cache=True)
@@ -396,7 +399,6 @@ def contact_steps(
     by the sweeps (the Python path also uses cached exact Schur solves on recurring pairs; both are exact to
     the sweep tolerance). Returns (step, status) as :func:`unilateral_steps`.
     """
-    n1 = state.shape[0]
     m = chi.size
     nw = window.size
     spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
@@ -469,22 +471,12 @@ def contact_steps(
         if not settled or act_cur[window[0]] or act_cur[window[-1]]:
             return step, NEEDS_PYTHON  # no convergence, or contact at the window's edge: Python raises
         # the step is finished: commit the state and the outputs
-        fk = np.fft.rfft(f - p)[:n1] * dec_scale
-        for n in range(n1):
-            for i in range(9):
-                s1[n, i] += comp_gain[n, i] * fk[n]
-        w1 = _to_grid(s1[:, 0].copy(), syn_scale, spectrum, m)
+        w1 = _add_grid_force(s1, f - p, comp_gain, dec_scale, syn_scale, spectrum, s1)
         road_force[step, 0] = -wq * (p @ trig[0])
         road_force[step, 1] = wq * (p @ trig[1])
         pressure[step] = p[window]
         if unilateral:
-            grid[1] = (2 / dt) * (w1 - w_g) - wd_g
-            f_k = np.where(chi_cur, k_r * (w1 + u0), 0.0)
-            for r in range(2):
-                comp[step, 0, r] = trig[r] @ f_k
-                comp[step, 1, r] = trig[r] @ (f - f_k)
-            collapsed[step] = chi_cur
-            chi[:] = chi_cur
+            _commit_foundation(step, w1, f, chi_cur, grid, k_r, u0, dt, trig, comp, collapsed, chi)
         grid[0] = w1
         grid[2] = f
         grid[3] = p
