@@ -229,36 +229,16 @@ def _road_distance(road: Any, theta: NDArray[np.float64], z0: float) -> NDArray[
     breakpoint or a non-zero height are marched; the others see the flat plane (closed form). Exact: between
     breakpoints the road is smooth, so a footprint with no breakpoint and zero height at both ends is flat.
     """
-    c = np.cos(theta)
-    with np.errstate(divide="ignore"):
-        flat = np.where(c > 0, z0 / np.where(c > 0, c, 1.0), np.inf)
-    if road is None or type(road).__name__ == "Flat":
-        return flat
-    from ..roads import ray_distance
-
-    if not hasattr(road, "breakpoints"):
-        return np.asarray(ray_distance(road, theta, z0), dtype=float)
-    tan = np.tan(np.where(c > 0, theta, 0.0))
-    xa, xb = (z0 - float(road.max_height)) * tan, (z0 - float(road.min_height)) * tan
-    lo, hi = np.minimum(xa, xb), np.maximum(xa, xb)
-    visible = c > 0
-    bp = np.asarray(road.breakpoints(float(lo[visible].min()), float(hi[visible].max())), dtype=float)
-    crosses = (np.searchsorted(bp, hi, side="right") - np.searchsorted(bp, lo, side="left")) > 0
-    raised = (road.elevation(lo) != 0) | (road.elevation(hi) != 0)
-    march = visible & (crosses | raised)
-    out = flat.copy()
-    if march.any():
-        out[march] = np.asarray(ray_distance(road, theta[march], z0), dtype=float)
-    return out
+    return _road_gaps(road, theta, z0, np.zeros(1))[0]
 
 
-def _road_gaps(road: Any, theta: NDArray[np.float64], z0: float, shifts: NDArray[np.float64]) -> NDArray[np.float64]:
-    """ρ_road of the rays ``theta`` for the road moved by each of ``shifts``: row k is
-    ``_road_distance(road.shifted(shifts[k]), theta, z0)``, for a whole stretch of a rolling run at once.
+def _road_gaps(road: Any, theta: NDArray[np.float64], z0: float, shifts: ArrayLike) -> NDArray[np.float64]:
+    """:func:`_road_distance` for the road moved by each of ``shifts``: row k is that of
+    ``road.shifted(shifts[k])``, for a whole stretch of a rolling run at once.
 
-    The test of which rays must be marched (a breakpoint or a non-zero height in the ray's footprint) is
-    done for all shifts together in the road's own frame, where the shifted road's x is the road's x − shift;
-    only the shifts with such rays march them, one call each (few: an obstacle is under the tire briefly).
+    The test of which rays must be marched is done for all shifts together in the road's own frame, where
+    the shifted road's x is the road's x − shift; only the shifts with such rays march them, one call each
+    (few: an obstacle is under the tire briefly).
     """
     shifts = np.asarray(shifts, dtype=float)
     c = np.cos(theta)
@@ -267,12 +247,15 @@ def _road_gaps(road: Any, theta: NDArray[np.float64], z0: float, shifts: NDArray
     out = np.tile(flat, (shifts.size, 1))
     if road is None or type(road).__name__ == "Flat" or not shifts.size:
         return out
-    if not hasattr(road, "breakpoints"):
-        for k, dx in enumerate(shifts):
-            out[k] = _road_distance(road.shifted(float(dx)), theta, z0)
-        return out
     from ..roads import ray_distance
 
+    def moved(k: int) -> Any:
+        return road if shifts[k] == 0 else road.shifted(float(shifts[k]))
+
+    if not hasattr(road, "breakpoints"):
+        for k in range(shifts.size):
+            out[k] = np.asarray(ray_distance(moved(k), theta, z0), dtype=float)
+        return out
     tan = np.tan(np.where(c > 0, theta, 0.0))
     xa, xb = (z0 - float(road.max_height)) * tan, (z0 - float(road.min_height)) * tan
     visible = c > 0
@@ -284,7 +267,7 @@ def _road_gaps(road: Any, theta: NDArray[np.float64], z0: float, shifts: NDArray
     march = np.zeros(out.shape, dtype=bool)
     march[:, visible] = crosses | raised
     for k in np.flatnonzero(march.any(axis=1)):
-        out[k, march[k]] = np.asarray(ray_distance(road.shifted(float(shifts[k])), theta[march[k]], z0), dtype=float)
+        out[k, march[k]] = np.asarray(ray_distance(moved(k), theta[march[k]], z0), dtype=float)
     return out
 
 

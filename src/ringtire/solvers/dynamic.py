@@ -85,9 +85,12 @@ class RoadContact:
     def __post_init__(self) -> None:
         validate(self)
 
+    def shift(self, t: ArrayLike) -> Any:
+        """How far the road has moved [m] at time(s) ``t`` [s]: start − V t (``road.shifted`` takes it)."""
+        return self.start - self.travel_speed * np.asarray(t, dtype=float)
+
     def road_at(self, t: float) -> Any:
-        shift = self.start - self.travel_speed * t
-        return None if self.road is None else self.road.shifted(shift)
+        return None if self.road is None else self.road.shifted(float(self.shift(t)))
 
 
 def _contact_setup(
@@ -287,15 +290,15 @@ class _CompiledLoop:
     kernels update them in place, a step at a time).
     """
 
-    def __init__(self, function, shape, fixed, scalars, outputs, n_sets: int) -> None:
+    def __init__(self, function, shape, m: int, fixed, scalars, outputs, n_sets: int) -> None:
         self._function = function
         self._fixed = tuple(
             np.ascontiguousarray(a, dtype=np.complex128 if np.iscomplexobj(a) else np.float64) for a in fixed
         )
         self._scalars, self._outputs = scalars, outputs
         self._state = np.empty(shape, dtype=np.complex128)
-        self._grid = np.empty((4, outputs[4].shape[1]))
-        self._sets = np.empty((n_sets, outputs[4].shape[1]), dtype=bool)
+        self._grid = np.empty((4, m))
+        self._sets = np.empty((n_sets, m), dtype=bool)
 
     def run(self, start, stop, state, grid, sets, extra=()):
         """Steps start..stop; returns the next step to do and the state, grid rows and sets after the last
@@ -603,6 +606,7 @@ def solve_dynamic(
     kernel = None
     span = max(chunk, KERNEL_MIN_SPAN)  # steps per kernel call (a progress-bar chunk, or more)
     if compiled and grid_work and energies is None:
+        from ..contact.solver import _road_gaps
         from . import _kernels
 
         fixed = (step_matrix, load_gain, q_t, comp_gain, syn_scale, dec_scale, op.transfer)
@@ -619,6 +623,7 @@ def solve_dynamic(
             kernel = _CompiledLoop(
                 _kernels.unilateral_steps,
                 state.shape,
+                m,
                 (*fixed, op._law, trig, basis_out),
                 (
                     float(op.alpha), float(op.gamma), float(op.u0), float(k_r), float(c_r), float(dt),
@@ -634,6 +639,7 @@ def solve_dynamic(
             kernel = _CompiledLoop(
                 _kernels.contact_steps,
                 state.shape,
+                m,
                 (*fixed, op.kernel, op._law, trig, basis_out),
                 (
                     float(op.alpha), float(op.gamma), float(op.u0), float(k_r), float(c_r), float(ctx["k_t"]),
@@ -654,11 +660,7 @@ def solve_dynamic(
                 )
             else:
                 window = ctx["window"]
-                from ..contact.solver import _road_gaps
-
-                gaps = _road_gaps(
-                    contact.road, theta[window], ctx["z0"], contact.start - contact.travel_speed * t[step : stop + 1]
-                )
+                gaps = _road_gaps(contact.road, theta[window], ctx["z0"], contact.shift(t[step : stop + 1]))
                 nxt, state, (w_g, wd_g, ctx["f"], ctx["p"]), (chi, act) = kernel.run(
                     step, stop, state, (w_g, wd_g, ctx["f"], ctx["p"]), (chi, act), (gaps - ctx["r_t"], window)
                 )
