@@ -85,6 +85,9 @@ def main(argv: list[str] | None = None) -> int:
         )
         if err <= PEAK_TOL:
             chosen = (dt, wall, res)
+    if chosen is None:
+        print(f"target: no step keeps the peak within {PEAK_TOL:.1%} of the reference -> FAIL")
+        return 1
     dt, wall, res = chosen
     verdict = "PASS" if wall < 0.3 else "FAIL"
     print(
