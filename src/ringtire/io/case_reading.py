@@ -163,6 +163,8 @@ def _assemble(parsed: dict[str, Any], source: str) -> Case:
         tire = Tire(**tire_parts)
     except ParameterError as err:
         raise ParameterError(f"{source}: {err}") from None
+    if "damping" in parsed:
+        tire = _damped(tire, parsed.pop("damping"), source)
     for section in SCHEMA:
         if section.many and section.key in parsed:
             parsed[section.key] = tuple(parsed[section.key])
@@ -176,6 +178,25 @@ def _assemble(parsed: dict[str, Any], source: str) -> Case:
         except ParameterError as err:
             raise ParameterError(f"{source}: [road]: {err}") from None
     return Case(tire=tire, source=source, **parsed)
+
+
+def _damped(tire: Tire, damping: Any, source: str) -> Tire:
+    """``tire`` with the ``[damping]`` choice applied; refused where the file also gives the dampers themselves."""
+    given = {
+        "[ring] damping_r": tire.ring.damping_r,
+        "[ring] damping_theta": tire.ring.damping_theta,
+        "[foundation] c_r": tire.foundation.c_r,
+        "[foundation] c_theta": tire.foundation.c_theta,
+    }
+    both = [f"{key} = {value!r}" for key, value in given.items() if value != 0]
+    if both:
+        raise ParameterError(
+            f"{source}: [damping] and {both[0]} both set the damping: give the dampers or [damping], not both"
+        )
+    try:
+        return damping.apply(tire)
+    except ParameterError as err:
+        raise ParameterError(f"{source}: [damping]: {err}") from None
 
 
 def _resolve(link: Link, entry: Any, parsed: Mapping[str, Any], source: str) -> Any:

@@ -15,6 +15,7 @@ from ..excitations import TIME_FUNCTIONS, Forcing, Sampled
 from ..loads import DistributedLoad, GaussianLoad, PointLoad
 from ..params import Foundation, Inflation, Ring, Tread, spec
 from ..roads import ROAD_TYPES, CRGRoad, Profile
+from ..solvers.damping import DampingOptions
 from ..solvers.options import ContactOptions, StaticOptions
 from .case_options import RollOptions, RotationOptions, TimeOptions
 
@@ -102,6 +103,7 @@ SCHEMA: tuple[Section, ...] = (
     Section("road", ROAD_TYPES, required=False),
     Section("contact", ContactOptions, required=False),
     Section("inflation", Inflation, required=False),
+    Section("damping", DampingOptions, required=False),
     Section("rotation", RotationOptions, required=False),
     Section("roll", RollOptions, required=False),
 )

@@ -16,7 +16,8 @@ same for every n. Written in those terms:
 
 :func:`modal_damping` gives one mode a damping ratio ζ by the exact mass-proportional form (c = 2ζωρ, no
 foundation dampers): the other modes get ζ ω_ref/ω_j. Both return a new :class:`~ringtire.params.Tire`
-whose damping terms are replaced (the others kept).
+whose damping terms are replaced (the others kept). :class:`DampingOptions` is the same choice as data: the
+``[damping]`` section of a case file.
 
 References
 ----------
@@ -28,15 +29,16 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..exceptions import ParameterError
 from ..model.ring import damping_matrix, stiffness
-from ..params import Tire
+from ..params import Tire, spec, validate
 from .modal import natural_frequencies
 
-__all__ = ["rayleigh_damping", "modal_damping", "reference_mode"]
+__all__ = ["rayleigh_damping", "modal_damping", "reference_mode", "DampingOptions"]
 
 
 def _check(name: str, value: float) -> float:
@@ -96,3 +98,44 @@ def modal_damping(tire: Tire, ratio: float, *, n: int = 2) -> Tire:
         raise ParameterError(f"ratio = {ratio!r}: a damping ratio must be < 1 (1 is critical damping)")
     omega, _ = reference_mode(tire, n)
     return rayleigh_damping(tire, 2 * ratio * omega, 0.0, n=n)
+
+
+@dataclass(frozen=True, kw_only=True)
+class DampingOptions:
+    """Damping as specified (the ``[damping]`` section): Rayleigh ``alpha``, ``beta`` or a modal ``ratio``.
+
+    Parameters
+    ----------
+    alpha, beta
+        Rayleigh coefficients of C = α M + β K [1/s], [s] (:func:`rayleigh_damping`); either may be left out (0).
+    ratio
+        Damping ratio ζ of the reference mode (:func:`modal_damping`), instead of ``alpha``/``beta``.
+    mode
+        Harmonic n of the reference mode (its lowest vibrating mode): where β K of the ring is matched, or ζ given.
+    """
+
+    alpha: float | None = field(default=None, metadata=spec("1/s", ge=0, symbol="α", optional=True))
+    beta: float | None = field(default=None, metadata=spec("s", ge=0, symbol="β", optional=True))
+    ratio: float | None = field(default=None, metadata=spec("-", ge=0, symbol="ζ", optional=True))
+    mode: int = field(default=2, metadata=spec("-", ge=0, symbol="n"))
+
+    def __post_init__(self) -> None:
+        validate(self)
+        rayleigh = self.alpha is not None or self.beta is not None
+        if rayleigh and self.ratio is not None:
+            raise ParameterError(
+                f"DampingOptions.ratio = {self.ratio!r}: give either a modal ratio or Rayleigh alpha/beta, not both"
+            )
+        if not rayleigh and self.ratio is None:
+            raise ParameterError("DampingOptions: give alpha (1/s) and/or beta (s), or ratio (-)")
+        if self.ratio is not None and not self.ratio < 1:
+            raise ParameterError(f"DampingOptions.ratio = {self.ratio!r}: must be < 1 (1 is critical damping)")
+        if isinstance(self.mode, bool) or float(self.mode) != int(self.mode):
+            raise ParameterError(f"DampingOptions.mode = {self.mode!r}: must be an integer harmonic n >= 0")
+        object.__setattr__(self, "mode", int(self.mode))
+
+    def apply(self, tire: Tire) -> Tire:
+        """``tire`` with its damping terms replaced by this choice (:func:`modal_damping`, :func:`rayleigh_damping`)."""
+        if self.ratio is not None:
+            return modal_damping(tire, self.ratio, n=self.mode)
+        return rayleigh_damping(tire, self.alpha or 0.0, self.beta or 0.0, n=self.mode)
