@@ -50,3 +50,24 @@ def test_nested_calls_restore_once_and_errors_restore_too():
         with pytest.raises(RuntimeError):
             fails()
         assert blas_threads() == before
+
+
+def test_static_solves_run_single_threaded(monkeypatch):
+    """The static solver's dense fallbacks (the energy descent's Cholesky, the threshold system) run on one thread:
+    on a busy two-core machine a multi-threaded BLAS made a stiff tensionless design 15x slower."""
+    import ringtire as rt
+    import ringtire.solvers.static as static
+
+    seen = []
+    solve = static.solve_foundation
+
+    def spy(*args, **kwargs):
+        seen.append(blas_threads())
+        return solve(*args, **kwargs)
+
+    monkeypatch.setattr(static, "solve_foundation", spy)
+    with threadpool_limits(2, user_api="blas"):
+        before = blas_threads()
+        rt.solve_static(tire(kind="collapsible"), [rt.PointLoad(radial=-1000.0)], harmonics=16)
+        assert blas_threads() == before
+    assert len(seen) == 1 and set(seen[0]) == {1}

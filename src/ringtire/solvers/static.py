@@ -37,6 +37,7 @@ from numpy.typing import NDArray
 
 from ..engine.foundation import METHODS, check_support, solve_foundation
 from ..engine.operator import static_operator
+from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError
 from ..loads import fourier_sum
 from ..model import harmonics as fourier
@@ -93,6 +94,7 @@ def _check_rigid_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
             )
 
 
+@single_threaded
 def solve_static(
     tire: Tire,
     loads: Any,
