@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from . import warmup
 from .contact import cleat_pass, stiffness_curve
 from .exceptions import ParameterError
 from .io.config import Case, RollOptions, default_case, default_case_text, default_contact_case
@@ -107,7 +108,11 @@ def _with_foundation(tire: Tire, **changes: Any) -> Tire:
 
 
 def solve_demo() -> Demo:
-    """Solve the demo's cases (module docstring); write nothing."""
+    """Solve the demo's cases (module docstring); write nothing.
+
+    On a first run the rolling kernels compile in a second process meanwhile (:mod:`ringtire.warmup`).
+    """
+    compiling = warmup.start()
     case = default_case()
     collapsible = solve_static(case.tire, case.loads, **case.solver.kwargs())
     linear = solve_static(_with_foundation(case.tire, kind="linear"), case.loads, **case.solver.kwargs())
@@ -125,6 +130,7 @@ def solve_demo() -> Demo:
     start = default_start(tire, contact.road, CLEAT_DEFLECTION)
     rolling = dataclasses.replace(contact, tire=tire, roll=RollOptions(start=start, distance=2 * start + ROLL_AFTER))
     plan = rolling.roll_plan(speed=ROLL_SPEED_KMH * KM_H, harmonics=ROLL_HARMONICS)
+    compiling.wait()
     rolled = roll(rolling.tire, rolling.road, plan, progress=False)
     quasi = quasi_static_reference(rolling.tire, rolling.road, plan, rolled.t)
     start, stop, step = CAMPBELL_SPEEDS_KMH
