@@ -18,7 +18,7 @@ from ..model import harmonics
 from ..model.ring import UR
 from ..params import Tire
 from ..schema import Output, derived, output
-from .result_common import SUMMARY, UVB, XZ, collapsed_arcs
+from .result_common import SUMMARY, UVB, XZ, collapsed_arcs, collapsed_arcs_per_row
 
 __all__ = ["DynamicResult"]
 
@@ -145,7 +145,7 @@ class DynamicResult:
                                       lambda r: None if r.collapsed is None else r.collapsed.mean(axis=1)),
         "collapsed_arcs": derived("rad", "per step, the arcs [start, end] of the collapsed foundation (edges on "
                                   "grid midpoints, counter-clockwise, end may exceed pi); [] where none",
-                                  lambda r: [r.collapsed_arcs(i) for i in range(r.t.size)]),
+                                  lambda r: r.collapsed_arcs_history()),
         "snapshots": derived({"t": "s", "theta": "rad", "u_r": "m", "u_theta": "m", "beta": "rad",
                               "collapsed_arcs": "rad"}, "deformed ring at the snapshot times: u_r[k][j] etc. at "
                              "theta[j], collapsed_arcs[k]", lambda r: r.snapshot_fields()),
@@ -172,6 +172,12 @@ class DynamicResult:
             return []
         mask = self.collapsed[step]
         return collapsed_arcs(mask, np.where(mask, -1.0, 1.0), self.theta)
+
+    def collapsed_arcs_history(self) -> list[list[list[float]]]:
+        """:meth:`collapsed_arcs` of every step, computed at once (a long run has 10^5 steps)."""
+        if self.collapsed is None:
+            return [[] for _ in range(self.t.size)]
+        return collapsed_arcs_per_row(self.collapsed, self.theta)
 
     def snapshot(self, i: int, theta: ArrayLike) -> NDArray[np.float64]:
         """(u_r, u_θ, β) at ``theta`` of snapshot ``i``, (len(theta), 3)."""

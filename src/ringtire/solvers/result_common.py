@@ -27,6 +27,7 @@ __all__ = [
     "SUMMARY",
     "edge_lever",
     "collapsed_arcs",
+    "collapsed_arcs_per_row",
     "as_tuple",
 ]
 
@@ -80,6 +81,36 @@ def collapsed_arcs(mask: NDArray[np.bool_], d: NDArray[np.float64], theta: NDArr
         e = b[np.argmin((b - s) % (2 * np.pi))]
         out.append([float(s), float(s + (e - s) % (2 * np.pi))])
     return sorted(out)
+
+
+def collapsed_arcs_per_row(masks: NDArray[np.bool_], theta: NDArray[np.float64]) -> list[list[list[float]]]:
+    """:func:`collapsed_arcs` of every row of ``masks`` (steps, M) with edges on grid midpoints, vectorised.
+
+    The same arcs as ``collapsed_arcs(row, np.where(row, -1.0, 1.0), theta)`` row by row (a long run's JSON
+    asks for 10^5 rows): the transitions of all rows are found at once and each start is paired with the next
+    end counter-clockwise in its row by a search in the sorted (row, column) keys.
+    """
+    masks = np.asarray(masks, dtype=bool)
+    rows, m = masks.shape
+    out: list[list[list[float]]] = [[] for _ in range(rows)]
+    for r in np.flatnonzero(masks.all(axis=1)):
+        out[r] = [[-np.pi, np.pi]]
+    nxt = np.roll(masks, -1, axis=1)
+    row_s, col_s = np.nonzero(~masks & nxt)  # j outside, j+1 inside
+    row_e, col_e = np.nonzero(masks & ~nxt)  # j inside, j+1 outside
+    if row_s.size == 0:
+        return out
+    key_e = row_e * m + col_e
+    k = np.searchsorted(key_e, row_s * m + col_s)  # the first end after the start, in its row or a later one
+    wrapped = (k >= key_e.size) | (row_e[np.minimum(k, key_e.size - 1)] != row_s)
+    k = np.where(wrapped, np.searchsorted(key_e, row_s * m), k)  # else the row's first end
+    half = np.pi / m  # edges on grid midpoints
+    start = (theta[col_s] + half + np.pi) % (2 * np.pi) - np.pi
+    end = start + (theta[col_e[k]] + half - start) % (2 * np.pi)
+    order = np.lexsort((start, row_s))
+    for r, a, b in zip(row_s[order].tolist(), start[order].tolist(), end[order].tolist(), strict=True):
+        out[r].append([a, b])
+    return out
 
 
 def as_tuple(loads: Any) -> tuple[Any, ...]:
