@@ -64,7 +64,7 @@ def test_bad_damping_tables_name_the_rule(damping, message):
 
 
 def test_damping_and_dampers_together_is_one_line_exit_2(tmp_path, capsys):
-    text = PULSE.read_text(encoding="utf-8") + '\n[damping]\nratio = 0.05\n'
+    text = PULSE.read_text(encoding="utf-8") + "\n[damping]\nratio = 0.05\n"
     path = tmp_path / "both.toml"
     path.write_text(text, encoding="utf-8")
     assert main(["dynamic", str(path)]) == 2
