@@ -286,7 +286,12 @@ def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
         return  # a linear solve: its hub force and load resultant come from the same exactly solved harmonics
     tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if res.method == "compensation" else 0.0)
     f = res.spring_force()
-    scale = 2 * np.pi / f.shape[0] * float(np.abs(f).sum() + np.abs(res.load_density()).sum())
+    fnd = res.tire.foundation
+    # The gross forces whose round-off the balance carries: the springs', the loads', and the force the law
+    # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
+    # spring force, but its compensation cancels K_r u0 at every point).
+    removed = fnd.k_r * np.abs(u[:, UR] + fnd.pre_deformation)
+    scale = 2 * np.pi / f.shape[0] * float(np.abs(f).sum() + np.abs(res.load_density()).sum() + removed.sum())
     error = float(np.max(np.abs(np.subtract(res.hub_force, res.load_resultant))))
     # Points the threshold safeguard held at d = 0 (a negative history entry) carry a partial force that the
     # result's spring law does not know: its hub force then balances only up to those points' forces.
@@ -297,7 +302,6 @@ def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
             f"{scale:.3e} N (EQUILIBRIUM_TOL of the total force of the foundation and the loads)",
             list(res.residual_history) or [error / max(scale, 1e-300)],
         )
-    fnd = res.tire.foundation
     if fnd.unilateral:
         d = u[:, UR] + fnd.pre_deformation
         off = res.collapsed != fnd.law.reduced(d, max(float(np.abs(u[:, UR]).max()), abs(fnd.pre_deformation)))
