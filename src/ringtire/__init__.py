@@ -2,8 +2,8 @@
 
 The model of C. Wang, *A laminated ring on elastic foundation model with application to analysis of
 tire-road contact*, PhD diss., Clemson Univ., 2015: an orthotropic, extensible Timoshenko ring on a
-two-parameter (radial + tangential) elastic foundation that is linear, collapsible or tensionless,
-solved by Fourier harmonics.
+two-parameter (radial + tangential) elastic foundation that is linear, collapsible, tensionless or
+bilinear, solved by Fourier harmonics.
 """
 
 from .exceptions import (

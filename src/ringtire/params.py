@@ -39,6 +39,8 @@ __all__ = [
 ]
 
 FOUNDATION_KINDS = tuple(LAWS)
+#: The Foundation fields that set a law's reduced-side stiffness, by the kinds that take them.
+LAW_STIFFNESS_KEYS = {law.stiffness_key: name for name, law in LAWS.items() if law.stiffness_key is not None}
 SECTIONS = ("thin", "exact")
 BEAMS = ("timoshenko", "euler-bernoulli")
 
@@ -207,7 +209,14 @@ class Foundation:
         Radial and tangential stiffness per radian K_r, K_θ [N/m/rad], attached to the ring's inner edge.
     kind
         ``"linear"``; ``"collapsible"`` (no radial stiffness where compressed, as the spokes of a
-        non-pneumatic tire); ``"tensionless"`` (none where stretched). K_θ is always linear (Sec. 2.4.2).
+        non-pneumatic tire); ``"tensionless"`` (none where stretched); ``"bilinear"`` (K_r where stretched,
+        ``k_r_compression`` where compressed: spokes that keep part of their stiffness after buckling).
+        K_θ is always linear (Sec. 2.4.2).
+    k_r_compression
+        Radial stiffness per radian K_rc [N/m/rad] on the compressed side (d = w + u0 < 0) of a
+        ``"bilinear"`` foundation, 0 <= K_rc <= K_r (required there, refused with other kinds). K_rc = 0 is
+        the collapsible foundation, K_rc = K_r the linear one; the radial damping C_Er keeps the same fraction
+        K_rc / K_r on the compressed side (docs/model.md §6.6).
     pre_deformation
         Radial deformation u0 of the foundation in the reference state [m] (spoke pre-tension > 0). It
         shifts the unilateral threshold: a collapsible spring collapses where w + u0 < 0 (docs/model.md §6.4).
@@ -219,21 +228,43 @@ class Foundation:
     k_r: float = field(metadata=spec("N/m/rad", ge=0, symbol="K_r", ref="Eq. (2.5)"))
     k_theta: float = field(default=0.0, metadata=spec("N/m/rad", ge=0, symbol="K_θ", ref="Eq. (2.5)"))
     kind: str = field(default="linear", metadata=spec("-", choices=FOUNDATION_KINDS, ref="Sec. 2.4.2"))
+    k_r_compression: float | None = field(
+        default=None, metadata=spec("N/m/rad", ge=0, symbol="K_rc", ref="docs/model.md §6.6", optional=True)
+    )
     pre_deformation: float = field(default=0.0, metadata=spec("m", symbol="u0", ref="docs/model.md §6.4"))
     c_r: float = field(default=0.0, metadata=spec("N s/m/rad", ge=0, symbol="C_Er", ref="Eq. (3.9)"))
     c_theta: float = field(default=0.0, metadata=spec("N s/m/rad", ge=0, symbol="C_Eθ", ref="Eq. (3.9)"))
 
     def __post_init__(self) -> None:
         validate(self)
+        own = LAWS[self.kind].stiffness_key
+        for key, kind in LAW_STIFFNESS_KEYS.items():
+            value = getattr(self, key)
+            if key != own and value is not None:
+                raise ParameterError(
+                    f"Foundation.{key} = {value!r} N/m/rad: only for kind = {kind!r}, not kind = {self.kind!r}"
+                )
+        if own is None:
+            return
+        value = getattr(self, own)
+        if value is None:
+            raise ParameterError(f"Foundation.{own}: is required for kind = {self.kind!r} (N/m/rad, docs/model.md §6.6)")
+        if not (value <= self.k_r):
+            raise ParameterError(
+                f"Foundation.{own} = {value!r} N/m/rad: must be <= k_r = {self.k_r!r} N/m/rad (the {self.kind} law "
+                "keeps a fraction of K_r where compressed; docs/model.md §6.6)"
+            )
 
     @property
     def law(self) -> FoundationLaw:
-        """The radial spring law of :attr:`kind` (:mod:`ringtire.engine.laws`)."""
-        return LAWS[self.kind]
+        """The radial spring law of :attr:`kind` for this foundation (:mod:`ringtire.engine.laws`)."""
+        law = LAWS[self.kind]
+        return law if law.stiffness_key is None else law.of(self.k_r, getattr(self, law.stiffness_key))
 
     @property
     def unilateral(self) -> bool:
-        """True when the radial springs are reduced on one side of the threshold (collapsible, tensionless)."""
+        """True when the radial springs are reduced on one side of the threshold (collapsible, tensionless,
+        bilinear with K_rc < K_r)."""
         return self.law.unilateral and (self.k_r > 0 or self.c_r > 0)
 
 

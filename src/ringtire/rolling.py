@@ -518,7 +518,7 @@ def campbell_sweep(
 ) -> SpeedSweep:
     """The uniform-foundation Campbell diagram at road speeds ``speeds`` [m/s] and both critical speeds.
 
-    With ``partial_deflection`` [m] (a collapsible or tensionless tire with a tread), also the partial,
+    With ``partial_deflection`` [m] (a unilateral foundation: collapsible, tensionless or bilinear, with a tread), also the partial,
     space-fixed foundation whose collapsed arc at each speed is that of the steady rolling contact on a flat
     road at this deflection (Fig. 26 → Figs. 27-29), its critical speed and the excitable modes
     (:func:`~ringtire.solvers.partial.excitable_modes`).
@@ -546,8 +546,8 @@ def campbell_sweep(
 
     if not tire.foundation.unilateral:
         raise ParameterError(
-            f"the partial foundation needs a collapsible or tensionless foundation (Foundation.kind = "
-            f"{tire.foundation.kind!r}: nothing collapses under the contact)"
+            f"the partial foundation needs a unilateral foundation (collapsible, tensionless, or bilinear with "
+            f"k_r_compression < k_r; Foundation.kind = {tire.foundation.kind!r}: nothing collapses under the contact)"
         )
     arcs, lengths = steady_rolling_arcs(
         tire,

@@ -90,6 +90,18 @@ def assert_contact(stored: ContactResult, fresh: ContactResult) -> None:
     assert_close(stored.contact_edges, fresh.contact_edges, "contact_edges")
 
 
+def assert_keeps(old, new, where: str) -> None:
+    """``new`` has every entry of ``old`` with the same value; tables (dicts) may have more keys, unused (null)."""
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key in old:
+            assert key in new, f"{where}.{key}"
+            assert_keeps(old[key], new[key], f"{where}.{key}")
+        for key in set(new) - set(old):
+            assert new[key] is None, f"{where}.{key}: a new entry must be unused (null) in an old result"
+    else:
+        assert new == old, where
+
+
 CHECKS = {StaticResult: assert_static, DynamicResult: assert_dynamic, ContactResult: assert_contact}
 
 
@@ -118,9 +130,10 @@ def test_stored_result_saves_again_exactly(pair, tmp_path):
     old = json.loads((DATA / f"{name}.json").read_text(encoding="utf-8"))
     new = json.loads((tmp_path / f"{name}.json").read_text(encoding="utf-8"))
     # The sidecar keeps every entry it had, with the same values (what it says about itself aside; a
-    # sampled load comes back as the table of its samples, no longer sampled).
+    # sampled load comes back as the table of its samples, no longer sampled). A table may gain keys
+    # (a parameter added since, such as Foundation.k_r_compression, written as null when unused).
     for key in set(old) - {"ringtire_version", "arrays", "loads_sampled", "excitation_sampled"}:
-        assert new[key] == old[key], key
+        assert_keeps(old[key], new[key], key)
     with np.load(DATA / f"{name}.npz", allow_pickle=False) as a, np.load(tmp_path / f"{name}.npz") as b:
         assert set(a.files) == set(b.files)
         for k in a.files:

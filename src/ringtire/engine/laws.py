@@ -10,7 +10,12 @@ law             reduced where   retained  meaning
 ``linear``      nowhere         1         the two-parameter foundation of Sec. 2.3
 ``collapsible`` d < 0           0         spokes that buckle in compression (Sec. 2.4.2)
 ``tensionless`` d > 0           0         a foundation that cannot pull (Sec. 2.4.2)
+``bilinear``    d < 0           K_rc/K_r  spokes that keep the stiffness K_rc after buckling (docs/model.md §6.6)
 ==============  ==============  ========  ==========================================================
+
+A law whose retained fraction depends on the design names the :class:`~ringtire.params.Foundation` field that
+gives the reduced side's stiffness (``stiffness_key``); :meth:`FoundationLaw.of` makes the law of one design.
+``collapsible`` is ``bilinear`` with K_rc = 0: the same numbers reach the solvers (retained 0.0, removed 1.0).
 
 Every solver writes the reduced springs as a compensation force on the linear model (Eqs. (2.21)-(2.24)),
 f = (1 − retained) χ (K_r d + C_Er ḋ) with χ the indicator of the reduced set, so a law enters the
@@ -50,11 +55,20 @@ class FoundationLaw:
         +1: reduced where d < 0 (compression); −1: reduced where d > 0 (tension); 0: never reduced.
     retained
         Fraction of K_r and C_Er the spring keeps on its reduced side (0: none, as a buckled spoke).
+    stiffness_key
+        The ``Foundation`` field [N/m/rad] of the reduced side's stiffness, for a law whose ``retained`` is
+        that stiffness over K_r (None: ``retained`` is fixed).
     """
 
     name: str
     side: int
     retained: float = 0.0
+    stiffness_key: str | None = None
+
+    def of(self, k_r: float, k_reduced: float) -> FoundationLaw:
+        """This law for a foundation of stiffness ``k_r`` on its full side and ``k_reduced`` on its reduced
+        side [N/m/rad]: retained = k_reduced / k_r (0 without radial springs, k_r = 0)."""
+        return FoundationLaw(self.name, self.side, float(k_reduced) / k_r if k_r > 0 else 0.0, self.stiffness_key)
 
     @property
     def unilateral(self) -> bool:
@@ -88,9 +102,11 @@ LAWS: dict[str, FoundationLaw] = {
     "linear": FoundationLaw("linear", 0, 1.0),
     "collapsible": FoundationLaw("collapsible", +1),
     "tensionless": FoundationLaw("tensionless", -1),
+    "bilinear": FoundationLaw("bilinear", +1, stiffness_key="k_r_compression"),
 }
 
 
 def law_named(kind: str) -> FoundationLaw:
-    """The law of ``Foundation.kind`` (a KeyError names the kinds; :class:`Foundation` validates first)."""
+    """The law of ``Foundation.kind`` (a KeyError names the kinds; :class:`Foundation` validates first); a law
+    with a ``stiffness_key`` is returned with retained 0 (its design's law is ``Foundation.law``)."""
     return LAWS[kind]

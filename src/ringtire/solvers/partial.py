@@ -8,7 +8,7 @@ per-harmonic ones (weighted by 2π for n = 0 and π above) less, on the w coeffi
 
     K_r Γ,   C_Er Γ,   C_Er Ω Γ D       Γ_ij = ∫_a^b φ_i φ_j dθ,  D = ∂/∂θ on (cos, sin) pairs,
 
-with φ = 1, cos nθ, sin nθ. The Gram matrix Γ has the closed form of docs/model.md §12.5.
+with φ = 1, cos nθ, sin nθ, each scaled by the law's removed fraction (1 − K_rc/K_r for a bilinear one). The Gram matrix Γ has the closed form of docs/model.md §12.5.
 
 References
 ----------
@@ -122,7 +122,9 @@ class GlobalMatrices:
 def global_matrices(
     tire: Tire, n_max: int, rotation: Rotation | None, arc: tuple[float, float] | None
 ) -> GlobalMatrices:
-    """Global matrices of the rotating ring whose radial foundation is missing over ``arc`` (space-fixed)."""
+    """Global matrices of the rotating ring whose radial foundation is reduced over ``arc`` (space-fixed): it keeps
+    the law's retained fraction of K_r and C_Er there (none for collapsible and tensionless; all of it missing
+    for a linear foundation given an arc)."""
     n = np.arange(n_max + 1)
     mats = rotating_matrices(tire, n, rotation)
     mass = _real_blocks(mats.mass)
@@ -131,16 +133,20 @@ def global_matrices(
     stiff = _real_blocks(mats.stiffness)
     if arc is not None:
         fnd = tire.foundation
+        # The arc's springs keep the law's retained fraction (a bilinear spoke's K_rc/K_r); an arc given to a
+        # law that reduces nowhere (linear) is taken as missing.
+        removed = 1.0 - fnd.law.retained if fnd.law.side else 1.0
+        k_r, c_r = removed * fnd.k_r, removed * fnd.c_r
         idx, _, _ = _w_index(n_max)
         gram = arc_gram(n_max, *arc)
         sel = np.ix_(idx, idx)
         omega = 0.0 if rotation is None else rotation.speed
         for target, value in (
-            (stiff, fnd.k_r * gram),
-            (disp, fnd.k_r * gram + fnd.c_r * omega * gram @ _derivative(n_max)),
+            (stiff, k_r * gram),
+            (disp, k_r * gram + c_r * omega * gram @ _derivative(n_max)),
         ):
             target[sel] -= value
-        vel[sel] -= fnd.c_r * gram
+        vel[sel] -= c_r * gram
     return GlobalMatrices(mass, vel, disp, stiff, n_max)
 
 
