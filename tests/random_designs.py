@@ -3,7 +3,7 @@
 A design is drawn from dimensionless groups over wide ranges, so that every regime a user can reach with a
 valid parameter set is visited: slenderness R/h, the modulus ratio E_θ/G, the foundation-to-ring stiffness
 k_r R³/(E_θ I), the tangential-to-radial foundation ratio, the pre-deformation relative to the load's
-deflection, the three foundation laws and harmonics from 8 to 200. The load (static) or the deflection
+deflection, the four foundation laws and harmonics from 8 to 200. The load (static) or the deflection
 (contact) is scaled to a target deflection of 1e-4 R to 3e-2 R of the linear model, the range of the
 small-displacement model.
 """
@@ -19,7 +19,7 @@ import ringtire as rt
 from ringtire.model.ring import UR, compliance
 from ringtire.params import Tread
 
-KINDS = ("linear", "collapsible", "tensionless")
+KINDS = ("linear", "collapsible", "tensionless", "bilinear")
 
 
 @dataclass(frozen=True)
@@ -37,7 +37,7 @@ class Design:
         return (
             f"Ring(R={ring.radius:.4g}, h={ring.thickness:.4g}, b={ring.width:.4g}, E={ring.E_theta:.4g}, "
             f"G={ring.G:.4g}, {ring.section}), Foundation(k_r={fnd.k_r:.4g}, k_theta={fnd.k_theta:.4g}, "
-            f"{fnd.kind}, u0={fnd.pre_deformation:.4g}){extra}, {shown}"
+            f"{fnd.kind}, k_r_compression={fnd.k_r_compression}, u0={fnd.pre_deformation:.4g}){extra}, {shown}"
         )
 
 
@@ -62,6 +62,9 @@ def random_ring_and_foundation(rng: np.random.Generator, kind: str | None = None
     k_r = _log(rng, 0.1, 1e9) * e_theta * ring.second_moment / radius**3
     k_theta = 0.0 if rng.random() < 0.3 else k_r * _log(rng, 1e-3, 1.0)
     kind = kind or str(rng.choice(KINDS))
+    if kind == "bilinear":  # the compressed side keeps 0 to 100 % of K_r (0 and 1 included: the two limits)
+        fraction = float(rng.choice([0.0, 1.0, rng.random()]))
+        return ring, dict(k_r=k_r, k_theta=k_theta, kind=kind, k_r_compression=fraction * k_r)
     return ring, dict(k_r=k_r, k_theta=k_theta, kind=kind)
 
 

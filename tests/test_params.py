@@ -91,7 +91,9 @@ def test_replace_revalidates(table1_ring):
         (dict(k_r=math.nan), r"Foundation\.k_r = nan N/m/rad: must be finite"),
         (dict(k_r=1e5, k_theta=-2.0), r"Foundation\.k_theta = -2\.0 N/m/rad: must be >= 0 \(K_θ"),
         (dict(k_r=1e5, k_theta=math.inf), r"Foundation\.k_theta = inf N/m/rad: must be finite"),
-        (dict(k_r=1e5, kind="bilinear"), r"Foundation\.kind = 'bilinear': must be one of 'linear', 'collapsible'"),
+        (dict(k_r=1e5, kind="bistable"), r"Foundation\.kind = 'bistable': must be one of 'linear', 'collapsible'"),
+        (dict(k_r=1e5, kind="bilinear"), r"Foundation\.k_r_compression: is required for kind = 'bilinear'"),
+        (dict(k_r=1e5, kind="bilinear", k_r_compression=-1.0), r"Foundation\.k_r_compression = -1\.0 N/m/rad: must be >= 0"),
         (dict(k_r=1e5, pre_deformation=math.nan), r"Foundation\.pre_deformation = nan m: must be finite \(u0"),
         (dict(), r"missing 1 required keyword-only argument: 'k_r'"),
     ],
@@ -107,6 +109,8 @@ def test_foundation_unilateral_flag():
     assert Foundation(k_r=1e5, kind="collapsible").unilateral
     assert Foundation(k_r=1e5, kind="tensionless", pre_deformation=-1e-3).unilateral
     assert not Foundation(k_r=0.0, kind="collapsible").unilateral  # no radial springs: nothing to collapse
+    assert Foundation(k_r=1e5, kind="bilinear", k_r_compression=1e4).unilateral
+    assert not Foundation(k_r=1e5, kind="bilinear", k_r_compression=1e5).unilateral  # K_rc = K_r: linear
 
 
 def test_tire_types(table1_ring, table1_foundation):

@@ -1,6 +1,6 @@
 """Random valid designs (seeded): every static and contact solve returns a balanced state or refuses with a reason.
 
-The designs come from :mod:`random_designs` (dimensionless groups over wide ranges, the three foundation laws,
+The designs come from :mod:`random_designs` (dimensionless groups over wide ranges, the four foundation laws,
 8-200 harmonics). A solve may end in ParameterError (a stated bound) or EquilibriumError (no unique
 equilibrium); never a raw numerical error, and never a result out of equilibrium.
 """

@@ -228,3 +228,69 @@ def test_static_solution_solves_the_dense_harmonic_system_of_its_set():
     # The springs obey the law: K_r d where stretched, K_rc d where compressed.
     np.testing.assert_allclose(res.spring_force()[:, 0], np.where(chi, k_rc, K_R) * d, rtol=1e-13, atol=1e-12)
     assert res.equilibrium_error <= 1e-12
+
+
+#: Half-periods of the bilinear breathing oscillator by Newmark: its period error (ωΔt)²/12 ~ 1e-5 at
+#: ωΔt = 0.012, and the linear interpolation of the zero crossings, O((ωΔt)²) ~ 1e-4 of a step.
+OSCILLATOR_RTOL = 1e-3
+
+
+def test_newmark_breathing_is_the_bilinear_oscillator():
+    """A uniform radial pulse sets the ring breathing about w = 0 (u0 = 0): a piecewise linear oscillator
+    whose compressed half-cycles last π/ω_c and stretched ones π/ω_s, ω² = (D_m/R + K)/m0 with K = K_rc or
+    K_r (docs/model.md §5, §6.6), independent of the amplitude."""
+    ring = rt.Ring(radius=0.30, thickness=0.02, width=0.10, E_theta=2.0e7, G=7.7e6, density=1100.0)
+    k_rc = 1e4
+    t = rt.Tire(ring=ring, foundation=rt.Foundation(k_r=K_R, kind="bilinear", k_r_compression=k_rc))
+    pulse = Forcing(rt.DistributedLoad(radial=lambda th: np.full_like(th, -50.0)), HalfSine(duration=1e-3))
+    res = solve_dynamic(t, pulse, t_end=0.06, dt=2e-5, harmonics=2)
+    c = section_constants(ring)
+    omega = np.sqrt((c.D_m / ring.radius + np.array([k_rc, K_R])) / c.m0)  # compressed, stretched
+    w, time = res.u_r_bottom, res.t
+    after = time > 1e-3
+    i = np.flatnonzero(after[1:] & (np.sign(w[1:]) != np.sign(w[:-1])))  # crossings in (i, i + 1]
+    crossings = time[i] - w[i] * (time[i + 1] - time[i]) / (w[i + 1] - w[i])
+    lobes = np.diff(crossings)
+    compressed = w[(i[:-1] + i[1:]) // 2 + 1] < 0
+    assert compressed.sum() >= 3 and (~compressed).sum() >= 3
+    np.testing.assert_allclose(lobes[compressed], np.pi / omega[0], rtol=OSCILLATOR_RTOL)
+    np.testing.assert_allclose(lobes[~compressed], np.pi / omega[1], rtol=OSCILLATOR_RTOL)
+    assert res.collapsed[after].any() and not res.collapsed[after].all()
+
+
+def test_a_whole_circle_arc_is_the_uniform_compressed_side():
+    """The partial foundation with the arc over the whole circle keeps K_rc and the same fraction of C_Er
+    everywhere: the uniform foundation of stiffness K_rc (docs/model.md §12.5, §6.6), at rest and rolling."""
+    k_rc, c_r = 3e4, 40.0
+    speeds = [0.0, -60.0]
+    softened = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=k_rc, c_r=c_r * k_rc / K_R))
+    # No centrifugal tension: the "consistent" one depends on K_r through the breathing (docs/model.md §12.3).
+    part = partial_campbell(bilinear(k_rc, c_r=c_r), speeds, (-np.pi, np.pi), harmonics=6, hoop_tension="none")
+    uniform = partial_campbell(softened, speeds, None, harmonics=6, hoop_tension="none")
+    np.testing.assert_allclose(part.frequency_hz, uniform.frequency_hz, rtol=1e-9)
+    # The decay rates, but of the two zero-frequency modes (the free spin with K_θ = 0: their order is a tie).
+    # Absolute to 1e-9 of the largest rate: the eigensolver's round-off on the nearly undamped modes.
+    np.testing.assert_allclose(part.decay[:, 2:], uniform.decay[:, 2:], rtol=1e-7, atol=1e-9 * np.abs(uniform.decay).max())
+    # A bilinear arc softens less than a collapsed one: the lowest frequency (after the free spin) lies between.
+    arc = (-0.6, 0.6)
+    lowest = [np.min(f[f > 1.0]) for f in (partial_campbell(t, [0.0], a, harmonics=8).frequency_hz[0]
+                                            for t, a in ((tire(kind="collapsible"), arc), (bilinear(k_rc), arc),
+                                                         (tire(), None)))]  # fmt: skip
+    assert lowest[0] < lowest[1] < lowest[2]
+
+
+def test_contact_on_a_bilinear_foundation_balances_and_lies_between_the_limits():
+    """At one axle deflection the road carries more the stiffer the compressed side; the road force equals
+    the hub force (the springs on the compressed arc at K_rc (w + u0)), to the contact solver's tolerance."""
+    loads = []
+    for t in (tire(True, kind="collapsible"), bilinear(2e4, True), bilinear(6e4, True), tire(True)):
+        res = solve_contact(t, deflection=0.02, harmonics=48)
+        assert res.force[1] == pytest.approx(res.hub_force[1], rel=1e-8)
+        loads.append(res.force[1])
+        if t.foundation.kind == "bilinear":
+            s = res.static
+            d = s.u_r + t.foundation.pre_deformation
+            kept = np.where(s.collapsed, t.foundation.k_r_compression, K_R)
+            np.testing.assert_allclose(s.spring_force()[:, 0], kept * d, rtol=1e-13, atol=1e-12)
+            assert s.collapsed.any()
+    assert np.all(np.diff(loads) > 0), loads
