@@ -318,6 +318,22 @@ def test_validation_error_exits_2(tmp_path, capsys):
     assert "Foundation.k_r = -1.0 N/m/rad: must be >= 0" in one_error_line(capsys.readouterr().err)
 
 
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ('"1e4 N/m/rad"', '"-1 N/m/rad"', "[foundation]: Foundation.k_r_compression = -1.0 N/m/rad: must be >= 0"),
+        ('"1e4 N/m/rad"', "2e5", "Foundation.k_r_compression = 200000.0 N/m/rad: must be <= k_r = 100000.0 N/m/rad"),
+        ('kind = "bilinear"', 'kind = "linear"', "k_r_compression = 10000.0 N/m/rad: only for kind = 'bilinear'"),
+    ],
+)
+def test_bilinear_bad_input_exits_2_naming_the_key(tmp_path, capsys, old, new, message):
+    text = (CASES / "npt_bilinear.toml").read_text()
+    assert old in text
+    write_case(tmp_path / "case.toml", text.replace(old, new, 1))
+    assert main(["static", "case.toml"]) == 2
+    assert message in one_error_line(capsys.readouterr().err)
+
+
 def test_missing_case_file_exits_2(capsys):
     assert main(["static", "nope.toml"]) == 2
     assert "nope.toml" in one_error_line(capsys.readouterr().err)

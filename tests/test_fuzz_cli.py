@@ -43,6 +43,7 @@ EXAMPLES = int(os.environ.get("RINGTIRE_FUZZ_EXAMPLES", "100"))
 RUNS = {
     "npt_collapsible.toml": ["static", "--harmonics", "8"],
     "npt_linear.toml": ["static", "--harmonics", "8"],
+    "npt_bilinear.toml": ["static", "--harmonics", "8"],
     "distributed.toml": ["static", "--harmonics", "8"],
     "modes.toml": ["modes", "--harmonics", "3"],
     "contact_flat_linear.toml": ["contact", "--harmonics", "12"],
