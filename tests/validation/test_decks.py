@@ -188,3 +188,20 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def test_bilinear_decks_have_the_two_slopes_and_meet_the_limits(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A bilinear foundation's deck has the slopes K_r and K_rc; with K_rc = 0 it is the collapsible deck, with
+    K_rc = K_r the linear one (docs/model.md §6.6)."""
+
+    def deck(kind: str, **fnd: float) -> str:
+        t = tire(kind, k_theta=5e4, pre_deformation=2e-3, **fnd)
+        text = deck_of(lambda: solve_static_fe(t, LOAD, n_circ=8, n_layers=2), monkeypatch)
+        return text.split("\n", 2)[2]  # without the *HEADING card and its title (which names the kind)
+
+    k_rc = 0.3 * K_R
+    for table in spring_tables(deck("bilinear", k_r_compression=k_rc)):
+        slopes = np.diff(table[:, 0]) / np.diff(table[:, 1])  # compressed (below the kink), stretched
+        assert slopes[0] == pytest.approx(k_rc / K_R * slopes[1], rel=SLOPE_RTOL)
+    assert deck("bilinear", k_r_compression=0.0) == deck("collapsible")
+    assert deck("bilinear", k_r_compression=K_R) == deck("linear")

@@ -60,6 +60,7 @@ K_THETA = 5e4  # N/m/rad, Sec. 2.5.2 (Figs. 5-6)
 LOAD = 1000.0  # N
 SIGMA = 0.02  # rad
 PRELOAD = 2e-3  # m, spoke pre-stretch u0 (docs/model.md §6.4): about a third of the peak deflection
+K_R_COMPRESSION = 2e4  # N/m/rad, a bilinear foundation's compressed side (docs/model.md §6.6)
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,11 @@ CASES = {
     "tensionless-inward": _case(TABLE1, -LOAD, k_r=K_R, kind="tensionless"),
     "shear-soft-linear-ktheta": _case(SHEAR_SOFT, -LOAD, k_r=K_R, k_theta=K_THETA),
     "shear-soft-collapsible": _case(SHEAR_SOFT, -LOAD, k_r=K_R, kind="collapsible"),
+    # Spokes that keep a fifth of K_r in compression: the FE spring tables have the two slopes.
+    "bilinear-inward": _case(TABLE1, -LOAD, k_r=K_R, kind="bilinear", k_r_compression=K_R_COMPRESSION),
+    "bilinear-preload": _case(
+        TABLE1, -LOAD, k_r=K_R, kind="bilinear", k_r_compression=K_R_COMPRESSION, pre_deformation=PRELOAD
+    ),
 }
 UNILATERAL = [name for name, case in CASES.items() if case.foundation.unilateral]
 #: Meshes (n_circ, n_layers) of the refinement study, halving the element size; the middle one is the default.
@@ -150,7 +156,7 @@ def test_fe_hub_force_balances_load(name: str) -> None:
 @pytest.mark.parametrize("name", UNILATERAL)
 def test_fe_springs_obey_the_unilateral_law(name: str) -> None:
     """CalculiX's converged spring forces follow the foundation law: K_r (w + u0) w_s where full, the law's
-    retained fraction of it (none for these kinds) where reduced."""
+    retained fraction of it (none for collapsible and tensionless, K_rc/K_r for bilinear) where reduced."""
     result = fe(name)
     fnd = CASES[name].foundation
     scale = np.max(np.abs(result.spring_tension))
