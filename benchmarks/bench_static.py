@@ -1,8 +1,9 @@
-"""Benchmark of the static solvers (issue 2: collapsible N = 50 under 1 ms; >= 1000x faster than CalculiX).
+"""Benchmark of the static solvers (collapsible and bilinear N = 50 under 1 ms; >= 1000x faster than CalculiX).
 
 Run:  python benchmarks/bench_static.py [--repeat 200] [--no-fe]
 
-The case is the thesis Table 1 ring on a collapsible foundation under a Gaussian −1000 N at the bottom.
+The case is the thesis Table 1 ring on a collapsible foundation under a Gaussian −1000 N at the bottom; the
+bilinear target is the same ring with 10 % of K_r kept in compression (docs/model.md §6.6).
 Two timings per N and method:
 
 * ``warm``: the same tire solved again (a load sweep on one design): the per-harmonic compliance and the
@@ -31,7 +32,8 @@ LOAD = rt.GaussianLoad(radial=-1000.0, sigma=0.02)
 
 
 def tire(kind: str, k_r: float = 1.0e5) -> rt.Tire:
-    return rt.Tire(ring=RING, foundation=rt.Foundation(k_r=k_r, kind=kind))
+    k_rc = 0.1 * k_r if kind == "bilinear" else None
+    return rt.Tire(ring=RING, foundation=rt.Foundation(k_r=k_r, kind=kind, k_r_compression=k_rc))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -70,6 +72,10 @@ def main(argv: list[str] | None = None) -> int:
     t50 = cold[50, "active-set"]
     print(f"compensation / active-set at N=50 (cold): {cold[50, 'compensation'] / t50:.2f}")
     print(f"target: collapsible N=50 under 1 ms median (cold) -> {t50 * 1e3:.3f} ms {'PASS' if t50 < 1e-3 else 'FAIL'}")
+    for method in ("active-set", "compensation"):
+        t_bl = median_time(lambda m=method: rt.solve_static(fresh("bilinear"), LOAD, harmonics=50, method=m), args.repeat)
+        print(f"target: bilinear (K_rc = 0.1 K_r) {method} N=50 under 1 ms median (cold) -> {t_bl * 1e3:.3f} ms "
+              f"{'PASS' if t_bl < 1e-3 else 'FAIL'}")  # fmt: skip
 
     if args.no_fe:
         return 0

@@ -77,12 +77,20 @@ STUDY: dict[str, tuple[str, float, tuple[tuple[str, Any], ...]]] = {
     "soft-1e-4": ("linear", 20e-3, (("tread_softness", 1e-4),)),
     "ray-collapsible": ("collapsible", 20e-3, (("contact", "radial"),)),
     "ray-linear": ("linear", 20e-3, (("contact", "radial"),)),
+    "ray-bilinear": ("bilinear", 20e-3, (("contact", "radial"),)),
 }
-CASES = [(kind, d) for kind in FOUNDATIONS for d in DEFLECTIONS]
+#: The bilinear foundation (docs/model.md §6.6) at one deflection: spokes keeping a fifth of K_r in compression.
+CASES = [(kind, d) for kind in FOUNDATIONS for d in DEFLECTIONS] + [("bilinear", 10e-3)]
+K_R_COMPRESSION = 2e4  # N/m/rad
 
 
 def tire(kind: str) -> Tire:
-    return Tire(ring=Ring(**RING, section="exact"), foundation=Foundation(k_r=K_R, kind=kind), tread=Tread(**TREAD))
+    k_rc = K_R_COMPRESSION if kind == "bilinear" else None
+    return Tire(
+        ring=Ring(**RING, section="exact"),
+        foundation=Foundation(k_r=K_R, kind=kind, k_r_compression=k_rc),
+        tread=Tread(**TREAD),
+    )
 
 
 @functools.cache
@@ -154,7 +162,7 @@ def test_fe_insensitive_to_tread_softness() -> None:
     assert abs(soft.force[1] - base.force[1]) <= SOFTNESS_TOLERANCE * base.force[1]
 
 
-@pytest.mark.parametrize("kind", FOUNDATIONS)
+@pytest.mark.parametrize("kind", [*FOUNDATIONS, "bilinear"])
 def test_ray_contact_fe_reproduces_ring_model_force(kind: str) -> None:
     """With the ring model's own contact kinematics the FE force agrees to the static check's level."""
     result = fe(f"ray-{kind}")
