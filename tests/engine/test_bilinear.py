@@ -230,22 +230,30 @@ def test_static_solution_solves_the_dense_harmonic_system_of_its_set():
     assert res.equilibrium_error <= 1e-12
 
 
-#: Half-periods of the bilinear breathing oscillator by Newmark: its period error (ωΔt)²/12 ~ 1e-5 at
-#: ωΔt = 0.012, and the linear interpolation of the zero crossings, O((ωΔt)²) ~ 1e-4 of a step.
-OSCILLATOR_RTOL = 1e-3
+#: Half-periods of the bilinear breathing oscillator by Newmark: its period error (ωΔt)²/12 = 1.2e-5 at
+#: ωΔt = 0.012 (observed 1e-5), with a margin for the interpolated zero crossings. The alternatives the
+#: damped case rules out are 7e-3 (damper removed where compressed) and 2e-2 (damper kept whole) away.
+OSCILLATOR_RTOL = 1e-4
 
 
-def test_newmark_breathing_is_the_bilinear_oscillator():
-    """A uniform radial pulse sets the ring breathing about w = 0 (u0 = 0): a piecewise linear oscillator
-    whose compressed half-cycles last π/ω_c and stretched ones π/ω_s, ω² = (D_m/R + K)/m0 with K = K_rc or
-    K_r (docs/model.md §5, §6.6), independent of the amplitude."""
+@pytest.mark.parametrize("c_r", [0.0, 160.0])
+def test_newmark_breathing_is_the_bilinear_oscillator(c_r):
+    """A uniform radial pulse sets the ring breathing about w = 0 (u0 = 0): a piecewise linear oscillator.
+    Each half-cycle starts and ends at w = 0, so the compressed ones last π/ω_d,c and the stretched ones
+    π/ω_d,s, whatever the amplitude: ω² = (D_m/R + K)/m0, ω_d = ω √(1 − ζ²), ζ = C/(2 m0 ω), with K, C =
+    K_rc, (K_rc/K_r) C_Er compressed and K_r, C_Er stretched (docs/model.md §5, §6.6). With C_Er = 160 the
+    stretched side has ζ = 0.2 and the compressed one 0.11: its damper kept at the fraction K_rc/K_r, not
+    removed (ζ = 0) nor whole (ζ = 0.23), is what the half-periods show."""
     ring = rt.Ring(radius=0.30, thickness=0.02, width=0.10, E_theta=2.0e7, G=7.7e6, density=1100.0)
-    k_rc = 1e4
-    t = rt.Tire(ring=ring, foundation=rt.Foundation(k_r=K_R, kind="bilinear", k_r_compression=k_rc))
+    k_rc = 0.5 * K_R
+    t = rt.Tire(ring=ring, foundation=rt.Foundation(k_r=K_R, kind="bilinear", k_r_compression=k_rc, c_r=c_r))
     pulse = Forcing(rt.DistributedLoad(radial=lambda th: np.full_like(th, -50.0)), HalfSine(duration=1e-3))
-    res = solve_dynamic(t, pulse, t_end=0.06, dt=2e-5, harmonics=2)
+    res = solve_dynamic(t, pulse, t_end=0.05, dt=2e-5, harmonics=2)
     c = section_constants(ring)
-    omega = np.sqrt((c.D_m / ring.radius + np.array([k_rc, K_R])) / c.m0)  # compressed, stretched
+    stiff, damp = np.array([k_rc, K_R]), np.array([k_rc / K_R, 1.0]) * c_r  # compressed, stretched
+    omega = np.sqrt((c.D_m / ring.radius + stiff) / c.m0)
+    zeta = damp / (2 * c.m0 * omega)
+    half = np.pi / (omega * np.sqrt(1 - zeta**2))
     w, time = res.u_r_bottom, res.t
     after = time > 1e-3
     i = np.flatnonzero(after[1:] & (np.sign(w[1:]) != np.sign(w[:-1])))  # crossings in (i, i + 1]
@@ -253,8 +261,8 @@ def test_newmark_breathing_is_the_bilinear_oscillator():
     lobes = np.diff(crossings)
     compressed = w[(i[:-1] + i[1:]) // 2 + 1] < 0
     assert compressed.sum() >= 3 and (~compressed).sum() >= 3
-    np.testing.assert_allclose(lobes[compressed], np.pi / omega[0], rtol=OSCILLATOR_RTOL)
-    np.testing.assert_allclose(lobes[~compressed], np.pi / omega[1], rtol=OSCILLATOR_RTOL)
+    np.testing.assert_allclose(lobes[compressed], half[0], rtol=OSCILLATOR_RTOL)
+    np.testing.assert_allclose(lobes[~compressed], half[1], rtol=OSCILLATOR_RTOL)
     assert res.collapsed[after].any() and not res.collapsed[after].all()
 
 
