@@ -73,7 +73,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"compensation / active-set at N=50 (cold): {cold[50, 'compensation'] / t50:.2f}")
     print(f"target: collapsible N=50 under 1 ms median (cold) -> {t50 * 1e3:.3f} ms {'PASS' if t50 < 1e-3 else 'FAIL'}")
     for method in ("active-set", "compensation"):
-        t_bl = median_time(lambda m=method: rt.solve_static(fresh("bilinear"), LOAD, harmonics=50, method=m), args.repeat)
+        t_bl = median_time(
+            lambda m=method: rt.solve_static(fresh("bilinear"), LOAD, harmonics=50, method=m), args.repeat
+        )
         print(f"target: bilinear (K_rc = 0.1 K_r) {method} N=50 under 1 ms median (cold) -> {t_bl * 1e3:.3f} ms "
               f"{'PASS' if t_bl < 1e-3 else 'FAIL'}")  # fmt: skip
 

@@ -93,7 +93,10 @@ def test_replace_revalidates(table1_ring):
         (dict(k_r=1e5, k_theta=math.inf), r"Foundation\.k_theta = inf N/m/rad: must be finite"),
         (dict(k_r=1e5, kind="bistable"), r"Foundation\.kind = 'bistable': must be one of 'linear', 'collapsible'"),
         (dict(k_r=1e5, kind="bilinear"), r"Foundation\.k_r_compression: is required for kind = 'bilinear'"),
-        (dict(k_r=1e5, kind="bilinear", k_r_compression=-1.0), r"Foundation\.k_r_compression = -1\.0 N/m/rad: must be >= 0"),
+        (
+            dict(k_r=1e5, kind="bilinear", k_r_compression=-1.0),
+            r"Foundation\.k_r_compression = -1\.0 N/m/rad: must be >= 0",
+        ),
         (dict(k_r=1e5, pre_deformation=math.nan), r"Foundation\.pre_deformation = nan m: must be finite \(u0"),
         (dict(), r"missing 1 required keyword-only argument: 'k_r'"),
     ],

@@ -248,7 +248,9 @@ class Foundation:
             return
         value = getattr(self, own)
         if value is None:
-            raise ParameterError(f"Foundation.{own}: is required for kind = {self.kind!r} (N/m/rad, docs/model.md §6.6)")
+            raise ParameterError(
+                f"Foundation.{own}: is required for kind = {self.kind!r} (N/m/rad, docs/model.md §6.6)"
+            )
         if not (value <= self.k_r):
             raise ParameterError(
                 f"Foundation.{own} = {value!r} N/m/rad: must be <= k_r = {self.k_r!r} N/m/rad (the {self.kind} law "

@@ -157,7 +157,9 @@ def test_k_rc_equal_to_k_r_is_the_linear_foundation():
     np.testing.assert_array_equal(
         rt.solve_static(lin, LOAD, harmonics=50).coeffs, rt.solve_static(full, LOAD, harmonics=50).coeffs
     )
-    a, b = (solve_dynamic(t, PULSE, t_end=0.01, dt=2e-4, harmonics=16) for t in (tire(c_r=36.0), bilinear(K_R, c_r=36.0)))
+    a, b = (
+        solve_dynamic(t, PULSE, t_end=0.01, dt=2e-4, harmonics=16) for t in (tire(c_r=36.0), bilinear(K_R, c_r=36.0))
+    )
     np.testing.assert_array_equal(a.hub_force, b.hub_force)
 
 
@@ -165,6 +167,7 @@ def test_k_rc_equal_to_k_r_is_the_linear_foundation():
 def test_results_tend_to_the_linear_and_the_collapsible_ones_at_first_order(method):
     """|u(K_rc) − u(limit)| / |K_rc − K_rc,limit| is bounded and tends to a constant (the derivative) in
     both limits: halving the distance to the limit halves the difference (rate 1 to within 5 %)."""
+
     def peak(k_rc: float) -> float:
         return rt.solve_static(bilinear(k_rc), LOAD, harmonics=50, method=method, rtol=1e-13).displacement([0.0])[0, 0]
 
@@ -278,13 +281,19 @@ def test_a_whole_circle_arc_is_the_uniform_compressed_side():
     np.testing.assert_allclose(part.frequency_hz, uniform.frequency_hz, rtol=1e-9)
     # The decay rates, but of the two zero-frequency modes (the free spin with K_θ = 0: their order is a tie).
     # Absolute to 1e-9 of the largest rate: the eigensolver's round-off on the nearly undamped modes.
-    np.testing.assert_allclose(part.decay[:, 2:], uniform.decay[:, 2:], rtol=1e-7, atol=1e-9 * np.abs(uniform.decay).max())
+    np.testing.assert_allclose(
+        part.decay[:, 2:], uniform.decay[:, 2:], rtol=1e-7, atol=1e-9 * np.abs(uniform.decay).max()
+    )
     # A bilinear arc softens less than a collapsed one: the lowest frequency (after the free spin) lies between.
     arc = (-0.6, 0.6)
     lowest = [np.min(f[f > 1.0]) for f in (partial_campbell(t, [0.0], a, harmonics=8).frequency_hz[0]
                                             for t, a in ((tire(kind="collapsible"), arc), (bilinear(k_rc), arc),
                                                          (tire(), None)))]  # fmt: skip
     assert lowest[0] < lowest[1] < lowest[2]
+    # And so does the nominal critical speed with the arc (docs/model.md §12.5): collapsed < bilinear < uniform.
+    crit = [partial_critical_speed(t, a, harmonics=8, hoop_tension="none", max_speed=400.0).omega
+            for t, a in ((tire(kind="collapsible"), arc), (bilinear(k_rc), arc), (tire(), None))]  # fmt: skip
+    assert crit[0] < crit[1] < crit[2]
 
 
 def test_contact_on_a_bilinear_foundation_balances_and_lies_between_the_limits():
@@ -302,3 +311,14 @@ def test_contact_on_a_bilinear_foundation_balances_and_lies_between_the_limits()
             np.testing.assert_allclose(s.spring_force()[:, 0], kept * d, rtol=1e-13, atol=1e-12)
             assert s.collapsed.any()
     assert np.all(np.diff(loads) > 0), loads
+
+
+def test_a_bilinear_result_saves_and_loads_exactly(tmp_path):
+    from ringtire.io import load_result, save_result
+
+    res = rt.solve_static(bilinear(1e4, pre_deformation=1e-3), LOAD, harmonics=24)
+    save_result(res, tmp_path / "run")
+    again = load_result(tmp_path / "run")
+    assert again.tire == res.tire and again.tire.foundation.law == res.tire.foundation.law
+    np.testing.assert_array_equal(again.coeffs, res.coeffs)
+    np.testing.assert_array_equal(again.spring_force(), res.spring_force())

@@ -20,7 +20,8 @@ gives the reduced side's stiffness (``stiffness_key``); :meth:`FoundationLaw.of`
 Every solver writes the reduced springs as a compensation force on the linear model (Eqs. (2.21)-(2.24)),
 f = (1 − retained) χ (K_r d + C_Er ḋ) with χ the indicator of the reduced set, so a law enters the
 numerics as two numbers: the side (a sign) and the removed fraction, which scales the compensation slope.
-Adding a law is one entry in :data:`LAWS` (and its tests); the solvers, the compiled kernels and the
+Adding a law is one entry in :data:`LAWS` (and its tests), plus, for a law with a design parameter, its
+``Foundation`` field (the case-file key follows from it); the solvers, the compiled kernels and the
 finite-element deck writer consult the law object and nothing else.
 
 References

@@ -8,7 +8,8 @@ per-harmonic ones (weighted by 2π for n = 0 and π above) less, on the w coeffi
 
     K_r Γ,   C_Er Γ,   C_Er Ω Γ D       Γ_ij = ∫_a^b φ_i φ_j dθ,  D = ∂/∂θ on (cos, sin) pairs,
 
-with φ = 1, cos nθ, sin nθ, each scaled by the law's removed fraction (1 − K_rc/K_r for a bilinear one). The Gram matrix Γ has the closed form of docs/model.md §12.5.
+with φ = 1, cos nθ, sin nθ, each scaled by the law's removed fraction (1 − K_rc/K_r for a bilinear
+foundation). The Gram matrix Γ has the closed form of docs/model.md §12.5.
 
 References
 ----------

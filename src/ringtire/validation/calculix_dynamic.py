@@ -373,8 +373,13 @@ def rigid_body_acceleration_ratio(
     loose = replace(
         tire,
         foundation=replace(
-            tire.foundation, kind="linear", k_r_compression=None, k_r=1e-9 * max(tire.foundation.k_r, 1.0),
-            k_theta=0.0, c_r=0.0, c_theta=0.0,
+            tire.foundation,
+            kind="linear",
+            k_r_compression=None,
+            k_r=1e-9 * max(tire.foundation.k_r, 1.0),
+            k_theta=0.0,
+            c_r=0.0,
+            c_theta=0.0,
         ),
     )
     force, t_end, dt = 1000.0, 1e-3, 1e-4
