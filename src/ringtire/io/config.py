@@ -14,7 +14,7 @@ of the field's :func:`ringtire.params.spec` metadata. No key is handled by hand:
 .. code-block:: toml
 
     [ring]        # radius, thickness, width, E_theta, G, E_r, density, shear_factor, section
-    [foundation]  # k_r, k_theta, kind, pre_deformation
+    [foundation]  # k_r, k_theta, kind, k_r_compression (kind = "bilinear"), pre_deformation
     [[loads]]     # type = "gaussian" | "point" | "distributed", then that load's fields
     [solver]      # harmonics, method, grid_points, rtol, max_iter (static and dynamic runs)
     [time]        # end, step (s); outputs (rad), snapshots (s); initial = "rest" | "static"
