@@ -93,3 +93,25 @@ def test_absurd_magnitudes_are_refused_with_the_rule(ring, fnd, load, match):
     )
     with pytest.raises(rt.ParameterError, match=match):
         rt.solve_static(tire, rt.GaussianLoad(radial=load))
+
+
+def test_a_compensation_that_cannot_converge_goes_straight_to_its_fallback(monkeypatch):
+    """A foundation 10^8 times stiffer than the ring's bending: the thesis's iteration contracts by 1 − O(1e-7)
+    and would need ~10^8 iterations; the solver does not spend its 10^4 but descends the energy at once, to the
+    active set's solution."""
+    from ringtire.engine import kernels
+    from ringtire.engine.operator import static_operator
+
+    stiff = rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1e12, k_theta=1e9, kind="tensionless"))
+    op = static_operator(stiff, 40, 128, None)
+    assert np.log(1e-10) / np.log(op.contraction) > foundation.DEFAULT_LIMITS["compensation"]
+    by_active_set = rt.solve_static(stiff, LOAD, harmonics=40, grid_points=128)
+
+    def refuse(*args):
+        raise AssertionError("the hopeless iteration ran")
+
+    monkeypatch.setattr(kernels, "compensation", refuse)
+    by_fallback = rt.solve_static(stiff, LOAD, harmonics=40, grid_points=128, method="compensation")
+    scale = np.abs(by_active_set.u_r).max()
+    np.testing.assert_allclose(by_fallback.u_r, by_active_set.u_r, rtol=0, atol=1e-6 * scale)
+    assert np.array_equal(by_fallback.collapsed, by_active_set.collapsed)

@@ -117,6 +117,9 @@ def solve_foundation(
     f = np.zeros_like(w_lin) if f0 is None else np.ascontiguousarray(f0, dtype=float)
     hist = np.zeros(limit + 1)
     side = float(op.law.side)
+    hopeless = _compensation_hopeless(op, rtol, limit)
+    if method == "compensation" and hopeless is not None and max_iter is None and energy.applies(op, beta):
+        return _descend(op, w_lin, float(beta_arr[0]), hopeless)  # its iterations could not reach rtol
     if method == "compensation":
         status, f, chi, other, n = kernels.compensation(
             w_lin, beta_arr, f, op.transfer, op.slope_spectrum, op.m, op.alpha, op.gamma, op.u0, side, rtol,
@@ -143,6 +146,26 @@ def solve_foundation(
     if max_iter is not None or not energy.applies(op, beta):
         raise failure  # an explicit limit is the caller's; a damped step has no energy to descend
     return _descend(op, w_lin, float(beta_arr[0]), failure)
+
+
+def _compensation_hopeless(op: GridOperator, rtol: float, limit: int) -> ConvergenceError | None:
+    """The error of a compensation iteration that cannot converge in ``limit`` iterations, else None.
+
+    The iteration contracts by at most ρ = ‖Ĥ‖ (``op.contraction``) a step, so reaching ``rtol`` takes about
+    log(rtol)/log(ρ) iterations; with ρ within ~1e-3 of 1 (a foundation much stiffer than the ring's
+    bending) that exceeds the limit, and the solver goes to its fallback without spending them.
+    """
+    rho = op.contraction
+    if not 0 < rho < 1:
+        return None
+    needed = np.log(rtol) / np.log(rho)
+    if needed <= limit:
+        return None
+    return ConvergenceError(
+        f"compensation iteration: its contraction factor {rho:.9g} needs ~{needed:.2g} iterations to reach rtol "
+        f"{rtol:.1e} (limit {limit}) — try method='active-set'",
+        [],
+    )
 
 
 def _descend(
