@@ -71,7 +71,7 @@ def test_random_designs_solve_or_refuse_with_a_reason(contact):
 
 #: Measured on 1,500 designs (seed 7, 2026-12-17, with the bilinear law drawn too): static 1,493 solved, 4 refused
 #: with a reason, 3 failed (0.2 %: foundations 10^7-10^9 times stiffer than the ring's bending, k_r R³/(E_θ I),
-#: where the set solves and the energy descent stall at a relative residual of 1e-7..1e-4), and 16 took over 1 s
+#: where the set solves and the energy descent stall at a relative residual of 1e-7..1e-4), and 14 took over 1 s
 #: on a machine loaded by other work (was 40 failed, 2.7 %, before the static solver ran its dense fallbacks on
 #: one BLAS thread). The target of the issue (99.9 %, none over 1 s) is not met yet.
 MANY_GAP = pytest.mark.xfail(
