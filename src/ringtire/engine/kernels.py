@@ -54,7 +54,7 @@ DENSE_MAX_POINTS = 64
 CG_RTOL = 1e-13
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def gather(x, idx):
     """x[idx] for an index array, as a loop: numba's fancy indexing costs seconds to compile per use."""
     out = np.empty(idx.size, dtype=x.dtype)
@@ -63,7 +63,7 @@ def gather(x, idx):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def scatter(out, idx, values):
     """out[idx] = values, as a loop (see :func:`gather`); returns ``out``."""
     for k in range(idx.size):
@@ -71,7 +71,7 @@ def scatter(out, idx, values):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def reduced_set(side, d, scale=-1.0):
     """Where a spring with deformation d is reduced: side · d < −THRESHOLD_RTOL · scale
     (:meth:`FoundationLaw.reduced`); ``scale`` is the solution's max(|w|, |u0|), by default max|d|."""
@@ -80,13 +80,13 @@ def reduced_set(side, d, scale=-1.0):
     return side * d < -THRESHOLD_RTOL * scale
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def apply(f, transfer, m):
     """H f on the grid."""
     return np.fft.irfft(np.fft.rfft(f) * transfer, m)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def slope(w, alpha, gamma, slope_spectrum, m):
     """(α + γ∂θ) w on the grid."""
     if gamma == 0.0:
@@ -94,7 +94,7 @@ def slope(w, alpha, gamma, slope_spectrum, m):
     return np.fft.irfft(np.fft.rfft(w) * slope_spectrum, m)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha, gamma, tol, max_iter):
     """f ← χ((α + γ∂θ)(w_lin + H f) + β) on a fixed set: a contraction by ρ = ‖Ĥ‖ (a Newmark step).
 
@@ -113,7 +113,7 @@ def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha,
     return False, f, w
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _set_product(p, idx, slope_transfer, m):
     """(I − Ĥ_CC) p by two FFTs."""
     full = np.zeros(m)
@@ -121,7 +121,7 @@ def _set_product(p, idx, slope_transfer, m):
     return p - gather(np.fft.irfft(np.fft.rfft(full) * slope_transfer, m), idx)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _conjugate_gradients(idx, rhs, x, slope_transfer, m):
     """Solve (I − Ĥ_CC) x = rhs matrix-free (symmetric Ĥ); its condition number is at most 1/(1 − ρ).
 
@@ -149,7 +149,7 @@ def _conjugate_gradients(idx, rhs, x, slope_transfer, m):
     return INNER_FAIL, x, np.sqrt(rr / norm)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _set_matrix(idx, slope_kernel, m):
     """I − Ĥ_CC, dense."""
     n = idx.size
@@ -161,7 +161,7 @@ def _set_matrix(idx, slope_kernel, m):
     return a
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _cholesky_solve(a, b):
     """Solve a x = b for a symmetric a by Cholesky; (False, b) when a is not positive definite."""
     n = b.size
@@ -193,7 +193,7 @@ def _cholesky_solve(a, b):
     return True, x
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _lu_solve(a, b):
     """Solve a x = b by Gaussian elimination with partial pivoting (a is overwritten); (False, b) if singular.
 
@@ -224,7 +224,7 @@ def _lu_solve(a, b):
     return True, x
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _direct_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, symmetric):
     """(I − Ĥ_CC) f_C = ((α + γ∂θ) w_lin + β)_C exactly (statics: ‖Ĥ‖ close to 1).
 

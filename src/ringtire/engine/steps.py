@@ -76,7 +76,7 @@ Outputs = namedtuple(
 )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def to_grid(c, syn_scale, m):
     """Grid samples (m,) of the field with harmonics c (N+1,) (:func:`ringtire.model.harmonics.synthesize`)."""
     spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
@@ -84,13 +84,13 @@ def to_grid(c, syn_scale, m):
     return np.fft.irfft(spectrum, m)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def from_grid(f, dec_scale):
     """Harmonics (N+1,) of grid samples f (:func:`ringtire.model.harmonics.decompose`)."""
     return np.fft.rfft(f)[: dec_scale.size] * dec_scale
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def linear_step(step_matrix, state, q, load):
     """s1 = step_matrix · state + Σ_k q_k load_k per harmonic: the Newmark map of the linear ring (9 × 9 each)."""
     s1 = np.empty_like(state)
@@ -119,7 +119,7 @@ def step_inputs(step, state, grid, fx, law):
     return s1, w_lin, beta, 2 * grid[2] - grid[3]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _add_grid_force(base, force, fx):
     """base + the state increment of the radial grid force ``force``, and the new w on the grid."""
     fk = from_grid(force, fx.dec_scale)
@@ -233,7 +233,7 @@ def settle_threshold(op, w_lin, beta, chi_a, chi_b, history):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _record(step, s1, state, fx, out):
     """Commit the finished step's harmonic state and record it (harmonic 1, the output angles, snapshots)."""
     state[:] = s1
@@ -248,7 +248,7 @@ def _record(step, s1, state, fx, out):
         out.snap_coeffs[out.snap_index[step]] = s1[:, :3]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _commit_foundation(step, w1, f, chi, grid, fx, law, out):
     """ẇ on the grid (Newmark), the resultants of the stiffness and damping parts of f, and the reduced set."""
     grid[1] = (2 / law.dt) * (w1 - grid[0]) - grid[1]
@@ -296,7 +296,7 @@ def unilateral_steps(start, stop, state, grid, sets, fx, law, out):
     return stop + 1, DONE
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def update_contact_sets(w, p, g0, window, chi, law):
     """The next reduced and contact sets from the signs of d = w + u0 and of P/K_t − g (g = g0 − w + P/K_t)."""
     new_chi = kernels.reduced_set(law.side, w + law.u0) if law.unilateral else chi.copy()
@@ -325,7 +325,7 @@ def commit_contact(step, s1, f, p, chi, act, its, state, grid, sets, window, fx,
     _record(step, s1, state, fx, out)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _contact_inverse(act, kernel, k_t):
     """H_II and (H_II + I/K_t)⁻¹ on the contact set."""
     iidx = np.flatnonzero(act)
