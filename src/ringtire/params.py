@@ -59,13 +59,14 @@ def spec(
     gt: float | None = None,
     ge: float | None = None,
     le: float | None = None,
+    lt: float | None = None,
     symbol: str = "",
     ref: str = "",
     choices: tuple[str, ...] | None = None,
     optional: bool = False,
 ) -> dict[str, Any]:
     """Metadata of a parameter field: unit, bounds, thesis symbol and reference."""
-    return dict(unit=unit, gt=gt, ge=ge, le=le, symbol=symbol, ref=ref, choices=choices, optional=optional)
+    return dict(unit=unit, gt=gt, ge=ge, le=le, lt=lt, symbol=symbol, ref=ref, choices=choices, optional=optional)
 
 
 def _where(meta: dict[str, Any]) -> str:
@@ -109,6 +110,8 @@ def validate(obj: Any) -> None:
             raise ParameterError(f"{shown}: must be >= {meta['ge']:g}{_where(meta)}")
         if meta["le"] is not None and not (value <= meta["le"]):
             raise ParameterError(f"{shown}: must be <= {meta['le']:g}{_where(meta)}")
+        if meta.get("lt") is not None and not (value < meta["lt"]):
+            raise ParameterError(f"{shown}: must be < {meta['lt']:g}{_where(meta)}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -142,6 +145,11 @@ class Ring:
     damping_r, damping_theta
         Viscous damping densities of the ring material C_Rr, C_Rθ [N s/m⁴] (force per volume per unit
         velocity), in the radial and tangential directions, Eq. (3.9).
+    loss_factor
+        Hysteretic (frequency-independent) loss factor η of the ring material, in [0, 2): the complex moduli
+        E_θ (1 + iη), G (1 + iη) at every frequency, the usual model of filled rubber. Applied where a
+        frequency is defined: steady rolling (harmonic n at n|Ω|) and the frequency response; left out of the
+        time-domain (Newmark) runs and the free vibration (docs/model.md §18).
     """
 
     radius: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="R", ref="Sec. 2.3"))
@@ -159,6 +167,7 @@ class Ring:
     extensible: bool = field(default=True, metadata=spec("-", choices=(True, False), ref="Table 5, Fig. 18"))
     damping_r: float = field(default=0.0, metadata=spec("N s/m^4", ge=0, symbol="C_Rr", ref="Eq. (3.9)"))
     damping_theta: float = field(default=0.0, metadata=spec("N s/m^4", ge=0, symbol="C_Rθ", ref="Eq. (3.9)"))
+    loss_factor: float = field(default=0.0, metadata=spec("-", ge=0, lt=2, symbol="η", ref="docs/model.md §18"))
 
     def __post_init__(self) -> None:
         validate(self)

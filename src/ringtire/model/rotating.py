@@ -37,6 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError
 from ..params import Tire, spec, validate
+from .loss import hysteretic_matrix
 from .ring import damping_matrix, mass_matrix, section_constants, stiffness
 
 __all__ = ["Rotation", "HOOP_TENSIONS", "hoop_tension", "coriolis_matrix", "rotating_matrices", "RotatingMatrices"]
@@ -69,8 +70,9 @@ class Rotation:
         validate(self)
 
     def displacement_matrices(self, tire: Tire, n: NDArray[np.int_]) -> NDArray[np.complex128]:
-        """K(Ω) + C_Ω of ``tire`` at harmonics ``n`` (:func:`rotating_matrices`): what the compliance inverts."""
-        return rotating_matrices(tire, n, self).displacement
+        """K(Ω) + C_Ω + H_Ω of ``tire`` at harmonics ``n`` (:func:`rotating_matrices`): what the steady-rolling
+        compliance inverts (with the ring's hysteretic loss, docs/model.md §18)."""
+        return rotating_matrices(tire, n, self).steady
 
 
 def hoop_tension(tire: Tire, rotation: Rotation | None) -> float:
@@ -109,7 +111,12 @@ def coriolis_matrix(tire: Tire) -> NDArray[np.float64]:
 
 @dataclass(frozen=True)
 class RotatingMatrices:
-    """Per-harmonic matrices (len(n), 3, 3) of M Ü + (G + C) U̇ + (K + C_Ω) U = Q at one speed."""
+    """Per-harmonic matrices (len(n), 3, 3) of M Ü + (G + C) U̇ + (K + C_Ω) U = Q at one speed.
+
+    ``hysteretic`` is H_Ω = iη sgn(nΩ) K_ring(n), the ring's hysteretic loss at the material frequency nΩ of
+    a steady field (:mod:`ringtire.model.loss`): part of :attr:`steady`, not of :attr:`displacement` (the
+    time-domain and free-vibration operator, where the loss has no frequency to act at).
+    """
 
     mass: NDArray[np.complex128]
     damping: NDArray[np.complex128]
@@ -117,6 +124,12 @@ class RotatingMatrices:
     stiffness: NDArray[np.complex128]
     circulatory: NDArray[np.complex128]
     tension: float
+    hysteretic: NDArray[np.complex128] | None = None
+
+    @property
+    def steady(self) -> NDArray[np.complex128]:
+        """K(Ω) + C_Ω + H_Ω: everything that multiplies a steady U (docs/model.md §9, §18)."""
+        return self.displacement if self.hysteretic is None else self.displacement + self.hysteretic
 
     @property
     def velocity(self) -> NDArray[np.complex128]:
@@ -151,4 +164,5 @@ def rotating_matrices(tire: Tire, n: ArrayLike, rotation: Rotation | None = None
     s = (1j * nn)[:, None, None]
     gyro = 2 * s * omega * m - 2 * omega * j
     k_om = k - (nn**2 + 1)[:, None, None] * omega**2 * m - 2 * s * omega**2 * j
-    return RotatingMatrices(m, c, gyro, k_om, s * omega * c, n_om)
+    loss = hysteretic_matrix(tire, nn, nn * omega) if tire.ring.loss_factor else None
+    return RotatingMatrices(m, c, gyro, k_om, s * omega * c, n_om, loss)

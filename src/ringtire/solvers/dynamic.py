@@ -16,8 +16,10 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -28,7 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..engine.foundation import CYCLE_TOL, DEFAULT_LIMITS, DIRECT_SOLVE_CONTRACTION
 from ..engine.operator import GridOperator
 from ..engine.threads import single_threaded
-from ..exceptions import ParameterError
+from ..exceptions import ModelValidityWarning, ParameterError
 from ..excitations import Forcing, as_forcings
 from ..model import harmonics as fourier
 from ..model.ring import UR, constraint_basis
@@ -52,6 +54,24 @@ PROGRESS_MIN_STEPS = 20_000
 KERNEL_MIN_SPAN = 256
 #: Sweeps on fixed sets stop when the next sweep would change w by less than this fraction of max|w|.
 SWEEP_RTOL = 1e-11
+
+
+def without_loss_factor(tire: Tire) -> Tire:
+    """``tire`` without its ring's hysteretic loss factor, with a warning when it had one.
+
+    A frequency-independent loss has no time-domain form (each harmonic would need its own frequency,
+    docs/model.md §18), so a Newmark run leaves it out rather than guess one; the viscous dampers stay.
+    """
+    eta = tire.ring.loss_factor if isinstance(tire, Tire) else 0.0
+    if not eta:
+        return tire
+    warnings.warn(
+        f"Ring.loss_factor = {eta:g} is left out of the time-domain (Newmark) run: a frequency-independent loss "
+        "has no time-domain form; it applies to steady rolling (ringtire resistance) and the frequency response",
+        ModelValidityWarning,
+        stacklevel=3,
+    )
+    return dataclasses.replace(tire, ring=dataclasses.replace(tire.ring, loss_factor=0.0))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -196,6 +216,7 @@ def solve_dynamic(
         A step whose unilateral iteration does not converge, with its time and residual history.
     """
     t_wall = time.perf_counter()
+    tire = without_loss_factor(tire)
     opts = dict(harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter)
     forcings, n_steps, opts = _check_options(tire, excitation, t_end, dt, initial, (outputs, snapshots, contact), opts)
     n_max, m = opts.harmonics, opts.grid_size

@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..engine.threads import single_threaded
 from ..exceptions import ModelValidityWarning, ParameterError
 from ..loads import fourier_sum
+from ..model.loss import material_stiffness
 from ..model.ring import PHI, UR, UT, constraint_basis, damping_matrix, mass_matrix, section_constants, stiffness
 from ..params import Tire
 from .limits import check_memory
@@ -211,7 +212,7 @@ def frequency_response(
     The response is Re[û e^{iωt}]. With the spatially complex coefficients of harmonics.py, û = A + iB
     where A, B are real fields with coefficients solving, per n,
 
-        [K − ω²M, −ωC; ωC, K − ω²M] [A; B] = [Q; 0].
+        [K − ω²M, −ωC; ωC, K − ω²M] [A; B] = [Q; 0]   (ωC + η sgn(ω) K_ring(n) with a loss factor η, §18).
 
     Raises
     ------
@@ -235,6 +236,7 @@ def frequency_response(
     om = (2 * np.pi * f)[:, None, None, None]
     kd = k[None] - om**2 * mass  # (nf, N+1, 3, 3)
     cd = np.broadcast_to(om * damp, kd.shape)
+    cd = cd + tire.ring.loss_factor * np.sign(om) * material_stiffness(tire, n)[None]  # hysteretic, §18
     big = np.block([[kd, -cd], [cd, kd]])  # (nf, N+1, 6, 6)
     rhs = np.concatenate([q, np.zeros_like(q)], axis=1)  # (N+1, 6)
     # The beam variant's constraints on both parts: ab = T2 z, (T2ᴴ big T2) z = T2ᴴ rhs.

@@ -206,14 +206,32 @@ class StaticResult:
         """Applied (radial, tangential) force density on :attr:`theta` as the truncated series, (M, 2) [N/rad]."""
         return harmonics.synthesize(self.load_coeffs[:, :2], self.theta.size)
 
+    def ring_damping_force(self) -> NDArray[np.float64]:
+        """Reaction of the ring's own dampers C_Rr, C_Rθ on :attr:`theta`, (M, 2) [N/rad] (radial, tangential).
+
+        They act on material rates relative to the hub's rotating frame (docs/model.md §12.1), so in steady
+        rolling at Ω their forces c_r0 Ω ∂w/∂θ and c_t0 Ω ∂v/∂θ + c_t1 Ω ∂β/∂θ react on the hub; zero at rest.
+        """
+        ring = self.tire.ring
+        omega = 0.0 if self.rotation is None else float(self.rotation.speed)
+        out = np.zeros((self.theta.size, 2))
+        if omega and (ring.damping_r or ring.damping_theta):
+            n = np.arange(self.coeffs.shape[0])
+            du = harmonics.synthesize(1j * n[:, None] * self.coeffs, self.theta.size)  # ∂/∂θ of (w, v, β)
+            c_t1 = ring.damping_theta * ring.second_moment if ring.section == "exact" else 0.0
+            out[:, 0] = ring.damping_r * ring.area * ring.radius * omega * du[:, UR]
+            out[:, 1] = omega * (ring.damping_theta * ring.area * ring.radius * du[:, UT] + c_t1 * du[:, PHI])
+        return out
+
     @property
     def hub_force(self) -> tuple[float, float]:
         """Force (F_x, F_z) [N] the foundation exerts on the hub, Sec. 3.4.3 (docs/model.md §7).
 
         F = ∫ (f_r e_r + f_θ e_θ) dθ with f the spring forces, by the grid's trapezoid rule (exact for the
-        discrete problem). It balances the applied load: :attr:`load_resultant`.
+        discrete problem). It balances the applied load: :attr:`load_resultant`. Rolling, the reaction of
+        the ring's own dampers is included (:meth:`ring_damping_force`).
         """
-        f = self.spring_force()
+        f = self.spring_force() + self.ring_damping_force()
         th = self.theta
         wq = 2 * np.pi / th.size
         fx = wq * np.sum(f[:, 0] * np.sin(th) + f[:, 1] * np.cos(th))

@@ -1,0 +1,356 @@
+"""Rolling resistance from steady rolling on a flat road (docs/model.md §18).
+
+In the space-fixed frame of the rolling solver (docs/model.md §12) the deformed state of a tire rolling
+steadily at Ω = −V/r on a flat road is stationary in space while the material moves through it, so the
+material velocity of the steady field u(θ) is Ω ∂u/∂θ. The dampers dissipate at the rate
+
+    D = ∫ (Ω u')ᵀ C (Ω u') dθ = π Σ_n n² Ω² U_nᴴ C U_n        (n >= 1; per harmonic, exact)
+
+with C the ring's viscous damping (C_Rr, C_Rθ) and the foundation's tangential damper C_Eθ, plus the
+radial damper C_Er where the foundation carries (on the quadrature grid, as the solver removes it where
+collapsed), plus the ring's hysteretic loss π Σ_n |nΩ| η U_nᴴ K_ring(n) U_n (:mod:`ringtire.model.loss`).
+The energy dissipated per metre rolled, D/V, is the rolling-resistance force. The hub drives no torque
+(the contact pressure is radial), so D is the power the road puts into the tire, −Ω ∫ P ∂w/∂θ dθ: the
+identity the tests check to 1e-6. It equals −F_x V, F_x the road's horizontal force, to O(θ_c²) of the
+contact half-angle θ_c (the radial-pressure model of docs/model.md §8; §18 gives the exact relation).
+
+References
+----------
+.. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
+   tire-road contact, PhD diss., Clemson Univ., 2015.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .contact import solve_contact
+from .exceptions import ConvergenceError, ModelValidityWarning, ParameterError
+from .model import harmonics as fourier
+from .model.loss import material_stiffness
+from .model.ring import UR, damping_matrix
+from .model.rotating import HOOP_TENSIONS, Rotation
+from .params import Tire
+from .rolling import KM_H, NEAR_CRITICAL
+from .solvers.modal import critical_speed
+
+__all__ = [
+    "Dissipation",
+    "dissipation",
+    "RollingResistance",
+    "rolling_resistance",
+    "ResistanceSweep",
+    "resistance_sweep",
+    "RESISTANCE_HARMONICS",
+    "LOAD_RTOL",
+]
+
+#: Harmonics of a rolling-resistance solve by default: the dissipation converges fast in N (the demo tire's
+#: D/V at N = 64 is within 1e-4 of N = 128, docs/model.md §18); the contact needs N >= ~20 to resolve its patch.
+RESISTANCE_HARMONICS = 64
+#: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F).
+LOAD_RTOL = 1e-9
+#: Contact solves of a load-controlled solve at most.
+MAX_LOAD_SOLVES = 60
+#: First deflection of a load search without a guess, relative to the tread radius R_t.
+FIRST_DEFLECTION = 0.02
+
+
+@dataclass(frozen=True)
+class Dissipation:
+    """Dissipation rates [W] of a steady rolling state, by source (docs/model.md §18)."""
+
+    ring_viscous: float
+    ring_hysteretic: float
+    foundation_radial: float
+    foundation_tangential: float
+
+    @property
+    def total(self) -> float:
+        return self.ring_viscous + self.ring_hysteretic + self.foundation_radial + self.foundation_tangential
+
+    def to_dict(self) -> dict[str, float]:
+        return {
+            "ring_viscous": self.ring_viscous,
+            "ring_hysteretic": self.ring_hysteretic,
+            "foundation_radial": self.foundation_radial,
+            "foundation_tangential": self.foundation_tangential,
+            "total": self.total,
+        }
+
+
+def dissipation(state: Any) -> Dissipation:
+    """Dissipation rates [W] of a steady rolling ``state`` (a StaticResult solved with a rotation).
+
+    Per harmonic for the ring and the tangential foundation (exact), on the grid for the radial foundation
+    (its damper acts where the foundation carries, the law's retained fraction where reduced).
+    """
+    rotation = state.rotation
+    omega = 0.0 if rotation is None else float(rotation.speed)
+    tire = state.tire
+    u = state.coeffs
+    n = np.arange(u.shape[0])
+    fnd, h = tire.foundation, tire.ring.thickness
+    lever = np.array([0.0, 1.0, -h / 2])  # u_θ at the inner edge, where the foundation acts
+    c_tangential = fnd.c_theta * np.outer(lever, lever)
+    c_ring = damping_matrix(tire, foundation_radial=False) - c_tangential
+    weight = np.pi * (n * omega) ** 2
+
+    def form(c: NDArray[Any]) -> float:
+        return float(np.sum(weight * np.einsum("ni,nij,nj->n", u.conj(), np.broadcast_to(c, (n.size, 3, 3)), u).real))
+
+    eta = tire.ring.loss_factor
+    hysteretic = 0.0
+    if eta and omega:
+        k_ring = material_stiffness(tire, n)
+        hysteretic = float(np.sum(np.pi * np.abs(n * omega) * eta * np.einsum("ni,nij,nj->n", u.conj(), k_ring, u).real))
+    radial = 0.0
+    if fnd.c_r and omega:
+        m = state.theta.size
+        dw = fourier.synthesize(1j * n * u[:, UR], m)
+        kept = np.where(state.collapsed, fnd.law.retained, 1.0)
+        radial = float(2 * np.pi / m * np.sum(kept * fnd.c_r * (omega * dw) ** 2))
+    return Dissipation(form(c_ring), hysteretic, radial, form(c_tangential))
+
+
+@dataclass(frozen=True, eq=False)
+class RollingResistance:
+    """The rolling resistance of a tire rolling steadily on a flat road (docs/model.md §18).
+
+    ``speed`` V [m/s] (towards +x), ``rolling_radius`` r [m], ``omega`` = −V/r [rad/s]; ``deflection`` δ [m];
+    ``load`` F_z [N] carried; ``power`` D [W] dissipated (``parts`` by source); ``force`` = D/V [N], the energy
+    dissipated per metre rolled; ``coefficient`` = force/F_z; ``road_force_x`` F_x [N], the road's horizontal
+    force on the tire (−F_x ≈ force to O(θ_c²)); ``road_power`` [W], −Ω ∫ P ∂w/∂θ dθ, the power the
+    contact pressure puts into the ring; ``contact`` the steady ContactResult.
+    """
+
+    speed: float
+    rolling_radius: float
+    hoop_tension: str
+    deflection: float
+    load: float
+    parts: Dissipation
+    road_force_x: float
+    road_power: float
+    contact: Any
+
+    @property
+    def omega(self) -> float:
+        return -self.speed / self.rolling_radius
+
+    @property
+    def power(self) -> float:
+        return self.parts.total
+
+    @property
+    def force(self) -> float:
+        return self.power / self.speed
+
+    @property
+    def coefficient(self) -> float:
+        return self.force / self.load
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: force [N], coefficient [-], power [W], and the numbers behind them."""
+        return {
+            "force": self.force,
+            "coefficient": self.coefficient,
+            "power": self.power,
+            "dissipation": self.parts.to_dict(),
+            "road_force_x": self.road_force_x,
+            "road_power": self.road_power,
+            "load": self.load,
+            "deflection": self.deflection,
+            "speed_m_s": self.speed,
+            "omega_rad_s": self.omega,
+            "rolling_radius_m": self.rolling_radius,
+            "hoop_tension": self.hoop_tension,
+            "harmonics": self.contact.static.harmonics,
+            "grid_points": int(self.contact.theta.size),
+        }
+
+
+@lru_cache(maxsize=32)
+def _critical(tire: Tire, hoop: str) -> Any:
+    """The tire's critical speed (None if none), once per tire and hoop tension: a sweep asks it per point."""
+    if tire.ring.density is None:
+        raise ParameterError("Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)")
+    if hoop not in HOOP_TENSIONS:
+        raise ParameterError(f"hoop_tension = {hoop!r}: must be one of {', '.join(map(repr, HOOP_TENSIONS))}")
+    return critical_speed(tire, hoop_tension=hoop, radius=tire.outer_radius)
+
+
+def _check_speed(tire: Tire, speed: float, radius: float, hoop: str) -> None:
+    """Refuse Ω = −V/r at or beyond the critical angular speed (no steady rolling, docs/model.md §12.4); warn
+    above NEAR_CRITICAL of it (as :func:`ringtire.rolling.check_speed`, with the critical speed cached)."""
+    crit = _critical(tire, hoop)
+    omega = speed / radius
+    if crit is None:
+        return
+    text = (
+        f"speed {speed / KM_H:.4g} km/h (|Ω| = {omega:.4g} rad/s at rolling radius {radius:.4g} m) vs the critical "
+        f"|Ω| = {abs(crit.omega):.4g} rad/s (n = {crit.n}, hoop_tension = {hoop!r})"
+    )
+    if omega >= abs(crit.omega):
+        raise ParameterError(f"{text}: beyond the critical speed no steady rolling solution exists (docs/model.md §12.4)")
+    if omega > NEAR_CRITICAL * abs(crit.omega):
+        warnings.warn(f"{text}: above {NEAR_CRITICAL:.0%} of it the steady response grows towards a standing wave",
+                      ModelValidityWarning, stacklevel=3)  # fmt: skip
+
+
+def _steady_contact(tire: Tire, delta: float, rotation: Rotation, kw: dict[str, Any]) -> Any:
+    """The steady rolling contact on a flat road; the P-controller where the joint active set cycles."""
+    try:
+        return solve_contact(tire, deflection=delta, rotation=rotation, **kw)
+    except ConvergenceError:
+        if kw.get("method", "lcp") != "lcp":
+            raise
+        return solve_contact(tire, deflection=delta, rotation=rotation, **{**kw, "method": "feedback"})
+
+
+def _road_power(res: Any, omega: float) -> float:
+    """−Ω ∫ P ∂w/∂θ dθ [W]: the power of the contact pressure (a radial load −P) on the ring's material."""
+    st = res.static
+    n = np.arange(st.coeffs.shape[0])
+    dw = fourier.synthesize(1j * n * st.coeffs[:, UR], st.theta.size)
+    return float(-omega * 2 * np.pi / st.theta.size * np.sum(res.pressure_force * dw))
+
+
+def _load_search(tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], guess: float | None) -> Any:
+    """δ with F_z(δ, Ω(δ)) = load: a power-law secant (F ∝ δ^p locally) kept inside a bracket."""
+    r_t = tire.outer_radius
+    lo, hi = 0.0, r_t  # F_z(lo) < load < F_z(hi) (no contact at δ = 0)
+    points: list[tuple[float, float]] = []
+    delta = guess if guess is not None and 0 < guess < r_t else FIRST_DEFLECTION * r_t
+    for _ in range(MAX_LOAD_SOLVES):
+        res = _steady_contact(tire, delta, rotation_at(delta), kw)
+        fz = res.force[1]
+        if abs(fz - load) <= LOAD_RTOL * load:
+            return res
+        lo, hi = (delta, hi) if fz < load else (lo, delta)
+        points.append((delta, fz))
+        if len(points) >= 2 and points[-2][1] > 0 and points[-2][0] != delta:
+            (d0, f0), (d1, f1) = points[-2], points[-1]
+            p = math.log(f1 / f0) / math.log(d1 / d0) if f1 > 0 and f1 != f0 else 1.5
+            nxt = d1 * (load / f1) ** (1 / p) if p > 0 else 0.5 * (lo + hi)
+        else:
+            nxt = delta * (load / fz) ** (1 / 1.5) if fz > 0 else 2 * delta
+        delta = nxt if lo < nxt < hi else 0.5 * (lo + hi)
+    raise ConvergenceError(
+        f"rolling resistance: no deflection carries the load {load:g} N within {LOAD_RTOL:g} after "
+        f"{MAX_LOAD_SOLVES} contact solves (bracket {lo:.6g} .. {hi:.6g} m)",
+        [p[1] - load for p in points],
+    )
+
+
+def rolling_resistance(
+    tire: Tire,
+    *,
+    speed: float,
+    deflection: float | None = None,
+    load: float | None = None,
+    harmonics: int = RESISTANCE_HARMONICS,
+    grid_points: int | None = None,
+    method: str = "lcp",
+    hoop_tension_choice: str = "consistent",
+    radius: float | None = None,
+    guess: float | None = None,
+) -> RollingResistance:
+    """The rolling resistance at road speed ``speed`` [m/s] and a deflection δ [m] or a vertical load [N].
+
+    The ring turns at Ω = −V/r with r = ``radius`` or R_t − δ (for a load, the δ that carries it: the search
+    keeps Ω consistent with it). ``guess`` is a first deflection for the load search (e.g. the last speed's).
+    The steady contact is :func:`~ringtire.contact.solve_contact` on a flat road with the rotation.
+
+    Raises
+    ------
+    ParameterError
+        No tread; not exactly one of deflection and load; a speed not > 0 or at/beyond the critical speed;
+        no density.
+    """
+    if not isinstance(tire, Tire) or tire.tread is None:
+        raise ParameterError("rolling resistance needs a tire with a tread (the laminated ring of Ch. 4)")
+    if not (isinstance(speed, (int, float)) and not isinstance(speed, bool) and speed > 0 and math.isfinite(speed)):
+        raise ParameterError(f"speed = {speed!r} m/s: the rolling resistance needs a finite road speed > 0")
+    if (deflection is None) == (load is None):
+        raise ParameterError("rolling resistance: give the deflection (m) or the load (N), exactly one")
+    kw = {"harmonics": harmonics, "grid_points": grid_points, "method": method}
+
+    def rotation_at(delta: float) -> Rotation:
+        r = radius if radius is not None else tire.outer_radius - delta
+        return Rotation(speed=-speed / r, hoop_tension=hoop_tension_choice)
+
+    r0 = radius if radius is not None else tire.outer_radius - (deflection or 0.0)
+    _check_speed(tire, speed, r0, hoop_tension_choice)
+    if load is not None:
+        if not (isinstance(load, (int, float)) and load > 0 and math.isfinite(load)):
+            raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
+        res = _load_search(tire, float(load), rotation_at, kw, guess)
+    else:
+        res = _steady_contact(tire, float(deflection), rotation_at(float(deflection)), kw)
+    rot = res.static.rotation
+    r = -speed / rot.speed
+    return RollingResistance(
+        speed=float(speed),
+        rolling_radius=float(r),
+        hoop_tension=hoop_tension_choice,
+        deflection=res.deflection,
+        load=res.force[1],
+        parts=dissipation(res.static),
+        road_force_x=res.force[0],
+        road_power=_road_power(res, rot.speed),
+        contact=res,
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class ResistanceSweep:
+    """Rolling resistance over road speeds [m/s] × vertical loads [N] (``ringtire resistance``).
+
+    ``points[i][j]`` is the :class:`RollingResistance` at ``speeds[i]``, ``loads[j]``.
+    """
+
+    speeds: NDArray[np.float64]
+    loads: NDArray[np.float64]
+    points: tuple[tuple[RollingResistance, ...], ...]
+
+    def grid(self, name: str) -> NDArray[np.float64]:
+        """A quantity of every point, (speeds, loads): ``force``, ``coefficient``, ``power``, ``deflection``..."""
+        return np.array([[getattr(p, name) for p in row] for row in self.points], dtype=float)
+
+
+def resistance_sweep(
+    tire: Tire, speeds: ArrayLike, loads: ArrayLike, *, progress: bool | None = None, **kw: Any
+) -> ResistanceSweep:
+    """:func:`rolling_resistance` at every speed [m/s] and load [N]; each load's search starts from the
+    deflection of the previous speed."""
+    v = np.atleast_1d(np.asarray(speeds, dtype=float))
+    f = np.atleast_1d(np.asarray(loads, dtype=float))
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=v.size * f.size, unit="point", desc="ringtire resistance", leave=False)
+    rows = []
+    guesses: list[float | None] = [None] * f.size
+    try:
+        for speed in v:
+            row = []
+            for j, load in enumerate(f):
+                point = rolling_resistance(tire, speed=float(speed), load=float(load), guess=guesses[j], **kw)
+                guesses[j] = point.deflection
+                row.append(point)
+                if bar is not None:
+                    bar.update()
+            rows.append(tuple(row))
+    finally:
+        if bar is not None:
+            bar.close()
+    return ResistanceSweep(v, f, tuple(rows))
