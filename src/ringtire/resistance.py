@@ -49,6 +49,8 @@ __all__ = [
     "ResistanceSweep",
     "resistance_sweep",
     "RESISTANCE_HARMONICS",
+    "RESISTANCE_UNITS",
+    "RESISTANCE_DESCRIPTION",
     "LOAD_RTOL",
 ]
 
@@ -61,6 +63,23 @@ LOAD_RTOL = 1e-9
 MAX_LOAD_SOLVES = 60
 #: First deflection of a load search without a guess, relative to the tread radius R_t.
 FIRST_DEFLECTION = 0.02
+
+
+#: Units of :meth:`RollingResistance.to_dict` (the ``rolling_resistance`` of the roll JSON).
+RESISTANCE_UNITS = {
+    "force": "N", "coefficient": "-", "power": "W",
+    "dissipation": {"ring_viscous": "W", "ring_hysteretic": "W", "foundation_radial": "W",
+                    "foundation_tangential": "W", "total": "W"},
+    "road_force_x": "N", "road_power": "W", "load": "N", "deflection": "m", "speed_m_s": "m/s",
+    "omega_rad_s": "rad/s", "rolling_radius_m": "m", "hoop_tension": "", "harmonics": "-", "grid_points": "-",
+}  # fmt: skip
+#: What the keys of :meth:`RollingResistance.to_dict` are.
+RESISTANCE_DESCRIPTION = (
+    "steady rolling on a flat road at the roll's speed and deflection (docs/model.md §18): force = power / V, "
+    "the energy the dampers dissipate per metre rolled; coefficient = force / F_z (F_z = load); power = the "
+    "dissipation rate, by source under dissipation; road_force_x the road's horizontal force on the tire (-F_x "
+    "equals force to O(contact half-angle^2)); road_power the contact pressure's power on the ring (= power)"
+)
 
 
 @dataclass(frozen=True)

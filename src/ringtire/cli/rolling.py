@@ -9,7 +9,15 @@ from pathlib import Path
 
 from ..exceptions import ParameterError
 from ..io.config import parse_speed, read_case
-from ..io.results import campbell_summary_lines, campbell_to_json, roll_summary_lines, roll_to_json
+from ..io.results import (
+    campbell_summary_lines,
+    campbell_to_json,
+    resistance_summary_lines,
+    resistance_to_json,
+    roll_summary_lines,
+    roll_to_json,
+)
+from ..resistance import RESISTANCE_HARMONICS, resistance_sweep, rolling_resistance
 from ..rolling import KM_H, campbell_sweep, quasi_static_reference, roll
 from ..version import __version__
 from .core import (
@@ -40,6 +48,9 @@ CAMPBELL_HARMONICS = 10
 ROLL_NUMBERS_PER_STEP = 12
 #: Most speeds of a Campbell sweep (each is an eigenvalue problem per harmonic; --partial a contact too).
 MAX_SPEEDS = 10_000
+#: Speeds [km/h] and loads [N] of ``ringtire resistance`` without --speeds, --loads; most loads; JSON numbers
+#: per point (force, coefficient, power, road force, deflection, radius and five dissipation parts).
+RESISTANCE_SPEEDS, RESISTANCE_LOADS, MAX_LOADS, RESISTANCE_NUMBERS_PER_POINT = "10:120:10", "1000,2000,3000", 1000, 12
 #: Road speeds [m/s] and time steps [s] of the command line (a speed beyond the critical speed, or a step
 #: too coarse for the road, is refused by the roll plan with its reason).
 SPEED, STEP = Range(0, 1000.0, open_low=True), Range(0, 1.0, open_low=True)
@@ -132,10 +143,85 @@ def cmd_roll(args: argparse.Namespace) -> int:
     out(f"ringtire {__version__} roll: {describe_roll(case)}")
     result = roll(case.tire, case.road, plan, progress=args.progress)
     quasi = quasi_static_reference(case.tire, case.road, plan, result.t) if args.quasi_static else None
-    section(None, roll_summary_lines(result, plan, quasi))
+    steady = rolling_resistance(
+        case.tire, speed=plan.speed, deflection=plan.deflection, harmonics=plan.harmonics,
+        grid_points=plan.grid_points, hoop_tension_choice=plan.hoop_tension, radius=plan.rolling_radius,
+    )  # fmt: skip
+    section(None, roll_summary_lines(result, plan, quasi, steady))
     extras = {"road": case.road, "quasi": quasi}
-    document = partial(roll_to_json, result, plan, **extras)
+    document = partial(roll_to_json, result, plan, resistance=steady, **extras)
     return emit(args, case.source, document, lambda p: p.plot_roll(result, plan, **extras), result)
+
+
+def _load_list(text: str) -> list[float]:
+    """``"1000,2000,3000"`` or ``"1000:4000:500"`` (start:stop:step, stop included) [N] → loads > 0."""
+    try:
+        values = _speed_list(text)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(
+            f"expected start:stop:step (stop included, step > 0) or a comma list of loads in N, got {text!r}"
+        ) from None
+    if not all(v > 0 for v in values) or len(values) > MAX_LOADS:
+        raise argparse.ArgumentTypeError(f"expected at most {MAX_LOADS} loads > 0 N, got {text!r}")
+    return values
+
+
+@command(
+    "resistance",
+    "rolling resistance from steady rolling on a flat road, against speed and load (docs/model.md §18)",
+    arg(
+        "case",
+        type=Path,
+        help="case file: [ring] (with density; damping_r, damping_theta, loss_factor), [foundation] "
+        "(c_r, c_theta), [tread], [rotation] (hoop_tension), [contact] (harmonics, grid_points)",
+    ),  # fmt: skip
+    arg(
+        "--speeds",
+        type=_speed_list,
+        default=_speed_list(RESISTANCE_SPEEDS),
+        metavar="10:120:10",
+        help=f"road speeds in km/h: start:stop:step (stop included) or a comma list (default {RESISTANCE_SPEEDS})",
+    ),  # fmt: skip
+    arg(
+        "--loads",
+        type=_load_list,
+        default=_load_list(RESISTANCE_LOADS),
+        metavar="1000,2000,3000",
+        help=f"vertical loads in N: a comma list or start:stop:step (default {RESISTANCE_LOADS})",
+    ),  # fmt: skip
+    *outputs(
+        json="speed, loads, force, coefficient, power [speed][load], ...",
+        plot="the force against speed and the coefficient against load",
+    ),
+    arg(
+        "--harmonics",
+        type=int,
+        metavar="N",
+        check=HARMONICS,
+        help=f"cut-off harmonic N (overrides [contact] harmonics; default {RESISTANCE_HARMONICS})",
+    ),
+    PROGRESS,
+)
+def cmd_resistance(args: argparse.Namespace) -> int:
+    """Rolling resistance of one case at every speed and load; print a summary; write the requested outputs."""
+    require_plotting(args)
+    case = read_case(args.case)
+    require_density(case, "the rolling ring needs its mass density (kg/m^3, ρ, docs/model.md §12)")
+    if case.tire.tread is None:
+        raise ParameterError(f"{case.source}: rolling resistance needs [tread] (the laminated ring on the road)")
+    if 0 in args.speeds:
+        raise ParameterError("--speeds: the rolling resistance needs road speeds > 0 km/h (D/V at V = 0 is undefined)")
+    options = case.contact
+    harmonics = args.harmonics or (options.harmonics if options is not None else RESISTANCE_HARMONICS)
+    grid = options.grid_points if options is not None else None
+    check_json_size(args, len(args.speeds) * len(args.loads), RESISTANCE_NUMBERS_PER_POINT)
+    header = f"{case.source}, {case.tire.foundation.kind} foundation, hoop_tension = {case.hoop_tension!r}"
+    sweep = resistance_sweep(
+        case.tire, [v * KM_H for v in args.speeds], args.loads, harmonics=harmonics, grid_points=grid,
+        hoop_tension_choice=case.hoop_tension, progress=args.progress,
+    )  # fmt: skip
+    section(f"ringtire {__version__} resistance: {header}", resistance_summary_lines(sweep))
+    return emit(args, case.source, partial(resistance_to_json, sweep), lambda p: p.plot_resistance(sweep))
 
 
 @command(

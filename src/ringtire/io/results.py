@@ -30,7 +30,7 @@ from ..exceptions import ParameterError
 from ..solvers.results import ContactResult, DynamicResult, StaticResult
 from . import store
 from .documents import document, document_units, jsonable
-from .runs import CurveRun, ModesRun, RollRun, SweepRun
+from .runs import CurveRun, ModesRun, ResistanceRun, RollRun, SweepRun
 from .text import (
     campbell_summary_lines,
     cleat_summary_lines,
@@ -38,6 +38,7 @@ from .text import (
     contact_summary_lines,
     dynamic_summary_lines,
     modes_summary_lines,
+    resistance_summary_lines,
     roll_summary_lines,
     stiffness_summary_lines,
     summary_lines,
@@ -74,6 +75,9 @@ __all__ = [
     "SWEEP_JSON_UNITS",
     "roll_to_json",
     "roll_summary_lines",
+    "resistance_to_json",
+    "resistance_summary_lines",
+    "RESISTANCE_JSON_UNITS",
     "campbell_to_json",
     "campbell_summary_lines",
     "ROLL_JSON_UNITS",
@@ -94,6 +98,7 @@ MODES_JSON_UNITS = document_units(ModesRun)
 SWEEP_JSON_UNITS = document_units(CurveRun)
 ROLL_JSON_UNITS = document_units(RollRun)
 CAMPBELL_JSON_UNITS = document_units(SweepRun)
+RESISTANCE_JSON_UNITS = document_units(ResistanceRun)
 #: Suffixes of the two files of a saved result (either names the pair).
 SUFFIXES = (".npz", ".json")
 
@@ -271,13 +276,21 @@ def cleat_pass_to_json(positions: Any, results: list[Any], *, road: Any = None) 
     return document(CurveRun(results, positions=pos, road=road))
 
 
-def roll_to_json(result: DynamicResult, plan: Any, *, road: Any = None, quasi: Any = None) -> dict[str, Any]:
+def roll_to_json(
+    result: DynamicResult, plan: Any, *, road: Any = None, quasi: Any = None, resistance: Any = None
+) -> dict[str, Any]:
     """A JSON-ready document of a roll (:func:`ringtire.rolling.roll`): axle and road forces against time and
     obstacle position, the speed in all its forms, the critical speed and the time-step rule.
 
-    ``quasi`` is the (times, shifts, forces) of :func:`ringtire.rolling.quasi_static_reference`, or None.
+    ``quasi`` is the (times, shifts, forces) of :func:`ringtire.rolling.quasi_static_reference`, or None;
+    ``resistance`` the :class:`~ringtire.resistance.RollingResistance` at the roll's speed, or None.
     """
-    return document(RollRun(result, plan, road=road, quasi=quasi))
+    return document(RollRun(result, plan, road=road, quasi=quasi, resistance=resistance))
+
+
+def resistance_to_json(sweep: Any) -> dict[str, Any]:
+    """A JSON-ready document of :func:`ringtire.resistance.resistance_sweep` (speeds × loads)."""
+    return document(ResistanceRun(sweep))
 
 
 def campbell_to_json(sweep: Any) -> dict[str, Any]:

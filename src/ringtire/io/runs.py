@@ -15,10 +15,11 @@ from typing import Any, ClassVar
 import numpy as np
 
 from ..exceptions import ParameterError
+from ..resistance import RESISTANCE_DESCRIPTION, RESISTANCE_UNITS
 from ..schema import Output, derived, outputs
 from ..solvers.results import ContactResult
 
-__all__ = ["CurveRun", "RollRun", "SweepRun", "ModesRun", "CRITICAL_SPEED_UNITS", "CURVE_COLUMNS"]
+__all__ = ["CurveRun", "RollRun", "ResistanceRun", "SweepRun", "ModesRun", "CRITICAL_SPEED_UNITS", "CURVE_COLUMNS"]
 
 #: Units of a critical speed's dictionary (:meth:`~ringtire.solvers.modal.CriticalSpeed.to_dict`).
 CRITICAL_SPEED_UNITS = {"omega_rad_s": "rad/s", "m_s": "m/s", "km_h": "km/h", "n": "-", "radius_m": "m"}
@@ -102,6 +103,7 @@ class RollRun:
     plan: Any
     road: Any = None
     quasi: Any = None
+    resistance: Any = None
 
     OUTPUTS: ClassVar[dict[str, Output]] = {
         "t": derived("s", "time of each step [s], t[i] = i dt", lambda run: run.result.t),
@@ -151,6 +153,42 @@ class RollRun:
         "quasi_static": derived({"t": "s", "position": "m", "force_x": "N", "force_z": "N"}, "the quasi-static "
                                 "pass (Ch. 4, no rotation) at a subset of the same road positions", _quasi,
                                 omit_none=True),
+        "rolling_resistance": derived(RESISTANCE_UNITS, RESISTANCE_DESCRIPTION, lambda run: None
+                                      if run.resistance is None else run.resistance.to_dict(), omit_none=True),
+    }  # fmt: skip
+
+
+@dataclass(frozen=True, eq=False)
+class ResistanceRun:
+    """A rolling-resistance sweep (:func:`ringtire.resistance.resistance_sweep`) over speeds × loads."""
+
+    sweep: Any
+
+    OUTPUTS: ClassVar[dict[str, Output]] = {
+        "speed": derived("km/h", "road speeds", lambda run: run.sweep.speeds * 3.6),
+        "speed_m_s": derived("m/s", "road speeds", lambda run: run.sweep.speeds),
+        "loads": derived("N", "vertical loads F_z carried", lambda run: run.sweep.loads),
+        "force": derived("N", "rolling-resistance force [speed][load]: dissipation rate / V (docs/model.md §18)",
+                         lambda run: run.sweep.grid("force")),
+        "coefficient": derived("-", "rolling-resistance coefficient [speed][load]: force / F_z",
+                               lambda run: run.sweep.grid("coefficient")),
+        "power": derived("W", "dissipation rate [speed][load]", lambda run: run.sweep.grid("power")),
+        "road_force_x": derived("N", "the road's horizontal force on the tire [speed][load] (-F_x = force to "
+                                "O(contact half-angle^2))", lambda run: run.sweep.grid("road_force_x")),
+        "deflection": derived("m", "axle deflection carrying the load [speed][load]",
+                              lambda run: run.sweep.grid("deflection")),
+        "rolling_radius_m": derived("m", "rolling radius R_t - deflection [speed][load] (omega = -V / radius)",
+                                    lambda run: run.sweep.grid("rolling_radius")),
+        "dissipation": derived({k: "W" for k in RESISTANCE_UNITS["dissipation"]}, "dissipation rate by source "
+                               "[speed][load]", lambda run: {k: [[p.parts.to_dict()[k] for p in row]
+                                                                 for row in run.sweep.points]
+                                                             for k in RESISTANCE_UNITS["dissipation"]}),
+        "hoop_tension": derived("", "centrifugal hoop tension: none, free-ring or consistent",
+                                lambda run: run.sweep.points[0][0].hoop_tension),
+        "harmonics": derived("-", "cut-off harmonic N", lambda run: run.sweep.points[0][0].contact.static.harmonics),
+        "grid_points": derived("-", "points M of the quadrature grid",
+                               lambda run: int(run.sweep.points[0][0].contact.theta.size)),
+        "tire": derived("", "", lambda run: run.sweep.points[0][0].contact.tire, store="tire"),
     }  # fmt: skip
 
 

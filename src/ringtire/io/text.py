@@ -23,6 +23,8 @@ __all__ = [
     "cleat_summary_lines",
     "roll_summary_lines",
     "campbell_summary_lines",
+    "resistance_line",
+    "resistance_summary_lines",
     "arcs_text",
 ]
 
@@ -167,7 +169,28 @@ def _critical_text(crit: Any, hoop: str) -> str:
     return f"{text}\n    note: {note}" if note else text
 
 
-def roll_summary_lines(result: DynamicResult, plan: Any, quasi: Any = None) -> list[str]:
+def resistance_line(rr: Any) -> str:
+    """One line of a :class:`~ringtire.resistance.RollingResistance`: force, coefficient, power."""
+    return (
+        f"{rr.force:.4g} N (coefficient {rr.coefficient:.4g}, {rr.power:.4g} W at {rr.speed * 3.6:.4g} km/h, "
+        f"F_z = {rr.load:.4g} N, δ = {rr.deflection * 1e3:.3g} mm; road -F_x = {-rr.road_force_x:.4g} N)"
+    )
+
+
+def resistance_summary_lines(sweep: Any) -> list[str]:
+    """A short summary of a rolling-resistance sweep: the coefficient's range and each corner point."""
+    c = sweep.grid("coefficient")
+    lines = [
+        f"points:         {sweep.speeds.size} speeds × {sweep.loads.size} loads; coefficient "
+        f"{c.min():.4g} .. {c.max():.4g}",
+    ]
+    for i in sorted({0, sweep.speeds.size - 1}):
+        for j in sorted({0, sweep.loads.size - 1}):
+            lines.append(f"  {resistance_line(sweep.points[i][j])}")
+    return lines
+
+
+def roll_summary_lines(result: DynamicResult, plan: Any, quasi: Any = None, resistance: Any = None) -> list[str]:
     """A short human summary of a roll: speed, critical speed, step, force extremes and variation."""
     hub = result.hub_force
     s = plan.speed_dict()
@@ -187,6 +210,8 @@ def roll_summary_lines(result: DynamicResult, plan: Any, quasi: Any = None) -> l
         fq = np.asarray(quasi[2])
         lines.append(f"quasi-static:   F_z variation {np.ptp(fq[:, 1]):.1f} N, F_x {np.ptp(fq[:, 0]):.1f} N "
                      f"({fq.shape[0]} positions)")  # fmt: skip
+    if resistance is not None:
+        lines.append(f"resistance:     {resistance_line(resistance)} (steady, flat road)")
     lines.append(
         f"solver:         N = {plan.harmonics}, M = {plan.grid_points}, {result.iterations[1:].mean():.2f} set "
         f"updates per step, {result.wall_time:.2f} s"

@@ -53,6 +53,7 @@ from .rolling import (
     campbell_figure,
     plot_campbell,
     plot_partial_campbell,
+    plot_resistance,
     plot_roll,
     plot_speed_sweep,
 )
@@ -92,6 +93,7 @@ __all__ = [
     "plot_partial_campbell",
     "plot_speed_sweep",
     "plot_roll",
+    "plot_resistance",
     "campbell_figure",
     "contact_window",
     "save_figure",

@@ -263,3 +263,30 @@ def campbell_figure(sweep: Any) -> Any:
         axes[2].set_title("Excitable: below V/L_c (Fig. 29, our definition)")
     fig.tight_layout()
     return fig
+
+
+def plot_resistance(sweep: Any, *, axes: Any = None) -> Any:
+    """Rolling resistance of :func:`ringtire.resistance.resistance_sweep`: the force [N] against road speed, one
+    line per load (left), and the coefficient against load, one line per speed (right).
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The two Axes.
+    """
+    if axes is None:
+        _, axes = require_matplotlib().subplots(1, 2, figsize=(12, 4.8))
+    axes = np.atleast_1d(np.asarray(axes)).ravel()
+    force, coef = sweep.grid("force"), sweep.grid("coefficient")
+    v, loads = sweep.speeds * _KMH, sweep.loads
+    for j, load in enumerate(loads):
+        axes[0].plot(v, force[:, j], marker="o", lw=1.5, label=f"F_z = {load:.4g} N")
+    axes[0].set_xlabel("road speed V [km/h]")
+    axes[0].set_ylabel("rolling-resistance force D/V [N]")
+    for i, speed in enumerate(v):
+        axes[1].plot(loads, coef[i], marker="o", lw=1.5, label=f"{speed:.4g} km/h")
+    axes[1].set_xlabel("vertical load F_z [N]")
+    axes[1].set_ylabel("rolling-resistance coefficient D/(V F_z) [-]")
+    finish(axes[0], "Rolling resistance against speed (steady rolling, flat road)")
+    finish(axes[1], "Coefficient against load")
+    return axes[:2]
