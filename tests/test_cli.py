@@ -635,6 +635,13 @@ def test_roll_writes_json_plot_and_save(tmp_path, capsys):
     # The cleat raises the axle force above its value on the flat road ahead of it.
     assert max(doc["force_z"]) > 1.2 * doc["force_z"][0]
     assert len(doc["quasi_static"]["force_z"]) == len(doc["quasi_static"]["position"]) > 10
+    # The steady rolling resistance at the roll's speed and deflection: its road force is the roll's at t = 0
+    # (the run starts in the steady contact, the cleat still ahead), and force = power / V.
+    rr = doc["rolling_resistance"]
+    assert rr["force"] > 0 and rr["force"] * 60 / 3.6 == pytest.approx(rr["power"], rel=1e-12)
+    assert rr["road_force_x"] == pytest.approx(doc["road_force_x"][0], rel=1e-6)
+    assert rr["load"] == pytest.approx(doc["road_force_z"][0], rel=1e-9)
+    assert doc["units"]["rolling_resistance"]["force"] == "N" and doc["units"]["rolling_resistance"]["power"] == "W"
     assert (tmp_path / "out/r.png").read_bytes()[:8] == PNG
     again = load_result(tmp_path / "out/run")
     assert again.road_force[:, 1].tolist() == pytest.approx(doc["road_force_z"])
