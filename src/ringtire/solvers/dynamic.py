@@ -173,17 +173,15 @@ def solve_dynamic(
     Parameters
     ----------
     tire
-        Ring (with a density) and foundation (with optional damping).
+        Ring (with a density) and foundation (with optional damping); a ring's loss factor is left out (warned).
     excitation
         A :class:`~ringtire.excitations.Forcing` or a sequence of them (Eq. (3.16)).
     t_end, dt
         Simulated time and time step [s].
-    harmonics
-        Cut-off harmonic N.
+    harmonics, grid_points
+        Cut-off harmonic N and quadrature grid size M (default 8 (N + 1)).
     method
         Unilateral solution inside each step: ``"active-set"`` or ``"compensation"`` (the thesis's).
-    grid_points
-        Quadrature grid size M (default 8 (N + 1)).
     initial
         ``"rest"`` (x = v = 0) or ``"static"`` (the static solution of the load at t = 0, at rest: use it
         with a :class:`~ringtire.excitations.Constant` preload).

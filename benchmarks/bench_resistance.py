@@ -1,0 +1,53 @@
+"""Benchmark of the rolling resistance (issue 11 target: one speed and load under 20 ms).
+
+Run:  python benchmarks/bench_resistance.py
+
+The demo tire (the built-in contact case with C_Er = 36 N s/m/rad) on its collapsible foundation and on a
+linear one, at 60 km/h under 2000 N: the time of one value from scratch (after the tire's critical speed,
+computed once per tire), of one value with the deflection of a neighbouring speed as the load search's start
+(as a sweep does), and of one value at a given deflection; with N = 64 (the default) and N = 32. The
+convergence of D/V in N is printed beside (against N = 128).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+from ringtire.io.config import default_contact_case
+from ringtire.resistance import rolling_resistance
+
+SPEED, LOAD, REPEAT = 60 / 3.6, 2000.0, 5
+
+
+def tire(kind: str):
+    base = default_contact_case().tire
+    return dataclasses.replace(base, foundation=dataclasses.replace(base.foundation, kind=kind, c_r=36.0))
+
+
+def best(fn) -> float:
+    times = []
+    for _ in range(REPEAT):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def main() -> None:
+    for kind in ("collapsible", "linear"):
+        t = tire(kind)
+        ref = rolling_resistance(t, speed=SPEED, load=LOAD, harmonics=128)
+        for n in (64, 32):
+            rr = rolling_resistance(t, speed=SPEED, load=LOAD, harmonics=n)  # also the cached critical speed
+            cold = best(lambda: rolling_resistance(t, speed=SPEED * 1.01, load=LOAD, harmonics=n))
+            warm = best(lambda: rolling_resistance(t, speed=SPEED * 1.01, load=LOAD, harmonics=n, guess=rr.deflection))
+            fixed = best(lambda: rolling_resistance(t, speed=SPEED * 1.01, deflection=rr.deflection, harmonics=n))
+            print(f"{kind:11s} N = {n:3d}: F = {rr.force:.5g} N (coefficient {rr.coefficient:.4g}, {rr.power:.4g} W, "
+                  f"δ = {rr.deflection * 1e3:.3f} mm; D/V vs N = 128: {rr.force / ref.force - 1:+.1e}); "
+                  f"load search {cold * 1e3:.1f} ms, from a neighbour's δ {warm * 1e3:.1f} ms, at a deflection "
+                  f"{fixed * 1e3:.1f} ms (target 20 ms)")
+
+
+if __name__ == "__main__":
+    main()
