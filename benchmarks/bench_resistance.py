@@ -26,10 +26,11 @@ def tire(kind: str):
 
 
 def best(fn) -> float:
+    """Best of REPEAT calls, each at a new speed (no cached operator of an earlier call helps it)."""
     times = []
-    for _ in range(REPEAT):
+    for k in range(REPEAT):
         t0 = time.perf_counter()
-        fn()
+        fn(SPEED * (1.01 + 0.01 * k))
         times.append(time.perf_counter() - t0)
     return min(times)
 
@@ -38,11 +39,11 @@ def main() -> None:
     for kind in ("collapsible", "linear"):
         t = tire(kind)
         ref = rolling_resistance(t, speed=SPEED, load=LOAD, harmonics=128)
-        for n in (64, 32):
+        for n in (64, 48, 32):
             rr = rolling_resistance(t, speed=SPEED, load=LOAD, harmonics=n)  # also the cached critical speed
-            cold = best(lambda: rolling_resistance(t, speed=SPEED * 1.01, load=LOAD, harmonics=n))
-            warm = best(lambda: rolling_resistance(t, speed=SPEED * 1.01, load=LOAD, harmonics=n, guess=rr.deflection))
-            fixed = best(lambda: rolling_resistance(t, speed=SPEED * 1.01, deflection=rr.deflection, harmonics=n))
+            cold = best(lambda v: rolling_resistance(t, speed=v, load=LOAD, harmonics=n))
+            warm = best(lambda v: rolling_resistance(t, speed=v, load=LOAD, harmonics=n, guess=rr.deflection))
+            fixed = best(lambda v: rolling_resistance(t, speed=v, deflection=rr.deflection, harmonics=n))
             print(f"{kind:11s} N = {n:3d}: F = {rr.force:.5g} N (coefficient {rr.coefficient:.4g}, {rr.power:.4g} W, "
                   f"δ = {rr.deflection * 1e3:.3f} mm; D/V vs N = 128: {rr.force / ref.force - 1:+.1e}); "
                   f"load search {cold * 1e3:.1f} ms, from a neighbour's δ {warm * 1e3:.1f} ms, at a deflection "

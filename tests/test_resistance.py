@@ -17,7 +17,7 @@ from ringtire.model.loss import material_stiffness
 from ringtire.model.ring import UR, damping_matrix, mass_matrix, stiffness
 from ringtire.model.rotating import Rotation
 from ringtire.params import Foundation, Ring, Tire
-from ringtire.resistance import dissipation, resistance_sweep, rolling_resistance
+from ringtire.resistance import LOAD_RTOL, dissipation, resistance_sweep, rolling_resistance
 from ringtire.solvers.dynamic import solve_dynamic
 from ringtire.solvers.modal import frequency_response
 from ringtire.solvers.results import edge_lever
@@ -141,13 +141,13 @@ def test_resistance_grows_with_load_and_speed():
     sweep = resistance_sweep(demo_tire(), np.array([30.0, 60.0, 90.0]) / 3.6, [1000.0, 2000.0, 3000.0], harmonics=48)
     force = sweep.grid("force")
     assert np.all(np.diff(force, axis=1) > 0) and np.all(np.diff(force, axis=0) > 0)
-    assert sweep.grid("load") == pytest.approx(np.broadcast_to(sweep.loads, force.shape), rel=1e-9)
+    assert sweep.grid("load") == pytest.approx(np.broadcast_to(sweep.loads, force.shape), rel=LOAD_RTOL)
     assert np.all(np.diff(sweep.grid("deflection"), axis=1) > 0)
 
 
 def test_load_control_keeps_the_rolling_radius_consistent():
     rr = rolling_resistance(demo_tire(), speed=SPEED, load=2500.0)
-    assert rr.load == pytest.approx(2500.0, rel=1e-9)
+    assert rr.load == pytest.approx(2500.0, rel=LOAD_RTOL)
     assert rr.rolling_radius == pytest.approx(rr.contact.tire.outer_radius - rr.deflection, rel=1e-15)
     assert rr.contact.static.rotation.speed == pytest.approx(-SPEED / rr.rolling_radius, rel=1e-15)
 

@@ -55,10 +55,12 @@ __all__ = [
 ]
 
 #: Harmonics of a rolling-resistance solve by default: the dissipation converges fast in N (the demo tire's
-#: D/V at N = 64 is within 1e-4 of N = 128, docs/model.md §18); the contact needs N >= ~20 to resolve its patch.
+#: D/V at N = 64 is within 2e-4 of N = 128 at 2000 N, docs/model.md §18.2); the contact needs N >= ~20 to
+#: resolve its patch, and N = 64 gives the grid (M = 520) that resolves the collapsed arc to ~0.6 % in D/V.
 RESISTANCE_HARMONICS = 64
-#: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F).
-LOAD_RTOL = 1e-9
+#: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F): the force
+#: D/V grows about as F_z^1.5, so it is then known to ~1e-8, far below its discretisation error (~1e-4).
+LOAD_RTOL = 1e-8
 #: Contact solves of a load-controlled solve at most.
 MAX_LOAD_SOLVES = 60
 #: First deflection of a load search without a guess, relative to the tread radius R_t.
