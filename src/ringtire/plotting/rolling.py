@@ -274,8 +274,9 @@ def plot_resistance(sweep: Any, *, axes: Any = None) -> Any:
     numpy.ndarray of matplotlib.axes.Axes
         The two Axes.
     """
+    plt = require_matplotlib()
     if axes is None:
-        _, axes = require_matplotlib().subplots(1, 2, figsize=(12, 4.8))
+        _, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     axes = np.atleast_1d(np.asarray(axes)).ravel()
     force, coef = sweep.grid("force"), sweep.grid("coefficient")
     v, loads = sweep.speeds * _KMH, sweep.loads
@@ -283,8 +284,9 @@ def plot_resistance(sweep: Any, *, axes: Any = None) -> Any:
         axes[0].plot(v, force[:, j], marker="o", lw=1.5, label=f"F_z = {load:.4g} N")
     axes[0].set_xlabel("road speed V [km/h]")
     axes[0].set_ylabel("rolling-resistance force D/V [N]")
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, v.size))  # ordered by speed (more speeds than a cycle)
     for i, speed in enumerate(v):
-        axes[1].plot(loads, coef[i], marker="o", lw=1.5, label=f"{speed:.4g} km/h")
+        axes[1].plot(loads, coef[i], marker="o", lw=1.5, color=colours[i], label=f"{speed:.4g} km/h")
     axes[1].set_xlabel("vertical load F_z [N]")
     axes[1].set_ylabel("rolling-resistance coefficient D/(V F_z) [-]")
     finish(axes[0], "Rolling resistance against speed (steady rolling, flat road)")
