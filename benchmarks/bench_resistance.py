@@ -25,12 +25,15 @@ def tire(kind: str):
     return dataclasses.replace(base, foundation=dataclasses.replace(base.foundation, kind=kind, c_r=36.0))
 
 
+CALLS = iter(range(1, 10_000))
+
+
 def best(fn) -> float:
-    """Best of REPEAT calls, each at a new speed (no cached operator of an earlier call helps it)."""
+    """Best of REPEAT calls, each at a speed of its own (no cached operator of an earlier call helps it)."""
     times = []
-    for k in range(REPEAT):
+    for _ in range(REPEAT):
         t0 = time.perf_counter()
-        fn(SPEED * (1.01 + 0.01 * k))
+        fn(SPEED * (1 + 1e-3 * next(CALLS)))
         times.append(time.perf_counter() - t0)
     return min(times)
 

@@ -58,9 +58,11 @@ __all__ = [
 #: D/V at N = 64 is within 2e-4 of N = 128 at 2000 N, docs/model.md §18.2); the contact needs N >= ~20 to
 #: resolve its patch, and N = 64 gives the grid (M = 520) that resolves the collapsed arc to ~0.6 % in D/V.
 RESISTANCE_HARMONICS = 64
-#: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F): the force
-#: D/V grows about as F_z^1.5, so it is then known to ~1e-8, far below its discretisation error (~1e-4).
-LOAD_RTOL = 1e-8
+#: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F): D/V grows
+#: about as F_z^1.5, so it is then within 1.5e-5 of its value at the exact load, below its discretisation
+#: error (3e-5 on a linear, 0.6 % on a collapsible foundation at the default grid, docs/model.md §18.2); the
+#: reported load and coefficient use the F_z actually carried. A sweep's neighbour start then needs 2-3 solves.
+LOAD_RTOL = 1e-5
 #: Contact solves of a load-controlled solve at most.
 MAX_LOAD_SOLVES = 60
 #: First deflection of a load search without a guess, relative to the tread radius R_t.
@@ -259,10 +261,10 @@ def _load_search(tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], 
         points.append((delta, fz))
         if len(points) >= 2 and points[-2][1] > 0 and points[-2][0] != delta:
             (d0, f0), (d1, f1) = points[-2], points[-1]
-            p = math.log(f1 / f0) / math.log(d1 / d0) if f1 > 0 and f1 != f0 else 1.5
+            p = math.log(f1 / f0) / math.log(d1 / d0) if f1 > 0 and f1 != f0 else 1.0
             nxt = d1 * (load / f1) ** (1 / p) if p > 0 else 0.5 * (lo + hi)
         else:
-            nxt = delta * (load / fz) ** (1 / 1.5) if fz > 0 else 2 * delta
+            nxt = delta * load / fz if fz > 0 else 2 * delta  # one point: F ∝ δ (p ≈ 1 near a solution)
         delta = nxt if lo < nxt < hi else 0.5 * (lo + hi)
     raise ConvergenceError(
         f"rolling resistance: no deflection carries the load {load:g} N within {LOAD_RTOL:g} after "
