@@ -128,6 +128,7 @@ def test_demo_writes_into_out_dir(tmp_path, capsys):
     rolled = json.loads((folder / "demo_roll.json").read_text())
     assert rolled["speed"]["km_h"] == pytest.approx(30.0) and rolled["time_step"]["source"] == "rule"
     assert max(rolled["force_z"]) - min(rolled["force_z"]) > np.ptp(rolled["quasi_static"]["force_z"])
+    assert rolled["rolling_resistance"]["force"] > 0 and rolled["rolling_resistance"]["coefficient"] < 0.05
     diagram = json.loads((folder / "demo_campbell.json").read_text())
     assert (
         diagram["speed"][-1] == pytest.approx(300.0) and diagram["critical_speed_no_centrifugal_tension"]["km_h"] < 400

@@ -251,3 +251,28 @@ def default_contact_case_path():
     import ringtire
 
     return Path(ringtire.__file__).parent / "data" / "contact.toml"
+
+
+@pytest.mark.parametrize(
+    "argv, replace, message",
+    [
+        (["--speeds", "0,30"], None, "road speeds > 0"),
+        (["--loads", "0,1000"], None, "loads > 0"),
+        ([], ("[tread]\nthickness = 0.01       # m, h_t\nmodulus = 1.0e7", ""), "needs [tread]"),
+        ([], ("density = 1100.0", ""), "density"),
+        (["--speeds", "2000"], ('harmonics = 64', 'harmonics = 64\n[rotation]\nhoop_tension = "none"'),
+         "beyond the critical speed"),
+    ],
+)  # fmt: skip
+def test_resistance_command_bad_input_exits_2(tmp_path, capsys, argv, replace, message):
+    from ringtire.cli import main
+
+    text = default_contact_case_path().read_text()
+    if replace is not None:
+        assert replace[0] in text, replace[0]
+        text = text.replace(*replace)
+    case = tmp_path / "case.toml"
+    case.write_text(text)
+    assert main(["resistance", str(case), "--speeds", "30", "--loads", "1000", *argv]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], lines

@@ -28,6 +28,7 @@ from .exceptions import ParameterError
 from .io.config import Case, RollOptions, default_case, default_case_text, default_contact_case
 from .io.results import campbell_to_json, cleat_pass_to_json, roll_to_json, save_result, write_json
 from .params import Tire
+from .resistance import RollingResistance, roll_resistance
 from .rolling import KM_H, RollPlan, SpeedSweep, campbell_sweep, default_start, quasi_static_reference, roll
 from .solvers.results import ContactResult, DynamicResult, StaticResult
 from .solvers.static import solve_static
@@ -82,7 +83,8 @@ class Demo:
     ``contact`` the built-in contact case, its ``footprints`` at :data:`FOOTPRINT_DEFLECTIONS` on a flat road
     (``flat`` the one at :data:`CLEAT_DEFLECTION`) and the quasi-static pass ``passing`` at the road shifts
     ``positions`` [m]; ``rolling`` that case with foundation damping, its ``plan``, the ``rolled`` run and
-    its ``quasi`` static reference; ``sweep`` the Campbell diagram of the tire on a uniform foundation.
+    its ``quasi`` static reference and its steady rolling ``resistance``; ``sweep`` the Campbell diagram of the
+    tire on a uniform foundation.
     """
 
     case: Case
@@ -98,6 +100,7 @@ class Demo:
     rolled: DynamicResult
     quasi: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]
     sweep: SpeedSweep
+    resistance: RollingResistance | None = None
     files: tuple[Path, ...] = ()
 
 
@@ -136,8 +139,9 @@ def solve_demo() -> Demo:
         harmonics=CAMPBELL_HARMONICS,
     )
     return Demo(
-        case, collapsible, linear, contact, footprints, flat, positions, passing, rolling, plan, rolled, quasi, sweep
-    )
+        case, collapsible, linear, contact, footprints, flat, positions, passing, rolling, plan, rolled, quasi, sweep,
+        roll_resistance(rolling.tire, plan),
+    )  # fmt: skip
 
 
 def run_demo(out: Path, *, write_case: Path | None = None) -> Demo:
@@ -214,7 +218,7 @@ def _write(demo: Demo, out: Path, plotting: Any) -> list[Path]:
     files.append(write_json(doc, out / "demo_cleat_pass.json"))
 
     road, plan = demo.rolling.road, demo.plan
-    doc = roll_to_json(demo.rolled, plan, road=road, quasi=demo.quasi)
+    doc = roll_to_json(demo.rolled, plan, road=road, quasi=demo.quasi, resistance=demo.resistance)
     doc["case"] = f"{demo.contact.source} with c_r = {FOUNDATION_DAMPING:g} N s/m/rad"
     files.append(write_json(doc, out / "demo_roll.json"))
     axes = plotting.plot_roll(demo.rolled, plan, road=road, quasi=demo.quasi)

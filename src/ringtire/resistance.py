@@ -46,6 +46,7 @@ __all__ = [
     "dissipation",
     "RollingResistance",
     "rolling_resistance",
+    "roll_resistance",
     "ResistanceSweep",
     "resistance_sweep",
     "RESISTANCE_HARMONICS",
@@ -331,6 +332,15 @@ def rolling_resistance(
         road_power=_road_power(res, rot.speed),
         contact=res,
     )
+
+
+def roll_resistance(tire: Tire, plan: Any) -> RollingResistance:
+    """The steady rolling resistance on a flat road at a roll's speed, deflection, harmonics, grid, hoop tension
+    and rolling radius (a :class:`~ringtire.rolling.RollPlan`): the ``rolling_resistance`` of the roll JSON."""
+    return rolling_resistance(
+        tire, speed=plan.speed, deflection=plan.deflection, harmonics=plan.harmonics, grid_points=plan.grid_points,
+        hoop_tension_choice=plan.hoop_tension, radius=plan.rolling_radius,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)

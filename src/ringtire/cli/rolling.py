@@ -17,7 +17,7 @@ from ..io.results import (
     roll_summary_lines,
     roll_to_json,
 )
-from ..resistance import RESISTANCE_HARMONICS, resistance_sweep, rolling_resistance
+from ..resistance import RESISTANCE_HARMONICS, resistance_sweep, roll_resistance
 from ..rolling import KM_H, campbell_sweep, quasi_static_reference, roll
 from ..version import __version__
 from .core import (
@@ -143,10 +143,7 @@ def cmd_roll(args: argparse.Namespace) -> int:
     out(f"ringtire {__version__} roll: {describe_roll(case)}")
     result = roll(case.tire, case.road, plan, progress=args.progress)
     quasi = quasi_static_reference(case.tire, case.road, plan, result.t) if args.quasi_static else None
-    steady = rolling_resistance(
-        case.tire, speed=plan.speed, deflection=plan.deflection, harmonics=plan.harmonics,
-        grid_points=plan.grid_points, hoop_tension_choice=plan.hoop_tension, radius=plan.rolling_radius,
-    )  # fmt: skip
+    steady = roll_resistance(case.tire, plan)
     section(None, roll_summary_lines(result, plan, quasi, steady))
     extras = {"road": case.road, "quasi": quasi}
     document = partial(roll_to_json, result, plan, resistance=steady, **extras)
