@@ -125,23 +125,23 @@ def dissipation(state: Any) -> Dissipation:
     lever = np.array([0.0, 1.0, -h / 2])  # u_θ at the inner edge, where the foundation acts
     c_tangential = fnd.c_theta * np.outer(lever, lever)
     c_ring = damping_matrix(tire, foundation_radial=False) - c_tangential
-    weight = np.pi * (n * omega) ** 2
+    weight = np.pi * (n * omega) ** 2  # π n²Ω²: the viscous form per harmonic
 
-    def form(c: NDArray[Any]) -> float:
-        return float(np.sum(weight * np.einsum("ni,nij,nj->n", u.conj(), np.broadcast_to(c, (n.size, 3, 3)), u).real))
+    def form(c: NDArray[Any]) -> NDArray[np.float64]:
+        """U_nᴴ c U_n per harmonic, c (3, 3) or (N+1, 3, 3)."""
+        return np.einsum("ni,nij,nj->n", u.conj(), np.broadcast_to(c, (n.size, 3, 3)), u).real
 
     eta = tire.ring.loss_factor
     hysteretic = 0.0
-    if eta and omega:
-        k_ring = material_stiffness(tire, n)
-        hysteretic = float(np.sum(np.pi * np.abs(n * omega) * eta * np.einsum("ni,nij,nj->n", u.conj(), k_ring, u).real))
+    if eta and omega:  # π |nΩ| η U_nᴴ K_ring(n) U_n
+        hysteretic = float(np.sum(np.pi * np.abs(n * omega) * eta * form(material_stiffness(tire, n))))
     radial = 0.0
     if fnd.c_r and omega:
         m = state.theta.size
         dw = fourier.synthesize(1j * n * u[:, UR], m)
         kept = np.where(state.collapsed, fnd.law.retained, 1.0)
         radial = float(2 * np.pi / m * np.sum(kept * fnd.c_r * (omega * dw) ** 2))
-    return Dissipation(form(c_ring), hysteretic, radial, form(c_tangential))
+    return Dissipation(float(weight @ form(c_ring)), hysteretic, radial, float(weight @ form(c_tangential)))
 
 
 @dataclass(frozen=True, eq=False)
