@@ -276,3 +276,17 @@ def test_resistance_command_bad_input_exits_2(tmp_path, capsys, argv, replace, m
     assert main(["resistance", str(case), "--speeds", "30", "--loads", "1000", *argv]) == 2
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], lines
+
+
+def test_ring_dampers_react_on_the_hub_in_steady_rolling():
+    # The ring's viscous dampers act on material rates relative to the rotating hub frame (docs/model.md §12.1):
+    # in steady rolling their resultant reaches the hub, which then balances the road's force again.
+    tire = demo_tire("linear", {"damping_r": 5e3, "damping_theta": 5e3}, c_r=0.0)
+    rr = rolling_resistance(tire, speed=SPEED, deflection=0.02)
+    st = rr.contact.static
+    ring_part = st.ring_damping_force()
+    assert np.abs(ring_part).max() > 0
+    assert st.hub_force == pytest.approx(rr.contact.force, rel=1e-10, abs=1e-10 * rr.load)
+    # At rest the same dampers exert nothing.
+    at_rest = solve_static(tire, GaussianLoad(radial=-1000.0, sigma=0.05), harmonics=16)
+    assert not at_rest.ring_damping_force().any()
