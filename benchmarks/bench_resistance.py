@@ -17,7 +17,7 @@ import time
 from ringtire.io.config import default_contact_case
 from ringtire.resistance import rolling_resistance
 
-SPEED, LOAD, REPEAT = 60 / 3.6, 2000.0, 5
+SPEED, LOAD, REPEAT = 60 / 3.6, 2000.0, 9
 
 
 def tire(kind: str):

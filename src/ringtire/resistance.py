@@ -253,6 +253,9 @@ def _load_search(tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], 
     lo, hi = 0.0, r_t  # F_z(lo) < load < F_z(hi) (no contact at δ = 0)
     points: list[tuple[float, float]] = []
     delta = guess if guess is not None and 0 < guess < r_t else FIRST_DEFLECTION * r_t
+    # Each solve starts from the last one's contact and collapsed sets, through the contact driver's warm-start
+    # hook (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
+    kw = {**kw, "_warm": {}}
     for _ in range(MAX_LOAD_SOLVES):
         res = _steady_contact(tire, delta, rotation_at(delta), kw)
         fz = res.force[1]
