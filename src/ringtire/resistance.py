@@ -22,8 +22,8 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 import math
-import warnings
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -32,13 +32,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .contact import solve_contact
-from .exceptions import ConvergenceError, ModelValidityWarning, ParameterError
+from .exceptions import ConvergenceError, ParameterError
 from .model import harmonics as fourier
 from .model.loss import material_stiffness
 from .model.ring import UR, damping_matrix
 from .model.rotating import HOOP_TENSIONS, Rotation
 from .params import Tire
-from .rolling import KM_H, NEAR_CRITICAL
+from .rolling import check_against_critical
 from .solvers.modal import critical_speed
 
 __all__ = [
@@ -208,25 +208,14 @@ def _critical(tire: Tire, hoop: str) -> Any:
         raise ParameterError("Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)")
     if hoop not in HOOP_TENSIONS:
         raise ParameterError(f"hoop_tension = {hoop!r}: must be one of {', '.join(map(repr, HOOP_TENSIONS))}")
-    return critical_speed(tire, hoop_tension=hoop, radius=tire.outer_radius)
+    return critical_speed(tire, hoop_tension=hoop)
 
 
 def _check_speed(tire: Tire, speed: float, radius: float, hoop: str) -> None:
-    """Refuse Ω = −V/r at or beyond the critical angular speed (no steady rolling, docs/model.md §12.4); warn
-    above NEAR_CRITICAL of it (as :func:`ringtire.rolling.check_speed`, with the critical speed cached)."""
+    """:func:`ringtire.rolling.check_speed` with the critical speed computed once per tire (Ω_c does not
+    depend on the radius, which only converts it to a road speed)."""
     crit = _critical(tire, hoop)
-    omega = speed / radius
-    if crit is None:
-        return
-    text = (
-        f"speed {speed / KM_H:.4g} km/h (|Ω| = {omega:.4g} rad/s at rolling radius {radius:.4g} m) vs the critical "
-        f"|Ω| = {abs(crit.omega):.4g} rad/s (n = {crit.n}, hoop_tension = {hoop!r})"
-    )
-    if omega >= abs(crit.omega):
-        raise ParameterError(f"{text}: beyond the critical speed no steady rolling solution exists (docs/model.md §12.4)")
-    if omega > NEAR_CRITICAL * abs(crit.omega):
-        warnings.warn(f"{text}: above {NEAR_CRITICAL:.0%} of it the steady response grows towards a standing wave",
-                      ModelValidityWarning, stacklevel=3)  # fmt: skip
+    check_against_critical(speed, radius, None if crit is None else dataclasses.replace(crit, radius=radius), hoop)
 
 
 def _steady_contact(tire: Tire, delta: float, rotation: Rotation, kw: dict[str, Any]) -> Any:

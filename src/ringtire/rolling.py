@@ -55,6 +55,7 @@ __all__ = [
     "roll",
     "quasi_static_reference",
     "check_speed",
+    "check_against_critical",
     "ray_spacing",
     "shortest_feature",
     "default_time_step",
@@ -204,8 +205,15 @@ def check_speed(tire: Tire, speed: float, *, radius: float, hoop_tension_choice:
     omega = -speed / radius
     hoop_tension(tire, Rotation(speed=omega, hoop_tension=hoop_tension_choice))  # the breathing limit, if any
     crit = critical_speed(tire, hoop_tension=hoop_tension_choice, radius=radius)  # its own cut-off rule
+    return check_against_critical(speed, radius, crit, hoop_tension_choice)
+
+
+def check_against_critical(speed: float, radius: float, crit: Any, hoop_tension_choice: str) -> Any:
+    """``crit`` (a CriticalSpeed at ``radius``, or None) after refusing the road speed ``speed`` [m/s] at or beyond
+    it and warning above NEAR_CRITICAL of it (:func:`check_speed`, for a caller that has the critical speed)."""
     if crit is None:
         return None
+    omega = -speed / radius
     text = (
         f"{speed / KM_H:.4g} km/h ({speed:.4g} m/s, Ω = {omega:.4g} rad/s at rolling radius {radius:.4g} m) vs the "
         f"critical speed {crit.speed / KM_H:.4g} km/h (n = {crit.n}, hoop_tension = {hoop_tension_choice!r}, same radius)"
