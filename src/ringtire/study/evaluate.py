@@ -1,0 +1,106 @@
+"""One batch of designs → their outputs and status: the task a worker runs.
+
+:func:`evaluate_batch` reads every design's case (the base case with the varied keys set), computes the
+outputs the study asks for (:mod:`ringtire.study.outputs`: the load outputs and the critical speed per
+design, the frequencies and the mass vectorised over the batch) and records per design its status: ``"ok"``,
+``"warning: ..."`` (the values stand; the model warned, e.g. a deflection beyond the small-displacement
+range) or ``"error: ..."`` (a design that is invalid or did not converge: its values are NaN, the message
+kept). It runs on one BLAS thread and depends only on its arguments, so a batch gives the same numbers
+wherever it runs.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..engine.threads import single_threaded
+from ..exceptions import ModelValidityWarning, RingtireError
+from .outputs import LOAD_OUTPUTS, OUTPUTS, batch_frequencies, critical_road_speed, load_outputs, ring_mass
+from .spec import Study
+
+__all__ = ["Batch", "evaluate_batch", "output_shape", "FAILURES"]
+
+#: What a design may raise and still be a failed design rather than a failed study: the library's own errors
+#: and the numerical ones of numpy and scipy (a singular matrix, a root search that finds no bracket).
+FAILURES = (RingtireError, ValueError, ArithmeticError, np.linalg.LinAlgError, RuntimeError)
+
+
+@dataclass(frozen=True)
+class Batch:
+    """The outputs of designs ``index`` (a sorted int array): ``values[name]`` of shape (designs,) or, for a
+    modal output, (designs, modes + 1); ``status`` one text per design."""
+
+    index: np.ndarray
+    values: dict[str, np.ndarray]
+    status: tuple[str, ...]
+
+
+def output_shape(study: Study, name: str) -> tuple[int, ...]:
+    """The per-design shape of output ``name``: () or (modes + 1,)."""
+    return (study.modes + 1,) if OUTPUTS[name].modal else ()
+
+
+def _message(err: BaseException) -> str:
+    return f"error: {type(err).__name__}: {' '.join(str(err).split())}"
+
+
+@single_threaded
+def evaluate_batch(study: Study, designs: dict[str, np.ndarray], index: np.ndarray) -> Batch:
+    """The outputs of the designs whose varied values are ``designs`` (arrays of len(index))."""
+    size = len(index)
+    values = {k: np.full((size, *output_shape(study, k)), math.nan) for k in study.outputs}
+    status = ["ok"] * size
+    cases: list[Any] = [None] * size
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ModelValidityWarning)
+        for i in range(size):
+            start = len(caught)
+            try:
+                cases[i] = study.case({k: v[i] for k, v in designs.items()})
+                _per_design(study, cases[i], values, i)
+            except FAILURES as err:
+                status[i] = _message(err)
+                for v in values.values():
+                    v[i] = math.nan
+            if status[i] == "ok" and len(caught) > start:
+                status[i] = "warning: " + " ".join(str(caught[start].message).split())
+    good = [i for i in range(size) if cases[i] is not None and not status[i].startswith("error")]
+    if "frequencies" in study.outputs and good:
+        _frequencies(study, cases, good, values, status)
+    if "mass" in study.outputs:
+        for i in good:
+            values["mass"][i] = ring_mass(cases[i].tire)
+    return Batch(index=np.asarray(index), values=values, status=tuple(status))
+
+
+def _per_design(study: Study, case: Any, values: dict[str, np.ndarray], i: int) -> None:
+    """The outputs computed design by design: the load outputs and the critical speed."""
+    wanted = [k for k in study.outputs if k in LOAD_OUTPUTS]
+    if wanted:
+        got = load_outputs(case, study.load, study.contact, study.load_scale)
+        for k in wanted:
+            values[k][i] = got[k]
+    if "critical_speed" in study.outputs:
+        values["critical_speed"][i] = critical_road_speed(case)
+
+
+def _frequencies(study: Study, cases: list[Any], good: list[int], values: dict[str, np.ndarray], status: list[str]) -> None:
+    """The frequencies of the batch's valid designs at once; a stack that fails is redone design by design
+    so that the failure is the one design's."""
+    try:
+        values["frequencies"][good] = batch_frequencies([cases[i].tire for i in good], study.modes)
+        return
+    except FAILURES:
+        pass
+    for i in good:
+        try:
+            values["frequencies"][i] = batch_frequencies([cases[i].tire], study.modes)[0]
+        except FAILURES as err:
+            status[i] = _message(err)
+            for v in values.values():
+                v[i] = math.nan

@@ -1,0 +1,219 @@
+"""Running a study: its designs in batches, on this machine's cores or on a Dask cluster.
+
+The designs are cut into batches of :data:`BATCH_SIZE` (hundreds per task, so that a scheduler's
+per-task overhead, about a millisecond, is small beside the batch); each batch is one call of
+:func:`~ringtire.study.evaluate.evaluate_batch`, run
+
+* in this process (``workers=1``),
+* in a pool of worker processes (``workers=N``, default all cores; :mod:`concurrent.futures`), each on
+  one BLAS thread, or
+* on a Dask cluster (``client=`` a :class:`dask.distributed.Client`, or ``scheduler="tcp://host:8786"``).
+
+A batch depends only on the study and its design numbers, so every way gives the same Dataset, bit for bit.
+With ``out``, finished batches are kept in ``OUT.parts/`` as they finish (:mod:`ringtire.study.store`) and
+``resume=True`` recomputes only the missing ones.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections.abc import Callable, Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..exceptions import ParameterError
+from .dataset import build_dataset, count_status, write_netcdf, write_zarr
+from .evaluate import Batch, evaluate_batch
+from .sampling import design_values
+from .spec import Study, read_study
+from .store import PartStore
+
+__all__ = ["run", "batches_of", "BATCH_SIZE", "SCHEDULER_TIMEOUT", "connect", "summary_lines"]
+
+#: Designs per batch (a task): a few hundred designs take 0.1-10 s, against ~1 ms of scheduling per task.
+BATCH_SIZE = 200
+#: Seconds to wait for a Dask scheduler to answer.
+SCHEDULER_TIMEOUT = 10.0
+
+
+def batches_of(size: int, batch_size: int) -> list[np.ndarray]:
+    """The design numbers of each batch: consecutive runs of ``batch_size`` (the last one shorter)."""
+    return [np.arange(s, min(s + batch_size, size)) for s in range(0, size, batch_size)]
+
+
+def connect(address: str) -> Any:
+    """A :class:`dask.distributed.Client` of the scheduler at ``address``.
+
+    Raises
+    ------
+    ParameterError
+        No scheduler answers there within :data:`SCHEDULER_TIMEOUT` seconds.
+    ImportError
+        dask.distributed is not installed.
+    """
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise ImportError('--scheduler needs dask.distributed: pip install "ringtire[cluster]"') from None
+    try:
+        return Client(address, timeout=SCHEDULER_TIMEOUT)
+    except (OSError, TimeoutError, ValueError) as err:
+        raise ParameterError(
+            f"--scheduler {address}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
+            f"({type(err).__name__})"
+        ) from None
+
+
+def _single_thread_worker() -> None:
+    """Initialiser of a local worker process: one BLAS thread (the solvers' blocks are 3 × 3 to 9 × 9)."""
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+
+
+def _local(study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], workers: int) -> Iterator[tuple[int, Batch]]:
+    if workers == 1:
+        for k, designs, index in tasks:
+            yield k, evaluate_batch(study, designs, index)
+        return
+    with ProcessPoolExecutor(max_workers=workers, initializer=_single_thread_worker) as pool:
+        pending = {pool.submit(evaluate_batch, study, d, i): k for k, d, i in tasks}
+        try:
+            while pending:
+                done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for f in done:
+                    yield pending.pop(f), f.result()
+        finally:
+            for f in pending:
+                f.cancel()
+
+
+def _dask(study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], client: Any) -> Iterator[tuple[int, Batch]]:
+    from dask.distributed import as_completed
+
+    shared = client.scatter(study, broadcast=True)
+    futures = {client.submit(evaluate_batch, shared, d, i, pure=False): k for k, d, i in tasks}
+    try:
+        for f in as_completed(futures):
+            yield futures[f], f.result()
+    finally:
+        client.cancel(list(futures))
+
+
+def run(
+    study: Study | str | Path,
+    *,
+    out: str | Path | None = None,
+    zarr: str | Path | None = None,
+    workers: int | None = None,
+    client: Any = None,
+    scheduler: str | None = None,
+    batch_size: int = BATCH_SIZE,
+    resume: bool = False,
+    force: bool = False,
+    progress: bool | None = None,
+    on_batch: Callable[[int, Batch], None] | None = None,
+) -> Any:
+    """Run a study (a :class:`~ringtire.study.spec.Study` or a study file) → its :class:`xarray.Dataset`.
+
+    Parameters
+    ----------
+    out, zarr
+        Write the results as NetCDF at ``out`` and/or as a Zarr store at ``zarr``. Existing files are kept
+        unless ``force``; with ``out`` the finished batches are kept in ``OUT.parts/`` until the end.
+    workers
+        Local worker processes (default: all cores; 1: this process). Ignored with a Dask cluster.
+    client, scheduler
+        A :class:`dask.distributed.Client`, or the address of a scheduler to connect to.
+    batch_size
+        Designs per task.
+    resume
+        Keep the batches already in ``OUT.parts/`` (of the same study) and compute only the others.
+    progress
+        A progress bar (designs per second, time left); default: on a terminal.
+    on_batch
+        Called with (batch number, batch) as each batch finishes (after it is stored).
+
+    Raises
+    ------
+    ParameterError
+        An output file that exists (without ``force``), a store of another study, an unanswering scheduler.
+    """
+    if not isinstance(study, Study):
+        study = read_study(study)
+    if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
+        raise ParameterError(f"batch_size = {batch_size!r}: must be an integer >= 1")
+    for path in (out, zarr):
+        if path is not None and Path(path).exists() and not force:
+            raise ParameterError(f"{path} exists: give --force to overwrite it")
+    designs = design_values(study)
+    plan = batches_of(study.size, batch_size)
+    store = None if out is None else PartStore(f"{out}.parts", study, batch_size, resume=resume, force=force)
+    finished: dict[int, Batch] = {}
+    if store is not None:
+        finished = {k: store.read(k) for k in sorted(store.done()) if k < len(plan)}
+    tasks = [(k, {n: v[idx] for n, v in designs.items()}, idx) for k, idx in enumerate(plan) if k not in finished]
+    own_client = None
+    if client is None and scheduler is not None:
+        client = own_client = connect(scheduler)
+    if workers is None:
+        workers = os.cpu_count() or 1
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ParameterError(f"--workers {workers!r}: must be an integer >= 1")
+    runner = _dask(study, tasks, client) if client is not None else _local(study, tasks, min(workers, max(len(tasks), 1)))
+    start = time.perf_counter()
+    try:
+        with _progress_bar(study.size, sum(len(b.index) for b in finished.values()), progress) as bar:
+            for k, batch in runner:
+                if store is not None:
+                    store.write(k, batch)
+                finished[k] = batch
+                bar.update(len(batch.index))
+                if on_batch is not None:
+                    on_batch(k, batch)
+    finally:
+        if own_client is not None:
+            own_client.close()
+    ds = build_dataset(study, designs, [finished[k] for k in sorted(finished)])
+    ds.attrs["wall_time_s"] = time.perf_counter() - start
+    if out is not None:
+        write_netcdf(ds, out)
+    if zarr is not None:
+        write_zarr(ds, zarr)
+    if store is not None:
+        store.remove()
+    return ds
+
+
+def _progress_bar(total: int, initial: int, progress: bool | None) -> Any:
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total, initial=initial, unit="design", disable=None if progress is None else not progress,
+        smoothing=0.1, dynamic_ncols=True, leave=False,
+    )  # fmt: skip
+
+
+def summary_lines(ds: Any) -> list[str]:
+    """The summary of a study's results: designs, failures, time and speed, each output's range."""
+    counts = count_status([str(s) for s in np.asarray(ds["status"]).ravel()])
+    wall = float(ds.attrs.get("wall_time_s", math.nan))
+    n = int(ds.attrs["designs"])
+    lines = [
+        f"{n} designs ({ds.attrs['method']}): {counts['ok']} ok, {counts['warning']} with warnings, "
+        f"{counts['error']} failed (NaN, see the status variable)",
+        f"{wall:.3g} s, {n / wall if wall > 0 else math.inf:.4g} designs/s",
+    ]
+    for name, var in ds.data_vars.items():
+        if name == "status":
+            continue
+        v = np.asarray(var, dtype=float)
+        finite = v[np.isfinite(v)]
+        shown = f"{finite.min():.6g} .. {finite.max():.6g}" if finite.size else "no finite value"
+        lines.append(f"{name}: {shown} {var.attrs['units']}")
+    return lines
