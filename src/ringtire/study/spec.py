@@ -304,6 +304,8 @@ def _quantity(value: Any, unit: str, *, where: str) -> float:
 
 
 def _count(value: Any, where: str, what: str) -> int:
+    if value is None:
+        raise ParameterError(f"{where} is missing: give {what}")
     if isinstance(value, bool) or not isinstance(value, int):
         raise ParameterError(f"{where} = {show_value(value)}: expected an integer, {what}")
     if value < 1:
