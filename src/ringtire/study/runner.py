@@ -151,6 +151,13 @@ def run(
     for path in (out, zarr):
         if path is not None and Path(path).exists() and not force:
             raise ParameterError(f"{path} exists: give --force to overwrite it")
+    if workers is None:
+        workers = os.cpu_count() or 1
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ParameterError(f"--workers {workers!r}: must be an integer >= 1")
+    own_client = None
+    if client is None and scheduler is not None:
+        client = own_client = connect(scheduler)
     designs = design_values(study)
     plan = batches_of(study.size, batch_size)
     store = None if out is None else PartStore(f"{out}.parts", study, batch_size, resume=resume, force=force)
@@ -158,13 +165,6 @@ def run(
     if store is not None:
         finished = {k: store.read(k) for k in sorted(store.done()) if k < len(plan)}
     tasks = [(k, {n: v[idx] for n, v in designs.items()}, idx) for k, idx in enumerate(plan) if k not in finished]
-    own_client = None
-    if client is None and scheduler is not None:
-        client = own_client = connect(scheduler)
-    if workers is None:
-        workers = os.cpu_count() or 1
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ParameterError(f"--workers {workers!r}: must be an integer >= 1")
     runner = _dask(study, tasks, client) if client is not None else _local(study, tasks, min(workers, max(len(tasks), 1)))
     start = time.perf_counter()
     try:
