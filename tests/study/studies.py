@@ -33,5 +33,6 @@ def write_study(folder: Path, body: str, base: str = STATIC_BASE, name: str = "s
     path.write_text('base = "base.toml"\n' + body, encoding="utf-8")
     return path
 
+
 #: The flat-road contact tire of examples/studies (a [tread], flat road, 3 kN).
 CONTACT_BASE = (ROOT / "examples" / "studies" / "npt_contact.toml").read_text(encoding="utf-8")

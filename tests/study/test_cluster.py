@@ -36,9 +36,12 @@ load = "1.5 kN"
 def test_local_cluster_equals_local_run(tmp_path):
     study = read_study(write_study(tmp_path, STUDY))
     local = run(study, workers=1, batch_size=32)
-    with distributed.LocalCluster(
-        n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None, processes=True
-    ) as cluster, distributed.Client(cluster) as client:
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None, processes=True
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
         remote = run(study, client=client, batch_size=32, out=tmp_path / "d.nc")
     for ds in (local, remote):
         ds.attrs.pop("wall_time_s")

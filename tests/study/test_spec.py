@@ -68,12 +68,21 @@ BAD = [
     ('[vary]\n"ring.thickness" = { from = "30 mm", to = "15 mm", points = 3 }\n', "from must be <= to"),
     ('[vary]\n"ring.thickness" = { from = "15 mm", to = "30 mm", points = 0 }\n', "points = 0: must be >= 1"),
     ('[vary]\n"ring.thickness" = []\n', "zero points"),
-    ('[vary]\n"ring.thickness" = { from = "15 mm", to = "30 mm" }\n', "points is missing: give the grid points of this axis"),
-    ('[sample]\nmethod = "lhs"\npoints = 0\n[vary]\n"ring.thickness" = { from = "1 mm", to = "3 mm" }\n', "must be >= 1"),
-    ('[vary]\n"ring.thickness" = { from = "-1 mm", to = "3 mm", points = 2 }\n', "Ring.thickness = -0.001 m: must be > 0"),
+    (
+        '[vary]\n"ring.thickness" = { from = "15 mm", to = "30 mm" }\n',
+        "points is missing: give the grid points of this axis",
+    ),
+    (
+        '[sample]\nmethod = "lhs"\npoints = 0\n[vary]\n"ring.thickness" = { from = "1 mm", to = "3 mm" }\n',
+        "must be >= 1",
+    ),
+    (
+        '[vary]\n"ring.thickness" = { from = "-1 mm", to = "3 mm", points = 2 }\n',
+        "Ring.thickness = -0.001 m: must be > 0",
+    ),
     ('[vary]\n"foundation.kind" = ["linear", "springy"]\n', "must be one of"),
     ('[vary]\n"foundation.kind" = { from = 1, to = 2, points = 2 }\n', "give a list, not a range"),
-    ('[sample]\nmethod = "halton"\n[vary]\n"ring.thickness" = [0.02]\n', "method = \"halton\": must be one of"),
+    ('[sample]\nmethod = "halton"\n[vary]\n"ring.thickness" = [0.02]\n', 'method = "halton": must be one of'),
 ]
 
 
@@ -89,7 +98,7 @@ def test_bad_study_is_one_line_exit_2(tmp_path, capsys, body, message):
 
 
 BAD_OUTPUTS = [
-    ('[outputs]\nkeys = ["stiffness"]\n', "unknown output \"stiffness\""),
+    ('[outputs]\nkeys = ["stiffness"]\n', 'unknown output "stiffness"'),
     ('[outputs]\nkeys = ["mass"]\n[targets]\nhub_deflection = "20 mm"\n', "does not compute"),
     ('[outputs]\nkeys = ["mass"]\n[targets]\nmass = "2 m"\n', "expected a quantity (kg)"),
     ('[outputs]\nkeys = ["hub_deflection"]\n', "load is missing"),

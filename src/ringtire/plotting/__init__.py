@@ -14,8 +14,8 @@ counter-clockwise (:mod:`ringtire.plotting.common`).
 Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~ringtire.plotting.dynamic`
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
-rolling), :mod:`~ringtire.plotting.common` (what they share). Everything public is importable from
-``ringtire.plotting``.
+rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.common` (what they
+share). Everything public is importable from ``ringtire.plotting``.
 
 References
 ----------
@@ -64,6 +64,7 @@ from .static import (
     plot_load_density,
     static_figure,
 )
+from .study import plot_pareto, plot_response_map, plot_scatter_matrix, plot_sensitivity, study_figure
 
 __all__ = [
     "plot_deformed",
@@ -94,6 +95,11 @@ __all__ = [
     "plot_roll",
     "campbell_figure",
     "contact_window",
+    "plot_response_map",
+    "plot_scatter_matrix",
+    "plot_sensitivity",
+    "plot_pareto",
+    "study_figure",
     "save_figure",
     "require_matplotlib",
     "auto_scale",

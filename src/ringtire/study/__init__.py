@@ -19,4 +19,15 @@ from .runner import BATCH_SIZE, run, summary_lines
 from .sampling import design_values
 from .spec import Axis, Study, parse_study, read_study
 
-__all__ = ["run", "read_study", "parse_study", "Study", "Axis", "OUTPUTS", "Output", "BATCH_SIZE", "design_values", "summary_lines"]
+__all__ = [
+    "run",
+    "read_study",
+    "parse_study",
+    "Study",
+    "Axis",
+    "OUTPUTS",
+    "Output",
+    "BATCH_SIZE",
+    "design_values",
+    "summary_lines",
+]

@@ -89,7 +89,9 @@ def _per_design(study: Study, case: Any, values: dict[str, np.ndarray], i: int) 
         values["critical_speed"][i] = critical_road_speed(case)
 
 
-def _frequencies(study: Study, cases: list[Any], good: list[int], values: dict[str, np.ndarray], status: list[str]) -> None:
+def _frequencies(
+    study: Study, cases: list[Any], good: list[int], values: dict[str, np.ndarray], status: list[str]
+) -> None:
     """The frequencies of the batch's valid designs at once; a stack that fails is redone design by design
     so that the failure is the one design's."""
     try:

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -269,4 +269,3 @@ def critical_road_speed(case: Any) -> float:
 
     found = critical_speed(case.tire, hoop_tension=case.hoop_tension, radius=case.rolling_radius())
     return math.inf if found is None else found.speed
-

@@ -30,6 +30,7 @@ from ..exceptions import ParameterError
 from .dataset import build_dataset, count_status, write_netcdf, write_zarr
 from .evaluate import Batch, evaluate_batch
 from .sampling import design_values
+from .sensitivity import analyze, sensitivity_study
 from .spec import Study, read_study
 from .store import PartStore
 
@@ -64,8 +65,7 @@ def connect(address: str) -> Any:
         return Client(address, timeout=SCHEDULER_TIMEOUT)
     except (OSError, TimeoutError, ValueError) as err:
         raise ParameterError(
-            f"--scheduler {address}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
-            f"({type(err).__name__})"
+            f"--scheduler {address}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s ({type(err).__name__})"
         ) from None
 
 
@@ -76,7 +76,9 @@ def _single_thread_worker() -> None:
     threadpool_limits(1)
 
 
-def _local(study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], workers: int) -> Iterator[tuple[int, Batch]]:
+def _local(
+    study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], workers: int
+) -> Iterator[tuple[int, Batch]]:
     if workers == 1:
         for k, designs, index in tasks:
             yield k, evaluate_batch(study, designs, index)
@@ -93,7 +95,9 @@ def _local(study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarra
                 f.cancel()
 
 
-def _dask(study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], client: Any) -> Iterator[tuple[int, Batch]]:
+def _dask(
+    study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], client: Any
+) -> Iterator[tuple[int, Batch]]:
     from dask.distributed import as_completed
 
     shared = client.scatter(study, broadcast=True)
@@ -117,6 +121,7 @@ def run(
     resume: bool = False,
     force: bool = False,
     progress: bool | None = None,
+    sensitivity: str | None = None,
     on_batch: Callable[[int, Batch], None] | None = None,
 ) -> Any:
     """Run a study (a :class:`~ringtire.study.spec.Study` or a study file) → its :class:`xarray.Dataset`.
@@ -136,6 +141,9 @@ def run(
         Keep the batches already in ``OUT.parts/`` (of the same study) and compute only the others.
     progress
         A progress bar (designs per second, time left); default: on a terminal.
+    sensitivity
+        ``"sobol"`` or ``"morris"``: the designs are that method's sample of the axes
+        (:mod:`ringtire.study.sensitivity`) and the Dataset also holds the indices over (output, parameter).
     on_batch
         Called with (batch number, batch) as each batch finishes (after it is stored).
 
@@ -146,6 +154,8 @@ def run(
     """
     if not isinstance(study, Study):
         study = read_study(study)
+    if sensitivity is not None:
+        study = sensitivity_study(study, sensitivity)
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise ParameterError(f"batch_size = {batch_size!r}: must be an integer >= 1")
     for path in (out, zarr):
@@ -165,7 +175,9 @@ def run(
     if store is not None:
         finished = {k: store.read(k) for k in sorted(store.done()) if k < len(plan)}
     tasks = [(k, {n: v[idx] for n, v in designs.items()}, idx) for k, idx in enumerate(plan) if k not in finished]
-    runner = _dask(study, tasks, client) if client is not None else _local(study, tasks, min(workers, max(len(tasks), 1)))
+    runner = (
+        _dask(study, tasks, client) if client is not None else _local(study, tasks, min(workers, max(len(tasks), 1)))
+    )
     start = time.perf_counter()
     try:
         with _progress_bar(study.size, sum(len(b.index) for b in finished.values()), progress) as bar:
@@ -181,6 +193,12 @@ def run(
             own_client.close()
     ds = build_dataset(study, designs, [finished[k] for k in sorted(finished)])
     ds.attrs["wall_time_s"] = time.perf_counter() - start
+    if sensitivity is not None:
+        import xarray as xr
+
+        indices = analyze(study, ds)
+        ds = xr.merge([ds, indices], combine_attrs="override")
+        ds.attrs.update({f"sensitivity_{k}": v for k, v in indices.attrs.items()})
     if out is not None:
         write_netcdf(ds, out)
     if zarr is not None:
@@ -210,7 +228,7 @@ def summary_lines(ds: Any) -> list[str]:
         f"{wall:.3g} s, {n / wall if wall > 0 else math.inf:.4g} designs/s",
     ]
     for name, var in ds.data_vars.items():
-        if name == "status":
+        if name == "status" or "output" in var.dims:
             continue
         v = np.asarray(var, dtype=float)
         finite = v[np.isfinite(v)]

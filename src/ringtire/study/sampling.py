@@ -38,6 +38,11 @@ def unit_sample(method: str, points: int, dims: int, seed: int) -> np.ndarray:
 
 def design_values(study: Study) -> dict[str, np.ndarray]:
     """The value of every varied key in every design, each an array of ``study.size`` (designs in order)."""
+    if study.method.startswith("sensitivity-"):
+        from .sensitivity import unit_points
+
+        u = unit_points(study)
+        return {a.key: a.from_unit(u[:, j]) for j, a in enumerate(study.axes)}
     if study.sampled:
         u = unit_sample(study.method, study.points, len(study.axes), study.seed)
         return {a.key: a.from_unit(u[:, j]) for j, a in enumerate(study.axes)}

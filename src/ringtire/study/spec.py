@@ -168,7 +168,10 @@ class Study:
     def fingerprint(self) -> str:
         """A digest of what decides the results (the study's and the base case's text, the outputs): a resumed
         store must have the same."""
-        payload = json.dumps({"study": self.text, "base": self.base_text, "outputs": list(self.outputs)})
+        payload = json.dumps(
+            {"study": self.text, "base": self.base_text, "outputs": list(self.outputs), "method": self.method,
+             "points": self.points}
+        )  # fmt: skip
         return hashlib.sha256(payload.encode()).hexdigest()[:16]
 
     def case_data(self, values: Mapping[str, Any]) -> dict[str, Any]:
@@ -263,7 +266,7 @@ def parse_study(data: Mapping[str, Any], *, source: str, folder: str | Path, tex
     if study.size > MAX_DESIGNS:
         raise ParameterError(f"{source}: {study.size} designs: more than the {MAX_DESIGNS} a study holds")
     for axis in axes:  # each range end and list value must make a valid case
-        for value in (axis.values if axis.values is not None else (axis.low, axis.high)):
+        for value in axis.values if axis.values is not None else (axis.low, axis.high):
             study.case({axis.key: value})
 
     outputs = _table(data, "outputs", source, _OUTPUT_KEYS)
@@ -283,7 +286,9 @@ def parse_study(data: Mapping[str, Any], *, source: str, folder: str | Path, tex
     if isinstance(modes, bool) or not isinstance(modes, int) or not 1 <= modes <= 1000:
         raise ParameterError(f"{source}: [outputs] modes = {show_value(modes)}: must be an integer in 1..1000")
     keys = tuple(dict.fromkeys(keys))
-    contact, scale = check_outputs_fit(keys, base_case, load, varied={a.key for a in axes}, where=f"{source}: [outputs]")
+    contact, scale = check_outputs_fit(
+        keys, base_case, load, varied={a.key for a in axes}, where=f"{source}: [outputs]"
+    )
     targets = parse_targets(_table(data, "targets", source, ()), keys, where=f"{source}: [targets]")
     return Study(
         source=source, text=text, base=str(base_path), base_text=base_text, base_data=base_data,
@@ -345,12 +350,14 @@ def _axis(key: Any, spec: Any, base_data: Mapping[str, Any], source: str, method
     if isinstance(spec, list):
         if not spec:
             raise ParameterError(f"{where} = []: zero points (give at least one value)")
-        values = tuple(v if (choices is not None or isinstance(v, bool)) else _quantity(v, unit, where=where) for v in spec)
+        values = tuple(
+            v if (choices is not None or isinstance(v, bool)) else _quantity(v, unit, where=where) for v in spec
+        )
         if integer and not all(float(v).is_integer() for v in values):
             raise ParameterError(f"{where} = {show_value(spec)}: expected integers")
         return Axis(key=key, unit=unit, values=tuple(int(v) if integer else v for v in values), integer=integer)
     if not isinstance(spec, Mapping):
-        raise ParameterError(f'{where} = {show_value(spec)}: expected a list or a range {{ from = ..., to = ... }}')
+        raise ParameterError(f"{where} = {show_value(spec)}: expected a list or a range {{ from = ..., to = ... }}")
     if choices is not None:
         raise ParameterError(f"{where}: a choice ({', '.join(map(repr, choices))}): give a list, not a range")
     bad = [k for k in spec if k not in _RANGE_KEYS]
@@ -367,7 +374,7 @@ def _axis(key: Any, spec: Any, base_data: Mapping[str, Any], source: str, method
     if scale not in SCALES:
         raise ParameterError(f"{where} scale = {show_value(scale)}: must be one of {', '.join(SCALES)}")
     if scale == "log" and not low > 0:
-        raise ParameterError(f"{where}: scale = \"log\" needs from > 0, got {low:g} {unit}")
+        raise ParameterError(f'{where}: scale = "log" needs from > 0, got {low:g} {unit}')
     points = spec.get("points")
     if method == "grid" or points is not None:
         points = _count(points, f"{where} points", "the grid points of this axis")

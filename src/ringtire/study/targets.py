@@ -7,6 +7,7 @@
     peak_pressure = { max = "250 kPa" }      # at most (min = ... at least; both: a band)
     mass = "min"                             # an objective: "min" or "max"
     frequencies = { n = 2, min = "40 Hz" }   # a modal output names its wave number n
+    # frequencies = { n = 3, goal = "max" }  # an objective on a modal output
 
 :func:`parse_targets` checks them against the outputs the study computes.
 """
@@ -54,7 +55,10 @@ class Target:
             return f"{self.label}: {self.objective}imise"
         if self.equal is not None:
             return f"{self.label} = {self.equal:g} {unit}"
-        parts = [f">= {self.low:g}" if math.isfinite(self.low) else "", f"<= {self.high:g}" if math.isfinite(self.high) else ""]
+        parts = [
+            f">= {self.low:g}" if math.isfinite(self.low) else "",
+            f"<= {self.high:g}" if math.isfinite(self.high) else "",
+        ]
         return f"{self.label} {' and '.join(p for p in parts if p)} {unit}"
 
 
@@ -77,17 +81,24 @@ def parse_targets(table: Mapping[str, Any], computed: Sequence[str], *, where: s
         unit = OUTPUTS[name].unit
         n = None
         if isinstance(spec, Mapping):
-            bad = [k for k in spec if k not in ("min", "max", "n", "equal")]
+            bad = [k for k in spec if k not in ("min", "max", "n", "equal", "goal")]
             if bad:
-                raise ParameterError(f"{at}: unknown key {show_key(bad[0])} (keys: min, max, equal, n)")
+                raise ParameterError(f"{at}: unknown key {show_key(bad[0])} (keys: min, max, equal, goal, n)")
             n = spec.get("n")
             if OUTPUTS[name].modal and (isinstance(n, bool) or not isinstance(n, int) or n < 0):
                 raise ParameterError(f"{at}: n = {show_value(n)}: a modal output's target names its wave number n >= 0")
             if not OUTPUTS[name].modal and n is not None:
                 raise ParameterError(f"{at}: n = {show_value(n)}: only a modal output has a wave number")
             spec = {k: v for k, v in spec.items() if k != "n"}
-            if set(spec) == {"equal"}:
+            if set(spec) == {"goal"}:
+                goal = spec["goal"]
+                if goal not in ("min", "max"):
+                    raise ParameterError(f'{at}: goal = {show_value(goal)}: must be "min" or "max"')
+                spec = goal
+            elif set(spec) == {"equal"}:
                 spec = spec["equal"]
+            elif "goal" in spec:
+                raise ParameterError(f"{at}: goal is an objective of its own: give it without min, max or equal")
         elif OUTPUTS[name].modal:
             raise ParameterError(f'{at}: a modal output\'s target is a table naming n, e.g. {{ n = 2, min = "40 Hz" }}')
         if isinstance(spec, str) and spec in ("min", "max"):
