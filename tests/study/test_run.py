@@ -57,7 +57,7 @@ def test_200_designs_equal_direct_single_solves(static_run):
     assert ds.sizes["design"] == 200 and ds.attrs["failed"] == 0
     values = design_values(study)
     for i in np.random.default_rng(0).choice(200, size=12, replace=False):
-        case = study.case(design(values, i))
+        case = study.parse(design(values, i))  # read as a case file, not by the study's replacing
         res = solve_static(case.tire, scaled_loads(case.loads, study.load_scale), **case.solver.kwargs())
         assert res.load_resultant[1] == pytest.approx(1500.0, rel=1e-12)
         delta = -res.displacement([0.0])[0][0]
@@ -122,7 +122,7 @@ def test_contact_outputs_equal_a_direct_contact_solve(tmp_path):
     ds = run(study, workers=1)
     values = design_values(study)
     for i in (0, 3):
-        case = study.case(design(values, i))
+        case = study.parse(design(values, i))
         row = ds.isel({"foundation.k_r": i // 2, "foundation.kind": i % 2})
         delta = float(row.hub_deflection)
         res = solve_contact(case.tire, case.road, deflection=delta, **case.contact_options().solver_kwargs())

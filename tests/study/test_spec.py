@@ -120,3 +120,22 @@ def test_density_outputs_need_a_density(tmp_path):
     path = write_study(tmp_path, '[vary]\n"ring.thickness" = [0.02]\n[outputs]\nkeys = ["mass"]\n', base=base)
     with pytest.raises(ParameterError, match=r"mass needs \[ring\] density"):
         read_study(path)
+
+
+def test_a_design_replaced_into_the_base_case_equals_the_case_read_from_its_tables(tmp_path):
+    path = write_study(
+        tmp_path,
+        '[vary]\n"ring.thickness" = [0.02, 0.025]\n"foundation.kind" = ["linear", "tensionless"]\n'
+        '"solver.harmonics" = [16, 24]\n' + GOOD_OUTPUTS,
+    )
+    s = read_study(path)
+    assert s.replaceable
+    values = design_values(s)
+    for i in range(s.size):
+        v = {k: a[i] for k, a in values.items()}
+        fast, read = s.case(v), s.parse(v)
+        assert fast.tire == read.tire and fast.solver == read.solver and fast.loads == read.loads
+        assert isinstance(fast.solver.harmonics, int)
+    # a value the model refuses names the design, on one line, as when it is read
+    with pytest.raises(ParameterError, match=r"base.toml \(ring.thickness = -0.01\): Ring.thickness = -0.01 m: must be > 0"):
+        s.case({"ring.thickness": -0.01})

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -200,17 +201,26 @@ FIRST_DEFLECTION = 0.05
 def contact_at_load(tire: Tire, road: Any, load: float, **options: Any) -> Any:
     """The road contact (:func:`~ringtire.contact.solve_contact` at a deflection) in which the road carries
     ``load`` [N]: the deflection is bracketed from :data:`FIRST_DEFLECTION` by halving or doubling, then
-    refined by Brent's method to :data:`LOAD_XTOL` × R_t. F_z grows with δ."""
+    refined by Brent's method to :data:`LOAD_XTOL` × R_t. F_z grows with δ.
+
+    Each deflection is solved once (Brent's method asks again for the bracket's ends). The warnings of the
+    trial deflections are dropped and those of the solution's re-issued: a trial far beyond the root may
+    leave the small-displacement range where the solution does not.
+    """
     from scipy.optimize import brentq
 
     from ..contact import solve_contact
 
     r_t = tire.outer_radius
-    cache: dict[float, Any] = {}
+    cache: dict[float, tuple[Any, list[Any]]] = {}
 
     def excess(delta: float) -> float:
-        cache[delta] = solve_contact(tire, road, deflection=delta, **options)
-        return cache[delta].force[1] - load
+        if delta not in cache:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                res = solve_contact(tire, road, deflection=delta, **options)
+            cache[delta] = (res, list(caught))
+        return cache[delta][0].force[1] - load
 
     lo, hi = 0.0, FIRST_DEFLECTION * r_t
     f_hi = excess(hi)
@@ -229,7 +239,11 @@ def contact_at_load(tire: Tire, road: Any, load: float, **options: Any) -> Any:
         else:
             hi = trial
     delta = brentq(excess, lo, hi, xtol=LOAD_XTOL * r_t, rtol=4 * np.finfo(float).eps, maxiter=200)
-    return cache.get(delta) or solve_contact(tire, road, deflection=delta, **options)
+    excess(delta)
+    res, caught = cache[delta]
+    for w in caught:
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return res
 
 
 def load_outputs(case: Any, load: float, contact: bool, load_scale: float) -> dict[str, float]:

@@ -29,6 +29,8 @@ is one :class:`~ringtire.ParameterError` line naming the file, the key, the valu
 from __future__ import annotations
 
 import copy
+import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -186,9 +188,71 @@ class Study:
         return data
 
     def case(self, values: Mapping[str, Any]) -> Any:
-        """The :class:`~ringtire.io.config.Case` of one design."""
-        label = ", ".join(f"{k} = {show_value(_plain(v))}" for k, v in values.items())
-        return parse_case(self.case_data(values), source=f"{self.base} ({label})", base=self.base_folder)
+        """The :class:`~ringtire.io.config.Case` of one design.
+
+        The base case is read once; a design replaces the varied fields of its parts (``dataclasses.replace``:
+        each part validates itself as when it is read, and so does the tire; a cleat is checked against the
+        new tire). Keys that a case file converts by more than their unit (file names, lists, alternatives)
+        and sections the base case lacks go through :func:`~ringtire.io.case_reading.parse_case` with the
+        values put into the base case's tables, as :meth:`parse` does.
+        """
+        if not self.replaceable:
+            return self.parse(values)
+        try:
+            return _replaced(self.base_case, self.group(values))
+        except ParameterError as err:
+            raise ParameterError(f"{self.base} ({self.label(values)}): {err}") from None
+
+    def parse(self, values: Mapping[str, Any]) -> Any:
+        """The case of one design read from the base case's tables with the varied keys set (as a file)."""
+        return parse_case(self.case_data(values), source=f"{self.base} ({self.label(values)})", base=self.base_folder)
+
+    @staticmethod
+    def label(values: Mapping[str, Any]) -> str:
+        return ", ".join(f"{k} = {show_value(_plain(v))}" for k, v in values.items())
+
+    def group(self, values: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+        """``{"ring": {"thickness": 0.02}, ...}``: the values by section, as the fields take them."""
+        integers = {a.key for a in self.axes if a.integer}
+        grouped: dict[str, dict[str, Any]] = {}
+        for key, value in values.items():
+            section, name = key.split(".", 1)
+            value = _plain(value)
+            grouped.setdefault(section, {})[name] = int(value) if key in integers else value
+        return grouped
+
+    @functools.cached_property
+    def base_case(self) -> Any:
+        """The base case, read once."""
+        return parse_case(self.base_data, source=self.base, base=self.base_folder)
+
+    @functools.cached_property
+    def replaceable(self) -> bool:
+        """Whether every varied key is a plain field of a part the base case has (see :meth:`case`)."""
+        case = self.base_case
+        for a in self.axes:
+            part = getattr(case.tire, a.section, None) if a.section in _TIRE_PARTS else getattr(case, a.section, None)
+            if part is None or not hasattr(part, "__dataclass_fields__") or a.name not in part.__dataclass_fields__:
+                return False
+            meta = field_specs(type(part)).get(a.name, {})
+            if meta.get("or") or meta.get("path") or meta.get("array") or meta.get("text"):
+                return False
+        return True
+
+
+#: The sections that are parts of the :class:`~ringtire.Tire` (the others are fields of the case).
+_TIRE_PARTS = ("ring", "foundation", "tread", "inflation")
+
+
+def _replaced(case: Any, grouped: Mapping[str, Mapping[str, Any]]) -> Any:
+    """``case`` with the fields of its parts replaced: the tire's parts, then the case's; a cleat re-checked."""
+    tire_parts = {s: dataclasses.replace(getattr(case.tire, s), **kw) for s, kw in grouped.items() if s in _TIRE_PARTS}
+    tire = dataclasses.replace(case.tire, **tire_parts) if tire_parts else case.tire
+    others = {s: dataclasses.replace(getattr(case, s), **kw) for s, kw in grouped.items() if s not in _TIRE_PARTS}
+    new = dataclasses.replace(case, tire=tire, **others)
+    if hasattr(new.road, "check_fits"):
+        new.road.check_fits(tire.outer_radius)
+    return new
 
 
 def _plain(value: Any) -> Any:
