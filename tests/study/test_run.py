@@ -67,7 +67,7 @@ def test_200_designs_equal_direct_single_solves(static_run):
         arcs = sum(b - a for a, b in res.collapsed_arcs)
         assert float(row.collapsed_arc) == pytest.approx(arcs, rel=SAME, abs=1e-15)
         modes = natural_frequencies(case.tire, 5)
-        np.testing.assert_allclose(row.frequencies.values, modes.frequency_hz.min(axis=1), rtol=SAME, atol=1e-9)
+        np.testing.assert_allclose(row.frequencies.values, modes.frequency_hz.min(axis=1), rtol=SAME, atol=0)
         ring = case.tire.ring
         assert float(row.mass) == pytest.approx(ring.density * ring.width * ring.thickness * 2 * math.pi * ring.radius)
 

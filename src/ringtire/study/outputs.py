@@ -154,7 +154,8 @@ def batch_frequencies(tires: Sequence[Tire], n_max: int) -> np.ndarray:
     The computation of :func:`~ringtire.solvers.modal.natural_frequencies` (the same reduced matrices, the
     Cholesky factor of the mass, one Hermitian eigenproblem per n) with every design's matrices stacked, so
     that the factorisations and eigenproblems of a whole batch are one LAPACK loop. Designs of the same beam
-    variant share a stack (the constrained variants have fewer degrees of freedom per n).
+    variant share a stack (the constrained variants have fewer degrees of freedom per n); for the
+    unconstrained ring (T = I) the products with T are left out, which changes no bit of the result.
     """
     out = np.full((len(tires), n_max + 1), math.nan)
     n = np.arange(n_max + 1)
@@ -165,11 +166,16 @@ def batch_frequencies(tires: Sequence[Tire], n_max: int) -> np.ndarray:
         k = np.stack([stiffness(tires[i], n) for i in members])  # (designs, n, 3, 3)
         k[:, 0] = k[:, 0].real
         mass = np.stack([mass_matrix(tires[i].ring) for i in members])[:, None]
-        t = np.stack([constraint_basis(tires[i].ring, n) for i in members])
-        th = np.conj(np.swapaxes(t, -1, -2))
-        chol_inv = np.linalg.inv(np.linalg.cholesky(th @ mass @ t))
-        a = chol_inv @ (th @ k @ t) @ np.conj(np.swapaxes(chol_inv, -1, -2))
-        lam = np.linalg.eigvalsh(0.5 * (a + np.conj(np.swapaxes(a, -1, -2))))
+        t = constraint_basis(tires[members[0]].ring, n)
+        if np.array_equal(t, np.broadcast_to(np.eye(3), t.shape)):  # the unconstrained ring: T = I for every design
+            m_red, k_red = mass, k
+        else:
+            t = np.stack([constraint_basis(tires[i].ring, n) for i in members])
+            th = np.conj(np.swapaxes(t, -1, -2))
+            m_red, k_red = th @ mass @ t, th @ k @ t
+        chol_inv = np.linalg.inv(np.linalg.cholesky(m_red))
+        a = chol_inv @ k_red @ np.conj(np.swapaxes(chol_inv, -1, -2))
+        lam = np.linalg.eigh(0.5 * (a + np.conj(np.swapaxes(a, -1, -2))))[0]  # as natural_frequencies: same LAPACK path
         out[members] = np.sqrt(np.clip(lam[..., 0], 0.0, None)) / (2 * math.pi)
     return out
 
