@@ -107,7 +107,13 @@ def test_grid_dimensions_and_a_failed_design(tmp_path, capsys):
     # an existing results file is never overwritten without --force
     assert main(["study", str(path), "--out", str(tmp_path / "g.nc"), "--workers", "1"]) == 2
     assert "--force" in capsys.readouterr().err
-    assert main(["study", str(path), "--out", str(tmp_path / "g.nc"), "--workers", "1", "--force"]) == 0
+    zarr = tmp_path / "g.zarr"
+    assert (
+        main(["study", str(path), "--out", str(tmp_path / "g.nc"), "--workers", "1", "--force", "--zarr", str(zarr)])
+        == 0
+    )
+    stored = xr.open_zarr(zarr, consolidated=False).load()
+    assert stored.identical(xr.load_dataset(tmp_path / "g.nc"))
 
 
 def test_contact_outputs_equal_a_direct_contact_solve(tmp_path):

@@ -82,6 +82,7 @@ BAD = [
     ),
     ('[vary]\n"foundation.kind" = ["linear", "springy"]\n', "must be one of"),
     ('[vary]\n"foundation.kind" = { from = 1, to = 2, points = 2 }\n', "give a list, not a range"),
+    ('[vary]\n"ring.thickness" = [0.02]\n[vary2]\n', "unknown key 'vary2'"),
     ('[sample]\nmethod = "halton"\n[vary]\n"ring.thickness" = [0.02]\n', 'method = "halton": must be one of'),
 ]
 
@@ -137,5 +138,15 @@ def test_a_design_replaced_into_the_base_case_equals_the_case_read_from_its_tabl
         assert fast.tire == read.tire and fast.solver == read.solver and fast.loads == read.loads
         assert isinstance(fast.solver.harmonics, int)
     # a value the model refuses names the design, on one line, as when it is read
-    with pytest.raises(ParameterError, match=r"base.toml \(ring.thickness = -0.01\): Ring.thickness = -0.01 m: must be > 0"):
+    with pytest.raises(
+        ParameterError, match=r"base.toml \(ring.thickness = -0.01\): Ring.thickness = -0.01 m: must be > 0"
+    ):
         s.case({"ring.thickness": -0.01})
+
+
+def test_files_that_are_no_study(tmp_path, capsys):
+    (tmp_path / "s.toml").write_text('base = "nowhere.toml"\n[vary]\n"ring.thickness" = [0.02]\n', encoding="utf-8")
+    for argv in (["/dev/zero"], [str(tmp_path / "s.toml")], [str(tmp_path / "missing.toml")]):
+        assert main(["study", *argv, "--out", str(tmp_path / "r.nc")]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and err[0].startswith("error: ")

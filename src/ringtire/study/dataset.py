@@ -111,7 +111,11 @@ def write_netcdf(ds: Any, path: str | Path) -> Path:
 
 
 def write_zarr(ds: Any, path: str | Path) -> Path:
-    """Write ``ds`` as a Zarr store at ``path`` (replacing one that is there)."""
+    """Write ``ds`` as a Zarr store at ``path`` (replacing one that is there), in Zarr format 2: format 3 has no
+    stable specification of the text arrays (``status``, the choices of a list axis) yet."""
+    import zarr
+
     path = Path(path)
-    ds.to_zarr(path, mode="w", consolidated=False)
+    version = {"zarr_format": 2} if int(zarr.__version__.split(".")[0]) >= 3 else {}
+    ds.to_zarr(path, mode="w", consolidated=False, **version)
     return path

@@ -34,6 +34,7 @@ import functools
 import hashlib
 import json
 import math
+import stat
 import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -271,12 +272,32 @@ def read_study(path: str | Path) -> Study:
         The study file or its base case cannot be read.
     """
     path = Path(path)
-    text = path.read_text(encoding="utf-8-sig")
+    text = _read_text(path, "a study file")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise ParameterError(f"{path}: not valid TOML: {err}") from None
     return parse_study(data, source=str(path), folder=path.parent, text=text)
+
+
+#: Largest study or base case file read [bytes] (the largest example case is ~2 KB).
+MAX_FILE_BYTES = 16 * 2**20
+
+
+def _read_text(path: Path, what: str) -> str:
+    """The UTF-8 text of a study or base case file; a folder, device or pipe, or a file beyond
+    :data:`MAX_FILE_BYTES`, is refused before it is read (OSError for a missing file)."""
+    info = path.stat()
+    if not stat.S_ISREG(info.st_mode):
+        raise ParameterError(f"{path}: not a regular file ({what} must be a TOML file)")
+    if info.st_size > MAX_FILE_BYTES:
+        raise ParameterError(
+            f"{path}: {info.st_size / 2**20:.0f} MiB: {what} is limited to {MAX_FILE_BYTES // 2**20} MiB"
+        )
+    try:
+        return path.read_bytes().decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise ParameterError(f"{path}: not a UTF-8 TOML file ({what})") from None
 
 
 def _table(data: Mapping[str, Any], key: str, where: str, allowed: Sequence[str]) -> Mapping[str, Any]:
@@ -300,7 +321,9 @@ def parse_study(data: Mapping[str, Any], *, source: str, folder: str | Path, tex
     if not isinstance(base, str) or not base:
         raise ParameterError(f'{source}: base = {show_value(base)}: expected the file name of a case, e.g. "case.toml"')
     base_path = Path(folder) / base
-    base_text = base_path.read_text(encoding="utf-8-sig")
+    if not base_path.exists():
+        raise ParameterError(f"{source}: base = {show_value(base)}: no such file ({base_path})")
+    base_text = _read_text(base_path, "the base case")
     try:
         base_data = tomllib.loads(base_text)
     except tomllib.TOMLDecodeError as err:
