@@ -64,7 +64,14 @@ from .static import (
     plot_load_density,
     static_figure,
 )
-from .study import plot_pareto, plot_response_map, plot_scatter_matrix, plot_sensitivity, study_figure
+from .study import (
+    plot_pareto,
+    plot_response_line,
+    plot_response_map,
+    plot_scatter_matrix,
+    plot_sensitivity,
+    study_figure,
+)
 
 __all__ = [
     "plot_deformed",
@@ -96,6 +103,7 @@ __all__ = [
     "campbell_figure",
     "contact_window",
     "plot_response_map",
+    "plot_response_line",
     "plot_scatter_matrix",
     "plot_sensitivity",
     "plot_pareto",

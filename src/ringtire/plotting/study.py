@@ -11,7 +11,14 @@ import numpy as np
 
 from .common import axes_or_new, finish, require_matplotlib
 
-__all__ = ["plot_response_map", "plot_scatter_matrix", "plot_sensitivity", "plot_pareto", "study_figure"]
+__all__ = [
+    "plot_response_map",
+    "plot_response_line",
+    "plot_scatter_matrix",
+    "plot_sensitivity",
+    "plot_pareto",
+    "study_figure",
+]
 
 
 def _label(ds: Any, name: str) -> str:
@@ -106,12 +113,28 @@ def plot_pareto(ds: Any, result: Any, *, ax: Any = None) -> Any:
     return finish(ax, "target search: Pareto front")
 
 
+def plot_response_line(ds: Any, output: str, *, x: str | None = None, ax: Any = None, **sel: Any) -> Any:
+    """``output`` along one varied key of a grid study (the other dimensions at ``sel`` or their first value)."""
+    var = ds[output]
+    x = x or next(d for d in var.dims if d not in sel)
+    rest = {d: var[d].values[0] for d in var.dims if d != x and d not in sel}
+    ax = axes_or_new(ax, figsize=(6.4, 4.0))
+    ax.plot(ds[x].values, var.sel(**sel, **rest).values, "o-", ms=3)
+    ax.set_xlabel(_label(ds, x))
+    ax.set_ylabel(_label(ds, output))
+    fixed = ", ".join(f"{k} = {v}" for k, v in {**sel, **rest}.items())
+    return finish(ax, f"{output}" + (f" ({fixed})" if fixed else ""), legend=False)
+
+
 def study_figure(ds: Any) -> Any:
-    """The default picture of a study: the response map of its first output over its first two varied keys
-    (a grid of two or more keys), else the scatter matrix."""
+    """The default picture of a study: for a grid, its first scalar output over its first two numeric keys (a
+    response map), or along its one numeric key; for a sampled study, the scatter matrix."""
     outputs = [v for v in ds.data_vars if v != "status" and "output" not in ds[v].dims]
-    if "design" not in ds.dims and len(ds[outputs[0]].dims) >= 2:
-        name = next((o for o in outputs if "n" not in ds[o].dims), outputs[0])
-        sel = {"n": int(ds["n"].values[min(2, ds.sizes["n"] - 1)])} if "n" in ds[name].dims else {}
-        return plot_response_map(ds, name, **sel)
-    return plot_scatter_matrix(ds, [o for o in outputs if "n" not in ds[o].dims] or None)
+    if "design" in ds.dims:
+        return plot_scatter_matrix(ds, [o for o in outputs if "n" not in ds[o].dims] or None)
+    name = next((o for o in outputs if "n" not in ds[o].dims), outputs[0])
+    sel = {"n": int(ds["n"].values[min(2, ds.sizes["n"] - 1)])} if "n" in ds[name].dims else {}
+    numeric = [d for d in ds[name].dims if d != "n" and ds[d].dtype.kind in "fiu" and ds.sizes[d] > 1]
+    if len(numeric) >= 2:
+        return plot_response_map(ds, name, x=numeric[0], y=numeric[1], **sel)
+    return plot_response_line(ds, name, x=numeric[0] if numeric else None, **sel)

@@ -37,7 +37,7 @@ import math
 import stat
 import tomllib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -151,7 +151,6 @@ class Study:
     targets: tuple[Target, ...] = ()
     contact: bool = False
     load_scale: float = 1.0
-    meta: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def sampled(self) -> bool:
