@@ -164,6 +164,8 @@ def test_interrupted_run_resumed_equals_uninterrupted(tmp_path):
         run(other, out=tmp_path / "r.nc", workers=1, batch_size=16, resume=True)
     with pytest.raises(ParameterError, match="batch size 16 vs 8"):
         run(study, out=tmp_path / "r.nc", workers=1, batch_size=8, resume=True)
+    with pytest.raises(ParameterError, match="designs by lhs vs sensitivity-morris"):
+        run(study, out=tmp_path / "r.nc", workers=1, batch_size=16, resume=True, sensitivity="morris")
     computed = []
     resumed = run(study, out=tmp_path / "r.nc", workers=1, batch_size=16, resume=True,
                   on_batch=lambda k, b: computed.append(k))  # fmt: skip

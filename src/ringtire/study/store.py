@@ -27,6 +27,7 @@ def manifest_for(study: Study, batch_size: int) -> dict[str, object]:
     """What a store records of the study that made it."""
     return {
         "fingerprint": study.fingerprint(),
+        "method": study.method,
         "designs": study.size,
         "batch_size": batch_size,
         "outputs": list(study.outputs),
@@ -89,6 +90,7 @@ def _difference(found: dict[str, object], wanted: dict[str, object]) -> str:
     names = {
         "study": "the study file differs",
         "base_case": "the base case differs",
+        "method": f"designs by {found.get('method')} vs {wanted['method']}",
         "outputs": f"outputs {found.get('outputs')} vs {wanted['outputs']}",
         "designs": f"{found.get('designs')} designs vs {wanted['designs']}",
         "batch_size": f"batch size {found.get('batch_size')} vs {wanted['batch_size']}",
