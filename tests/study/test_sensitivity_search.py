@@ -119,7 +119,10 @@ def test_study_plots(tmp_path):
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
     line = write_study(tmp_path, '[vary]\n"foundation.kind" = ["linear", "collapsible"]\n"ring.thickness" = [0.02, 0.03]\n'
                        '[outputs]\nkeys = ["mass"]\n', name="l.toml")  # fmt: skip
-    assert main(["study", str(line), "--out", str(tmp_path / "l.nc"), "--workers", "1", "--plot", str(tmp_path / "l.png")]) == 0
+    assert (
+        main(["study", str(line), "--out", str(tmp_path / "l.nc"), "--workers", "1", "--plot", str(tmp_path / "l.png")])
+        == 0
+    )
     pareto = write_study(
         tmp_path,
         '[sample]\nmethod = "random"\npoints = 40\n[vary]\n"ring.thickness" = { from = "10 mm", to = "30 mm" }\n'
