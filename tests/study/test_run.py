@@ -173,3 +173,40 @@ def test_interrupted_run_resumed_equals_uninterrupted(tmp_path):
     for name in ("wall_time_s",):
         whole.attrs.pop(name), resumed.attrs.pop(name)
     assert resumed.identical(whole)
+
+
+#: The batch whose worker process is killed in :func:`test_a_killed_worker_resumed_equals_uninterrupted`.
+KILLED_BATCH = 2
+
+
+def _dying_evaluate(study, designs, index):
+    """evaluate_batch, except that the worker process running batch KILLED_BATCH (of 16) dies at once."""
+    import os
+
+    from ringtire.study.evaluate import evaluate_batch
+
+    if index[0] == 16 * KILLED_BATCH:
+        os._exit(9)
+    return evaluate_batch(study, designs, index)
+
+
+@pytest.mark.skipif(__import__("multiprocessing").get_start_method() != "fork", reason="needs forked workers")
+def test_a_killed_worker_resumed_equals_uninterrupted(tmp_path, monkeypatch, capsys):
+    from ringtire.study import runner
+
+    path = write_study(tmp_path, STATIC_STUDY.replace("points = 200", "points = 64"))
+    study = read_study(path)
+    whole = run(study, workers=1, batch_size=16)
+    monkeypatch.setattr(runner, "evaluate_batch", _dying_evaluate)  # the forked workers inherit it
+    with pytest.raises(runner.WorkerLost, match="--resume"):
+        run(study, out=tmp_path / "r.nc", workers=2, batch_size=16)
+    monkeypatch.undo()
+    kept = sorted(int(p.stem[6:]) for p in (tmp_path / "r.nc.parts").glob("batch_*.npz"))
+    assert KILLED_BATCH not in kept
+    code = main(
+        ["study", str(path), "--out", str(tmp_path / "r.nc"), "--workers", "2", "--batch-size", "16", "--resume"]
+    )
+    assert code == 0
+    resumed = xr.load_dataset(tmp_path / "r.nc")
+    whole.attrs.pop("wall_time_s"), resumed.attrs.pop("wall_time_s")
+    assert resumed.identical(whole)

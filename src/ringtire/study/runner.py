@@ -21,12 +21,13 @@ import os
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..exceptions import ParameterError
+from ..exceptions import ParameterError, RingtireError
 from .dataset import build_dataset, count_status, write_netcdf, write_zarr
 from .evaluate import Batch, evaluate_batch
 from .sampling import design_values
@@ -34,7 +35,12 @@ from .sensitivity import analyze, sensitivity_study
 from .spec import Study, read_study
 from .store import PartStore
 
-__all__ = ["run", "batches_of", "BATCH_SIZE", "SCHEDULER_TIMEOUT", "connect", "summary_lines"]
+__all__ = ["run", "batches_of", "BATCH_SIZE", "SCHEDULER_TIMEOUT", "connect", "summary_lines", "WorkerLost"]
+
+
+class WorkerLost(RingtireError):
+    """A worker process died (killed, out of memory) with batches unfinished; the finished ones are kept."""
+
 
 #: Designs per batch (a task): a few hundred designs take 0.1-10 s, against ~1 ms of scheduling per task.
 BATCH_SIZE = 200
@@ -89,7 +95,15 @@ def _local(
             while pending:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for f in done:
-                    yield pending.pop(f), f.result()
+                    k = pending.pop(f)
+                    try:
+                        batch = f.result()
+                    except BrokenProcessPool:
+                        raise WorkerLost(
+                            f"a worker process died (killed, or out of memory) with {len(pending) + 1} batches "
+                            "unfinished; the finished batches are kept: run again with --resume"
+                        ) from None
+                    yield k, batch
         finally:
             for f in pending:
                 f.cancel()
@@ -98,13 +112,20 @@ def _local(
 def _dask(
     study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], client: Any
 ) -> Iterator[tuple[int, Batch]]:
-    from dask.distributed import as_completed
+    from dask.distributed import KilledWorker, as_completed
 
     shared = client.scatter(study, broadcast=True)
     futures = {client.submit(evaluate_batch, shared, d, i, pure=False): k for k, d, i in tasks}
     try:
         for f in as_completed(futures):
-            yield futures[f], f.result()
+            try:
+                batch = f.result()
+            except KilledWorker:  # the scheduler retried the batch on other workers, and they died too
+                raise WorkerLost(
+                    "Dask workers died running a batch (killed, or out of memory); the finished batches are kept: "
+                    "run again with --resume"
+                ) from None
+            yield futures[f], batch
     finally:
         client.cancel(list(futures))
 
