@@ -14,8 +14,8 @@ counter-clockwise (:mod:`ringtire.plotting.common`).
 Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~ringtire.plotting.dynamic`
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
-rolling), :mod:`~ringtire.plotting.common` (what they share). Everything public is importable from
-``ringtire.plotting``.
+rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.common` (what they
+share). Everything public is importable from ``ringtire.plotting``.
 
 References
 ----------
@@ -65,6 +65,14 @@ from .static import (
     plot_load_density,
     static_figure,
 )
+from .study import (
+    plot_pareto,
+    plot_response_line,
+    plot_response_map,
+    plot_scatter_matrix,
+    plot_sensitivity,
+    study_figure,
+)
 
 __all__ = [
     "plot_deformed",
@@ -96,6 +104,12 @@ __all__ = [
     "plot_resistance",
     "campbell_figure",
     "contact_window",
+    "plot_response_map",
+    "plot_response_line",
+    "plot_scatter_matrix",
+    "plot_sensitivity",
+    "plot_pareto",
+    "study_figure",
     "save_figure",
     "require_matplotlib",
     "auto_scale",
