@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .contact import solve_contact
+from .contact.load import deflection_for_load
 from .exceptions import ConvergenceError, ParameterError
 from .model import harmonics as fourier
 from .model.loss import material_stiffness
@@ -64,10 +65,6 @@ RESISTANCE_HARMONICS = 64
 #: error (3e-5 on a linear, 0.6 % on a collapsible foundation at the default grid, docs/model.md §18.2); the
 #: reported load and coefficient use the F_z actually carried. A sweep's neighbour start then needs 2-3 solves.
 LOAD_RTOL = 1e-5
-#: Contact solves of a load-controlled solve at most.
-MAX_LOAD_SOLVES = 60
-#: First deflection of a load search without a guess, relative to the tread radius R_t.
-FIRST_DEFLECTION = 0.02
 
 
 #: Units of :meth:`RollingResistance.to_dict` (the ``rolling_resistance`` of the roll JSON).
@@ -205,7 +202,9 @@ class RollingResistance:
 def _critical(tire: Tire, hoop: str) -> Any:
     """The tire's critical speed (None if none), once per tire and hoop tension: a sweep asks it per point."""
     if tire.ring.density is None:
-        raise ParameterError("Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)")
+        raise ParameterError(
+            "Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)"
+        )
     if hoop not in HOOP_TENSIONS:
         raise ParameterError(f"hoop_tension = {hoop!r}: must be one of {', '.join(map(repr, HOOP_TENSIONS))}")
     return critical_speed(tire, hoop_tension=hoop)
@@ -237,33 +236,17 @@ def _road_power(res: Any, omega: float) -> float:
 
 
 def _load_search(tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], guess: float | None) -> Any:
-    """δ with F_z(δ, Ω(δ)) = load: a power-law secant (F ∝ δ^p locally) kept inside a bracket."""
-    r_t = tire.outer_radius
-    lo, hi = 0.0, r_t  # F_z(lo) < load < F_z(hi) (no contact at δ = 0)
-    points: list[tuple[float, float]] = []
-    delta = guess if guess is not None and 0 < guess < r_t else FIRST_DEFLECTION * r_t
-    # Each solve starts from the last one's contact and collapsed sets, through the contact driver's warm-start
-    # hook (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
+    """δ with F_z(δ, Ω(δ)) = load (:func:`ringtire.contact.load.deflection_for_load`, to :data:`LOAD_RTOL`).
+
+    Each solve starts from the last one's contact and collapsed sets, through the contact driver's warm-start
+    hook (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
+    """
     kw = {**kw, "_warm": {}}
-    for _ in range(MAX_LOAD_SOLVES):
-        res = _steady_contact(tire, delta, rotation_at(delta), kw)
-        fz = res.force[1]
-        if abs(fz - load) <= LOAD_RTOL * load:
-            return res
-        lo, hi = (delta, hi) if fz < load else (lo, delta)
-        points.append((delta, fz))
-        if len(points) >= 2 and points[-2][1] > 0 and points[-2][0] != delta:
-            (d0, f0), (d1, f1) = points[-2], points[-1]
-            p = math.log(f1 / f0) / math.log(d1 / d0) if f1 > 0 and f1 != f0 else 1.0
-            nxt = d1 * (load / f1) ** (1 / p) if p > 0 else 0.5 * (lo + hi)
-        else:
-            nxt = delta * load / fz if fz > 0 else 2 * delta  # one point: F ∝ δ (p ≈ 1 near a solution)
-        delta = nxt if lo < nxt < hi else 0.5 * (lo + hi)
-    raise ConvergenceError(
-        f"rolling resistance: no deflection carries the load {load:g} N within {LOAD_RTOL:g} after "
-        f"{MAX_LOAD_SOLVES} contact solves (bracket {lo:.6g} .. {hi:.6g} m)",
-        [p[1] - load for p in points],
-    )
+    r_t = tire.outer_radius
+    return deflection_for_load(
+        lambda delta: _steady_contact(tire, delta, rotation_at(delta), kw),
+        load, touch=0.0, limit=r_t, scale=r_t, guess=guess, rtol=LOAD_RTOL,
+    )  # fmt: skip
 
 
 def rolling_resistance(

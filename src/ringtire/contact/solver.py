@@ -60,6 +60,7 @@ from ..roads.geometry import road_distance
 from ..solvers.options import CONTACT_METHODS, ContactOptions, harmonics_grid_size
 from ..solvers.results import ContactResult, StaticResult, edge_lever
 from ..solvers.static import check_resolvable, check_solution
+from .load import deflection_for_load
 
 __all__ = ["ContactResult", "solve_contact", "stiffness_curve", "cleat_pass", "CONTACT_METHODS"]
 
@@ -369,41 +370,29 @@ def _resolution(g0: np.ndarray, n_max: int) -> str:
 
 
 def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactResult:
-    """δ with F_z(δ) = load: expand a bracket, then Brent's method (F_z grows with δ)."""
-    from scipy.optimize import brentq
-
-    if not (math.isfinite(load) and load > 0):
+    """δ with F_z(δ) = load (:func:`ringtire.contact.load.deflection_for_load`), each solve warm-started."""
+    if not (isinstance(load, (int, float)) and math.isfinite(load) and load > 0):
         raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
     warm: dict[str, Any] = {}
-    cache: dict[float, ContactResult] = {}
+    solved: list[ContactResult] = []
 
-    def force(delta: float) -> float:
-        res = solve_contact(tire, road, deflection=delta, _warm=warm, **kw)
-        cache[delta] = res
-        return res.force[1] - load
+    def solve(delta: float) -> ContactResult:
+        solved.append(solve_contact(tire, road, deflection=delta, _warm=warm, **kw))
+        return solved[-1]
 
     # The lowest deflection with contact: the road's highest point touches the undeformed tread.
     theta = fourier.grid(harmonics_grid_size(int(kw["harmonics"]), kw.get("grid_points")))
     r_t = tire.outer_radius
-    g_touch = float(np.min(road_distance(road, theta, r_t) - r_t))  # gap at δ = 0
-    lo = g_touch + 1e-9 * r_t
-    hi = lo + 1e-3 * r_t
+    touch = float(np.min(road_distance(road, theta, r_t) - r_t))  # gap at δ = 0
     limit = r_t - _rim_limit(tire, kw.get("rim_radius"))
-    while force(hi) < 0:
-        lo, hi = hi, lo + 2 * (hi - lo)
-        if hi >= limit:
-            raise ParameterError(
-                f"load = {load:g} N cannot be carried before the tire bottoms on the rim (deflection limit {limit:g} m)"
-            )
-    delta = brentq(force, lo, hi, xtol=1e-12 * r_t, rtol=1e-12, maxiter=100)
-    res = cache.get(delta) or solve_contact(tire, road, deflection=delta, **kw)
+    res = deflection_for_load(solve, load, touch=touch, limit=limit, scale=r_t)
     # Report the whole root search, not only its last (warm-started) contact solve.
-    total = sum(r.timings.get("total", 0.0) for r in cache.values())
     return dataclasses.replace(
         res,
-        iterations=sum(r.iterations for r in cache.values()),
-        timings={**res.timings, "total": total, "contact_solves": float(len(cache))},
-    )
+        iterations=sum(r.iterations for r in solved),
+        timings={**res.timings, "total": sum(r.timings.get("total", 0.0) for r in solved),
+                 "contact_solves": float(len(solved))},
+    )  # fmt: skip
 
 
 @single_threaded

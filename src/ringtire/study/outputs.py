@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import warnings
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -197,59 +196,12 @@ def scaled_loads(loads: Sequence[Any], factor: float) -> tuple[Any, ...]:
     return tuple(scaled)
 
 
-#: Relative tolerance on the deflection of :func:`contact_at_load` (of the tread radius): the root's error
-#: moves the outputs by about this fraction, far below the model's accuracy.
-LOAD_XTOL = 1e-13
-#: First deflection tried by :func:`contact_at_load`, as a fraction of the tread radius.
-FIRST_DEFLECTION = 0.05
-
-
 def contact_at_load(tire: Tire, road: Any, load: float, **options: Any) -> Any:
-    """The road contact (:func:`~ringtire.contact.solve_contact` at a deflection) in which the road carries
-    ``load`` [N]: the deflection is bracketed from :data:`FIRST_DEFLECTION` by halving or doubling, then
-    refined by Brent's method to :data:`LOAD_XTOL` × R_t. F_z grows with δ.
-
-    Each deflection is solved once (Brent's method asks again for the bracket's ends). The warnings of the
-    trial deflections are dropped and those of the solution's re-issued: a trial far beyond the root may
-    leave the small-displacement range where the solution does not.
-    """
-    from scipy.optimize import brentq
-
+    """The road contact in which the road carries ``load`` [N]: :func:`~ringtire.contact.solve_contact` with
+    ``load=`` (its deflection search, :func:`ringtire.contact.load.deflection_for_load`)."""
     from ..contact import solve_contact
 
-    r_t = tire.outer_radius
-    cache: dict[float, tuple[Any, list[Any]]] = {}
-
-    def excess(delta: float) -> float:
-        if delta not in cache:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
-                res = solve_contact(tire, road, deflection=delta, **options)
-            cache[delta] = (res, list(caught))
-        return cache[delta][0].force[1] - load
-
-    lo, hi = 0.0, FIRST_DEFLECTION * r_t
-    f_hi = excess(hi)
-    while f_hi < 0:  # too little: double until the load is carried
-        lo, hi = hi, min(2 * hi, 0.5 * (hi + r_t))
-        if hi - lo < 1e-6 * r_t:
-            raise ParameterError(f"load = {load:g} N is not carried before the tread is pressed through")
-        f_hi = excess(hi)
-    while lo == 0.0:  # too much: halve until the road carries less than the load
-        trial = 0.5 * hi
-        if trial < 1e-9 * r_t:
-            lo = trial
-            break
-        if excess(trial) < 0:
-            lo = trial
-        else:
-            hi = trial
-    delta = brentq(excess, lo, hi, xtol=LOAD_XTOL * r_t, rtol=4 * np.finfo(float).eps, maxiter=200)
-    excess(delta)
-    res, caught = cache[delta]
-    for w in caught:
-        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return res
+    return solve_contact(tire, road, load=load, **{k: v for k, v in options.items() if k != "deflection"})
 
 
 def load_outputs(case: Any, load: float, contact: bool, load_scale: float) -> dict[str, float]:

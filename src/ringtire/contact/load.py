@@ -1,0 +1,106 @@
+"""The deflection that carries a vertical load: one root search for every load-controlled contact.
+
+The road force F_z(δ) of a contact grows with the deflection δ from the first touch δ_0, about as a power
+of the indentation x = δ − δ_0 (Hertz-like, F ∝ x^p with p between 1 and 2 for a ring on a foundation with
+a tread). :func:`deflection_for_load` takes secant steps in that power law, kept inside the bracket the
+evaluations build (bisection where a step leaves it), until |F_z − W| <= ``rtol`` W: a few contact solves,
+where a bracketing search to a tight tolerance on δ needs tens (the set changes make F_z only piecewise
+smooth). It is generic in the force: :func:`~ringtire.contact.solve_contact` with ``load=``, the design
+studies and the rolling resistance (whose rotation follows δ) all call it.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable
+from typing import Any
+
+from ..exceptions import ConvergenceError, ParameterError
+
+__all__ = ["deflection_for_load", "LOAD_RTOL", "MAX_LOAD_SOLVES", "FIRST_INDENTATION"]
+
+#: Relative tolerance on the carried load, |F_z − W| <= LOAD_RTOL · W (the round-off of F_z is ~1e-13 of it).
+LOAD_RTOL = 1e-10
+#: Contact solves of one search at most.
+MAX_LOAD_SOLVES = 60
+#: The first indentation tried without a guess, relative to the tread radius R_t.
+FIRST_INDENTATION = 0.02
+#: Exponent of the power law assumed while only one point is known (between a line load's 1 and 2).
+FIRST_EXPONENT = 1.5
+
+
+def deflection_for_load(
+    solve: Callable[[float], Any],
+    load: float,
+    *,
+    touch: float,
+    limit: float,
+    scale: float,
+    guess: float | None = None,
+    rtol: float = LOAD_RTOL,
+) -> Any:
+    """The result of ``solve(δ)`` whose ``force[1]`` (F_z [N]) carries ``load`` [N].
+
+    ``touch`` is the deflection of the first contact [m] (F_z = 0 there), ``limit`` the largest allowed
+    (bottoming on the rim) [m], ``scale`` the tread radius [m] for the first step, ``guess`` a first
+    deflection (e.g. a neighbouring load's). Only the solution's warnings are issued: a trial far beyond the
+    root may leave the small-displacement range where the solution does not.
+
+    Raises
+    ------
+    ParameterError
+        The load is not a finite number > 0, or is not carried before ``limit``.
+    ConvergenceError
+        No deflection within MAX_LOAD_SOLVES solves (with the load errors as the history).
+    """
+    if not (isinstance(load, (int, float)) and math.isfinite(load) and load > 0):
+        raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
+    lo, hi = 0.0, limit - touch  # indentations with F_z(lo) < W (none at 0), F_z(hi) > W if reached
+    points: list[tuple[float, float]] = []
+    x = guess - touch if guess is not None and touch < guess < limit else FIRST_INDENTATION * scale
+    x = min(x, 0.5 * hi)
+    for _ in range(MAX_LOAD_SOLVES):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            res = solve(touch + x)
+        fz = float(res.force[1])
+        if abs(fz - load) <= rtol * load:
+            for w in caught:
+                warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+            return res
+        if fz < load:
+            lo = x
+        else:
+            hi = x
+        points.append((x, fz))
+        x = _next_indentation(points, load, lo, hi, limit - touch)
+        if x is None:
+            raise ParameterError(
+                f"load = {load:g} N cannot be carried before the tire bottoms on the rim (deflection limit "
+                f"{limit:g} m; {points[-1][1]:.6g} N at {touch + points[-1][0]:.6g} m)"
+            )
+    raise ConvergenceError(
+        f"load search: no deflection carries {load:g} N within {rtol:g} after {MAX_LOAD_SOLVES} contact solves "
+        f"(deflection bracket {touch + lo:.9g} .. {touch + hi:.9g} m)",
+        [f - load for _, f in points],
+    )
+
+
+def _next_indentation(
+    points: list[tuple[float, float]], load: float, lo: float, hi: float, most: float
+) -> float | None:
+    """The power-law secant step from the last two points (one point: :data:`FIRST_EXPONENT`), or bisection
+    where it leaves the bracket (lo, hi); None when the bracket has closed at the limit without the load."""
+    x1, f1 = points[-1]
+    p = FIRST_EXPONENT
+    if len(points) >= 2:
+        x0, f0 = points[-2]
+        if f0 > 0 and f1 > 0 and f0 != f1 and x0 != x1:
+            p = min(max(math.log(f1 / f0) / math.log(x1 / x0), 0.25), 8.0)
+    step = x1 * (load / f1) ** (1 / p) if f1 > 0 else 2 * x1
+    if lo < step < hi:
+        return step
+    if hi >= most and lo >= most * (1 - 1e-6):
+        return None
+    return 0.5 * (lo + hi) if hi < most else min(2 * max(lo, x1), 0.5 * (lo + most))

@@ -1,0 +1,64 @@
+"""The one load search: the deflection that carries a vertical load, in a few solves."""
+
+from __future__ import annotations
+
+import warnings
+from types import SimpleNamespace
+
+import pytest
+
+from ringtire.contact import solve_contact
+from ringtire.contact.load import LOAD_RTOL, deflection_for_load
+from ringtire.exceptions import ParameterError
+from ringtire.io.config import default_contact_case
+from ringtire.roads import Flat
+
+#: A power law is the search's own model: it must land in a handful of solves (a secant on log F, log x).
+FEW_SOLVES = 8
+
+
+def power_law(a: float, p: float, touch: float, calls: list[float]):
+    def solve(delta: float):
+        calls.append(delta)
+        return SimpleNamespace(force=(0.0, a * max(delta - touch, 0.0) ** p), deflection=delta)
+
+    return solve
+
+
+@pytest.mark.parametrize("p", [1.0, 1.5, 2.0, 3.0])
+def test_a_power_law_is_solved_in_a_few_steps(p):
+    calls: list[float] = []
+    res = deflection_for_load(power_law(2e6, p, 0.003, calls), 1500.0, touch=0.003, limit=0.3, scale=0.3)
+    assert res.force[1] == pytest.approx(1500.0, rel=LOAD_RTOL)
+    assert res.deflection == pytest.approx(0.003 + (1500.0 / 2e6) ** (1 / p), rel=1e-9)
+    assert len(calls) <= FEW_SOLVES
+
+
+def test_a_load_beyond_the_limit_is_refused_and_bad_loads_too():
+    calls: list[float] = []
+    with pytest.raises(ParameterError, match="bottoms on the rim"):
+        deflection_for_load(power_law(1.0, 1.0, 0.0, calls), 1e9, touch=0.0, limit=0.1, scale=0.3)
+    for bad in (0.0, -5.0, float("nan"), float("inf")):
+        with pytest.raises(ParameterError, match="load"):
+            deflection_for_load(power_law(1.0, 1.0, 0.0, calls), bad, touch=0.0, limit=0.1, scale=0.3)
+
+
+def test_only_the_solutions_warnings_reach_the_caller():
+    def solve(delta: float):
+        if delta > 0.01:
+            warnings.warn(f"trial at {delta}", UserWarning, stacklevel=1)
+        return SimpleNamespace(force=(0.0, 1e5 * delta), deflection=delta)
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = deflection_for_load(solve, 500.0, touch=0.0, limit=0.3, scale=0.3)  # first trial 6 mm: no warning
+    assert res.deflection == pytest.approx(5e-3) and not caught
+
+
+def test_a_contact_at_a_load_takes_a_few_contact_solves():
+    """The demo tire on a flat road and over its cleat: the bracketing search it replaced took 28-151 solves."""
+    case = default_contact_case()
+    for road, load in ((Flat(), 3000.0), (case.road, 1500.0)):
+        res = solve_contact(case.tire, road, load=load, harmonics=64)
+        assert res.force[1] == pytest.approx(load, rel=LOAD_RTOL)
+        assert res.timings["contact_solves"] <= FEW_SOLVES
