@@ -20,12 +20,16 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field, fields
+from functools import lru_cache
 from typing import Any
 
 from .engine.laws import LAWS, FoundationLaw
 from .exceptions import ModelValidityWarning, ParameterError
+from .model.laminate import ORTHOTROPIC_KEYS, REDUCTIONS, Layup
 
 __all__ = [
+    "Material",
+    "Ply",
     "Ring",
     "Foundation",
     "Tread",
@@ -36,6 +40,9 @@ __all__ = [
     "FOUNDATION_KINDS",
     "SECTIONS",
     "BEAMS",
+    "REDUCTIONS",
+    "LAYUP_KEYS",
+    "layup_fields",
 ]
 
 FOUNDATION_KINDS = tuple(LAWS)
@@ -84,7 +91,7 @@ def validate(obj: Any) -> None:
     cls = type(obj).__name__
     for f in fields(obj):
         meta = f.metadata
-        if "unit" not in meta:
+        if "unit" not in meta or meta.get("nested"):  # nested: objects that validate themselves (Ring.plies)
             continue
         value = getattr(obj, f.name)
         unit = meta["unit"]
@@ -109,6 +116,169 @@ def validate(obj: Any) -> None:
             raise ParameterError(f"{shown}: must be >= {meta['ge']:g}{_where(meta)}")
         if meta["le"] is not None and not (value <= meta["le"]):
             raise ParameterError(f"{shown}: must be <= {meta['le']:g}{_where(meta)}")
+
+
+#: Keys of a ring that come from its plies when it has them (docs/model.md §18): giving one too is an error.
+LAYUP_KEYS = ("thickness", "E_theta", "G", "density", "E_r")
+#: Relative difference within which a ring's thickness, E_θ, G and ρ agree with those of its plies.
+LAYUP_MATCH = 1e-12
+_ISOTROPIC_KEYS = ("E", "nu")
+
+
+def _modulus(symbol: str) -> Any:
+    return field(default=None, metadata=spec("Pa", gt=0, le=MAX_MODULUS, symbol=symbol, optional=True))
+
+
+def _ratio(symbol: str) -> Any:
+    return field(default=None, metadata=spec("-", symbol=symbol, optional=True))
+
+
+@dataclass(frozen=True, kw_only=True)
+class Material:
+    """A ply material, orthotropic (E1 ... G23) or isotropic (E, nu), docs/model.md §18.
+
+    Axes: 1 = the fibre direction, 2 = across the fibre in the ply, 3 = through the thickness (radial).
+    ν_ij is the contraction in j under a stress in i (ν_ji = ν_ij E_j / E_i). An isotropic material has
+    E1 = E2 = E3 = E, all ν = nu and G = E / (2 (1 + nu)). ``density`` [kg/m³] is needed for dynamics only.
+    The 3-D stiffness must be positive definite (checked on the Poisson ratios).
+    """
+
+    name: str = "material"
+    E1: float | None = _modulus("E_1")
+    E2: float | None = _modulus("E_2")
+    E3: float | None = _modulus("E_3")
+    nu12: float | None = _ratio("ν_12")
+    nu13: float | None = _ratio("ν_13")
+    nu23: float | None = _ratio("ν_23")
+    G12: float | None = _modulus("G_12")
+    G13: float | None = _modulus("G_13")
+    G23: float | None = _modulus("G_23")
+    E: float | None = _modulus("E")
+    nu: float | None = _ratio("ν")
+    density: float | None = field(
+        default=None, metadata=spec("kg/m^3", gt=0, le=MAX_DENSITY, symbol="ρ", optional=True)
+    )
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.name, str) and self.name):
+            raise ParameterError(f"Material.name = {self.name!r}: must be a non-empty string")
+        validate(self)
+        who = f"Material {self.name!r}"
+        iso = [k for k in _ISOTROPIC_KEYS if getattr(self, k) is not None]
+        ortho = [k for k in ORTHOTROPIC_KEYS if getattr(self, k) is not None]
+        if iso and ortho:
+            raise ParameterError(
+                f"{who}: {', '.join(iso)} and {', '.join(ortho)} both given: give E, nu (isotropic) or "
+                f"{', '.join(ORTHOTROPIC_KEYS)} (orthotropic)"
+            )
+        wanted = _ISOTROPIC_KEYS if iso else ORTHOTROPIC_KEYS
+        missing = [k for k in wanted if getattr(self, k) is None]
+        if missing:
+            kind = "an isotropic material needs E, nu" if iso else f"an orthotropic one {', '.join(wanted)}"
+            raise ParameterError(f"{who}: missing {', '.join(missing)} ({kind})")
+        object.__setattr__(self, "_constants", self._filled())
+        if iso:
+            if not (-1.0 < self.nu < 0.5):
+                raise ParameterError(
+                    f"{who}: nu = {self.nu!r}: the stiffness is not positive definite: must be -1 < nu < 0.5"
+                )
+            return
+        E1, E2, E3, n12, n13, n23 = self.constants[:6]
+        n21, n31, n32 = n12 * E2 / E1, n13 * E3 / E1, n23 * E3 / E2
+        minor = 1.0 - n12 * n21
+        det = minor - n13 * n31 - n23 * n32 - 2.0 * n12 * n23 * n31
+        if not (minor > 0 and det > 0):
+            rule = (
+                f"1 - nu12 nu21 = {minor:.4g} must be > 0" if not minor > 0 else
+                f"1 - nu12 nu21 - nu13 nu31 - nu23 nu32 - 2 nu12 nu23 nu31 = {det:.4g} must be > 0"
+            )  # fmt: skip
+            raise ParameterError(
+                f"{who}: nu12 = {n12!r}, nu13 = {n13!r}, nu23 = {n23!r}: the stiffness is not positive definite: "
+                f"{rule} (nu21 = nu12 E2/E1, nu31 = nu13 E3/E1, nu32 = nu23 E3/E2)"
+            )
+
+    def __hash__(self) -> int:
+        # The dataclass hash, kept: a ring's plies are hashed whenever their layup is looked up.
+        cached = self.__dict__.get("_hash")
+        if cached is None:
+            cached = hash(tuple(getattr(self, f.name) for f in fields(self)))
+            object.__setattr__(self, "_hash", cached)
+        return cached  # type: ignore[no-any-return]
+
+    @property
+    def constants(self) -> tuple[float, ...]:
+        """(E1, E2, E3, ν12, ν13, ν23, G12, G13, G23) [Pa, -], those of an isotropic material filled in."""
+        return self._constants  # type: ignore[attr-defined, no-any-return]
+
+    def _filled(self) -> tuple[float, ...]:
+        if self.E is None:
+            return tuple(getattr(self, k) for k in ORTHOTROPIC_KEYS)
+        E, nu = self.E, self.nu
+        G = E / (2.0 * (1.0 + nu))
+        return (E, E, E, nu, nu, nu, G, G, G)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Ply:
+    """One layer of a laminated ring: its material, thickness and fibre angle (docs/model.md §18).
+
+    ``angle`` [deg] is between the fibres (material axis 1) and the circumferential direction, in the
+    circumferential-axial plane.
+    """
+
+    material: Material
+    thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §18"))
+    angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §18"))
+
+    def __hash__(self) -> int:
+        # The dataclass hash, kept: a ring's plies are hashed whenever their layup is looked up.
+        cached = self.__dict__.get("_hash")
+        if cached is None:
+            cached = hash(tuple(getattr(self, f.name) for f in fields(self)))
+            object.__setattr__(self, "_hash", cached)
+        return cached  # type: ignore[no-any-return]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.material, Material):
+            raise ParameterError(f"Ply.material must be a Material, got {type(self.material).__name__}")
+        validate(self)
+
+
+@lru_cache(maxsize=256)
+def _layup(plies: tuple[Ply, ...], reduction: str) -> Layup:
+    """The plies' :class:`~ringtire.model.laminate.Layup`, cached (a ring and its variants share it)."""
+    density = [p.material.density for p in plies]
+    return Layup.from_plies(
+        [p.material.constants for p in plies],
+        [p.angle for p in plies],
+        [p.thickness for p in plies],
+        None if None in density else density,
+        reduction,
+    )
+
+
+def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
+    if isinstance(plies, (str, bytes)) or not hasattr(plies, "__iter__"):
+        raise ParameterError(f"Ring.plies = {plies!r}: must be a sequence of Ply")
+    plies = tuple(plies)
+    if not plies or not all(isinstance(p, Ply) for p in plies):
+        raise ParameterError(f"Ring.plies: must be a non-empty sequence of Ply, got {plies!r}")
+    if reduction not in REDUCTIONS:
+        raise ParameterError(
+            f"Ring.ply_reduction = {reduction!r}: must be one of {', '.join(map(repr, REDUCTIONS))}"
+        )
+    return plies
+
+
+def layup_fields(plies: Any, reduction: Any = "plane-stress") -> dict[str, Any]:
+    """The fields of :class:`Ring` that a layup gives: ``plies`` (a tuple), ``thickness``, ``E_theta``,
+    ``G`` and ``density`` (the thickness averages, density None if a ply's material has none), and the
+    defaults ``shear_factor`` (the layup's κ) and ``section = "exact"`` (docs/model.md §18)."""
+    plies = _check_plies(plies, reduction)
+    layup = _layup(plies, reduction)
+    E, G, rho = layup.averages
+    return dict(plies=plies, thickness=layup.thickness, E_theta=E, G=G, density=rho,
+                shear_factor=layup.shear_factor, section="exact")  # fmt: skip
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -142,6 +312,13 @@ class Ring:
     damping_r, damping_theta
         Viscous damping densities of the ring material C_Rr, C_Rθ [N s/m⁴] (force per volume per unit
         velocity), in the radial and tangential directions, Eq. (3.9).
+    plies
+        A laminated ring: its plies, innermost first (build it with :meth:`from_plies`). The section
+        constants then come from the layup (docs/model.md §18), and ``thickness``, ``E_theta``, ``G`` and
+        ``density`` hold the layup's total thickness and its thickness averages (they must agree with it).
+    ply_reduction
+        How the plies' stiffness is reduced to the ring's plane across the width: ``"plane-stress"``
+        (default, free lateral faces) or ``"plane-strain"`` (the width held), docs/model.md §18.
     """
 
     radius: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="R", ref="Sec. 2.3"))
@@ -159,9 +336,31 @@ class Ring:
     extensible: bool = field(default=True, metadata=spec("-", choices=(True, False), ref="Table 5, Fig. 18"))
     damping_r: float = field(default=0.0, metadata=spec("N s/m^4", ge=0, symbol="C_Rr", ref="Eq. (3.9)"))
     damping_theta: float = field(default=0.0, metadata=spec("N s/m^4", ge=0, symbol="C_Rθ", ref="Eq. (3.9)"))
+    plies: tuple[Ply, ...] | None = field(
+        default=None, metadata={**spec("", optional=True, ref="docs/model.md §18"), "nested": True}
+    )
+    ply_reduction: str = field(default="plane-stress", metadata=spec("-", choices=REDUCTIONS, ref="docs/model.md §18"))
+
+    @classmethod
+    def from_plies(cls, *, plies: Any, **kwargs: Any) -> Ring:
+        """A laminated ring: ``radius``, ``width`` and the other keywords of :class:`Ring`, but not
+        thickness, E_theta, G, density or E_r, which come from ``plies`` (docs/model.md §18).
+
+        ``shear_factor`` defaults to the layup's energy-consistent κ and ``section`` to ``"exact"`` (the
+        curvature weight over the plies).
+        """
+        given = [k for k in LAYUP_KEYS if k in kwargs]
+        if given:
+            raise ParameterError(
+                f"Ring: plies and {', '.join(given)} both given: with plies, {', '.join(LAYUP_KEYS[:4])} come "
+                "from the layup (and E_r from the plies' E3)"
+            )
+        return cls(**{**layup_fields(plies, kwargs.get("ply_reduction", "plane-stress")), **kwargs})
 
     def __post_init__(self) -> None:
         validate(self)
+        if self.plies is not None:
+            self._attach_layup()
         if not (self.thickness < 2 * self.radius):
             raise ParameterError(
                 f"Ring.thickness = {self.thickness!r} m: must be < 2 × radius = {2 * self.radius!r} m "
@@ -175,6 +374,30 @@ class Ring:
                 ModelValidityWarning,
                 stacklevel=3,
             )
+
+    def _attach_layup(self) -> None:
+        """Check thickness, E_θ, G and ρ against the plies and keep their :class:`Layup` in ``laminate``."""
+        plies = _check_plies(self.plies, self.ply_reduction)
+        object.__setattr__(self, "plies", plies)
+        layup = _layup(plies, self.ply_reduction)
+        if self.E_r is not None:
+            raise ParameterError(f"Ring.E_r = {self.E_r!r} Pa and plies both given: with plies, E_r is the plies' E3")
+        E, G, rho = layup.averages
+        for name, unit, value in (("thickness", "m", layup.thickness), ("E_theta", "Pa", E), ("G", "Pa", G),
+                                  ("density", "kg/m^3", rho)):  # fmt: skip
+            mine = getattr(self, name)
+            same = mine == value or (None not in (mine, value) and abs(mine - value) <= LAYUP_MATCH * abs(value))
+            if not same:
+                raise ParameterError(
+                    f"Ring.{name} = {mine!r} {unit} and plies both given: with plies, {name} comes from the layup "
+                    f"({value!r} {unit}); build the ring with Ring.from_plies"
+                )
+        object.__setattr__(self, "_laminate", layup)
+
+    @property
+    def laminate(self) -> Layup | None:
+        """The layup of ``plies`` (interfaces, ply moduli, κ), None for a homogeneous ring (docs/model.md §18)."""
+        return self.__dict__.get("_laminate")
 
     @property
     def area(self) -> float:

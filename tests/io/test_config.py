@@ -268,7 +268,7 @@ def test_unknown_section_is_named_with_the_allowed_sections(tmp_path, monkeypatc
         read_case(write(tmp_path, monkeypatch, text))
     assert str(err.value) == (
         "case.toml: unknown section [tyre] (allowed: [ring], [foundation], [[loads]], [solver], [time], [[excitation]], "
-        "[tread], [road], [contact], [inflation], [rotation], [roll])"
+        "[tread], [road], [contact], [inflation], [rotation], [roll], [materials.NAME])"
     )
 
 

@@ -23,6 +23,7 @@ from ..exceptions import ParameterError
 from ..params import Tire
 from ..solvers.options import is_integer
 from .case import Case
+from .case_layup import MATERIALS, resolve_layup
 from .case_schema import SCHEMA, Link, Section, section_label
 from .case_tables import build
 from .units import printable, show_section, show_value
@@ -127,12 +128,13 @@ def parse_case(data: Mapping[str, Any], source: str = "<dict>", *, base: str | P
     if not isinstance(data, Mapping):
         raise ParameterError(f"{source}: a case must be a table of sections, got {type(data).__name__}")
     _check_nesting(data, source)
+    data = resolve_layup(data, source)
     known = {s.key: s for s in SCHEMA}
     unknown = [k for k in data if k not in known]
     if unknown:
         raise ParameterError(
             f"{source}: unknown section{'s' if len(unknown) > 1 else ''} {', '.join(map(show_section, unknown))} "
-            f"(allowed: {', '.join(section_label(s) for s in SCHEMA)})"
+            f"(allowed: {', '.join(section_label(s) for s in SCHEMA)}, [{MATERIALS}.NAME])"
         )
     missing = [s for s in SCHEMA if s.required and s.key not in data]
     if missing:

@@ -82,6 +82,8 @@ def _convert_either(key: str, value: Any, meta: Mapping[str, Any], *, where: str
 
 def _convert(value: Any, meta: Mapping[str, Any], *, where: str, base: Path | None = None) -> Any:
     """One value of a table → the Python value of its field, by the field's spec."""
+    if meta.get("nested"):  # objects built from their own tables (a ring's plies: ringtire.io.case_layup)
+        return value
     if meta.get("path") or meta.get("text"):
         return _text(value, meta, where=where, base=base)
     choices = meta.get("choices")

@@ -20,6 +20,7 @@ from ..params import Tire
 from ..roads import ROAD_TYPES
 from ..solvers.options import ContactOptions
 from .case import Case
+from .case_layup import ring_tables
 from .case_options import TimeOptions
 from .case_schema import LOAD_TYPES, time_function_name
 
@@ -78,7 +79,10 @@ def case_to_dict(case: Case, theta: Any = None) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for f in fields(Tire):
         part = getattr(case.tire, f.name)
-        if part is not None:  # an optional part of the tire that is absent
+        if f.name == "ring":
+            tables = ring_tables(part)
+            out.update({k: {n: v for n, v in t.items() if v is not None} for k, t in tables.items()})
+        elif part is not None:  # an optional part of the tire that is absent
             out[f.name] = {k: v for k, v in dataclasses.asdict(part).items() if v is not None}
     out["loads"] = [load_to_dict(load, theta) for load in case.loads]
     out["solver"] = {k: v for k, v in case.solver.kwargs().items() if v is not None}

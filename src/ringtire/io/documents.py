@@ -17,9 +17,10 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..excitations import TIME_FUNCTIONS
-from ..params import Tire
+from ..params import Material, Ply, Tire
 from ..schema import Output, field_type, outputs, stored_fields
 from ..version import __version__
+from .case_layup import MATERIALS, ring_tables
 from .config import field_specs, forcing_to_dict, is_table_load, load_to_dict, road_to_dict
 
 __all__ = ["jsonable", "document", "document_units", "section_entries", "tire_tables", "version", "SECTION_KEYS"]
@@ -102,8 +103,10 @@ def _tire_parts(tire: Tire) -> dict[str, Any]:
 
 
 def tire_tables(tire: Tire) -> dict[str, Any]:
-    """The parts of a tire as case-file tables (``[ring]``, ``[foundation]``, ...)."""
-    return {name: dataclasses.asdict(part) for name, part in _tire_parts(tire).items()}
+    """The parts of a tire as case-file tables (``[ring]``, ``[foundation]``, ..., and a laminated ring's
+    ``[materials]``)."""
+    out = {name: dataclasses.asdict(part) for name, part in _tire_parts(tire).items() if name != "ring"}
+    return {**ring_tables(tire.ring), **out}
 
 
 def tire_units(tire: Tire) -> dict[str, dict[str, str]]:
@@ -111,6 +114,10 @@ def tire_units(tire: Tire) -> dict[str, dict[str, str]]:
     units = {}
     for name, part in _tire_parts(tire).items():
         units[name] = {key: meta.get("unit", "") for key, meta in field_specs(type(part)).items()}
+    units["ring"] = {key: units["ring"][key] for key in ring_tables(tire.ring)["ring"]}
+    if tire.ring.plies is not None:
+        units[MATERIALS] = {key: meta.get("unit", "") for key, meta in field_specs(Material).items() if key != "name"}
+        units["ring"]["plies"] = {key: meta.get("unit", "") for key, meta in field_specs(Ply).items()}
     return units
 
 

@@ -36,6 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError
 from ..params import Ring, Tire
+from .laminate import section_integrals
 
 __all__ = [
     "UR",
@@ -74,23 +75,22 @@ class SectionConstants:
 
 
 def section_constants(ring: Ring) -> SectionConstants:
-    """Section constants, thin (Eq. (2.11): 1/r → 1/R) or exact (log integrals, docs/model.md §2)."""
-    R, h, b = ring.radius, ring.thickness, ring.width
-    E, G, ks = ring.E_theta, ring.G, ring.shear_factor
-    rho = ring.density or 0.0
-    A, I = ring.area, ring.second_moment
-    if ring.section == "thin":
-        return SectionConstants(E * A, 0.0, E * I, ks * G * A, rho * A * R, 0.0, rho * I * R)
-    # Exact r-integration of (b/2)∫∫(σε + τγ) r dr: J0 = ∫dr/r over the section, times R.
-    J0 = np.log((R + h / 2) / (R - h / 2))
+    """Section constants, thin (Eq. (2.11): 1/r → 1/R) or exact (log integrals, docs/model.md §2).
+
+    A laminated ring (``ring.plies``) integrates the same energy over its plies (docs/model.md §18); its
+    coupling D_mb and mass moment m1 are then non-zero for an unsymmetric layup, also in the thin option.
+    """
+    R, b = ring.radius, ring.width
+    if ring.laminate is not None:
+        return SectionConstants(*ring.laminate.constants(R, b, ring.section, ring.shear_factor))
+    # One homogeneous ply: thin D_m = E_θ A, D_mb = 0, D_b = E_θ I, D_s = κ_s G A; exact the log integrals.
+    h = ring.thickness
+    rho = None if ring.density is None else (ring.density,)
     return SectionConstants(
-        D_m=E * b * R * J0,
-        D_mb=E * b * R * (h - R * J0),
-        D_b=E * b * R * (R**2 * J0 - R * h),
-        D_s=ks * G * b * R * J0,
-        m0=rho * A * R,
-        m1=rho * I,
-        m2=rho * I * R,
+        *section_integrals(
+            (-h / 2, h / 2), (ring.E_theta,), (ring.G,), rho,
+            radius=R, width=b, section=ring.section, shear_factor=ring.shear_factor,
+        )  # fmt: skip
     )
 
 

@@ -1,0 +1,291 @@
+"""Section constants of a laminated ring from its ply layup (docs/model.md §18).
+
+A ply is an orthotropic layer (1 = fibre, 2 = across the fibre in the ply, 3 = radial) whose fibres make
+the angle α with the circumferential direction θ, in the θ-y (circumferential-axial) plane. Its 3-D
+stiffness is reduced to the ring's plane (θ, r) across the width (:data:`REDUCTIONS`), and then to the
+hoop modulus E_θ,k of plane stress in r (σ_rr = 0) and the transverse shear modulus G_k (in r-θ). The
+ring's strain energy (docs/model.md §2), integrated over the plies with the exact curvature weight 1/r,
+
+    U1 = (1/2R) ∫ [ D_m e² + 2 D_mb e β' + D_b β'² + D_s g² ] dθ,
+    D_m, D_mb, D_b = b R Σ_k E_θ,k ∫ (1, s, s²) ds / r,     D_s = κ b R Σ_k G_k ∫ ds / r,
+
+(s = r − R, over ply k) gives the extension, coupling and bending constants: the A, B, D of classical
+laminate theory times the curvature weight R/r. The thin-ring option replaces R/r by 1 and gives A, B, D
+themselves. κ is the energy-consistent shear correction of the layup (:func:`shear_correction`).
+
+Everything here is plain numbers and arrays, vectorised over the plies, so that the parameter classes
+(:mod:`ringtire.params`) can use it when a ring is built.
+
+References
+----------
+.. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
+   tire-road contact, PhD diss., Clemson Univ., 2015.
+.. [Whitney1973] J. M. Whitney, Shear correction factors for orthotropic laminates under static load,
+   J. Appl. Mech. 40 (1973) 302-304.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property, lru_cache
+from typing import Any
+
+from ..schema import output
+
+__all__ = [
+    "REDUCTIONS",
+    "ORTHOTROPIC_KEYS",
+    "plane_compliance",
+    "Layup",
+    "shear_correction",
+    "section_integrals",
+    "EquivalentSection",
+    "equivalent_section",
+]
+
+#: How a ply's 3-D stiffness is reduced to the ring's plane (θ, r), across the width y:
+#: ``"plane-stress"``: σ_yy = τ_θy = τ_ry = 0 in every ply (free lateral faces, the default);
+#: ``"plane-strain"``: ε_yy = γ_θy = γ_ry = 0 (the width held, a band much wider than it bends).
+REDUCTIONS = ("plane-stress", "plane-strain")
+#: The nine constants of an orthotropic material, in the order of the arrays below.
+ORTHOTROPIC_KEYS = ("E1", "E2", "E3", "nu12", "nu13", "nu23", "G12", "G13", "G23")
+#: Half-thickness over mid-radius τ of a ply below which φ(τ) = atanh(τ)/τ − 1 is summed as its series
+#: (16 terms: τ^34 < 1e-17 of φ), where the closed form loses digits to cancellation (5e-12 at h/R = 1/15).
+_SERIES_LIMIT = 0.3
+_SERIES = tuple(1.0 / (2 * k + 1) for k in range(16, 0, -1))  # Horner order: τ^32/33, ..., τ²/3
+
+# Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
+# per-call cost (~1 µs) exceeds the work (the target: building a 10-ply ring adds under 0.1 ms), and a
+# homogeneous ring is the one-ply case of the same integrals (docs/model.md §18).
+
+
+@lru_cache(maxsize=1024)
+def plane_compliance(constants: tuple[float, ...], angle: float, reduction: str) -> tuple[float, float, float, float]:
+    """Compliance of a ply in the ring's plane: (S_θθ, S_θr, S_rr, S_γ) [1/Pa].
+
+    ``constants`` are E1, E2, E3, ν12, ν13, ν23, G12, G13, G23 (:data:`ORTHOTROPIC_KEYS`, ν_ij the
+    contraction in j under stress in i); ``angle`` the fibre angle to θ [deg]. In the ring's plane the ply
+    is orthotropic: ε_θ = S_θθ σ_θ + S_θr σ_r, ε_r = S_θr σ_θ + S_rr σ_r, γ_rθ = S_γ τ_rθ. Its hoop modulus
+    under σ_r = 0 is 1/S_θθ, its shear modulus 1/S_γ.
+
+    ``"plane-stress"`` (σ_y = τ_θy = τ_ry = 0): the compliance rotated about r, restricted to (θ, r);
+    ``"plane-strain"`` (ε_y = γ_θy = γ_ry = 0): the stiffness rotated about r, restricted to (θ, r), inverted.
+    """
+    E1, E2, E3, n12, n13, n23, G12, G13, G23 = constants
+    a = math.radians(angle)
+    c2, s2 = math.cos(a) ** 2, math.sin(a) ** 2
+    if reduction == "plane-stress":
+        s_tt = c2 * c2 / E1 + s2 * s2 / E2 + c2 * s2 * (1.0 / G12 - 2.0 * n12 / E1)
+        return s_tt, -(c2 * n13 / E1 + s2 * n23 / E2), 1.0 / E3, c2 / G13 + s2 / G23
+    if reduction != "plane-strain":
+        raise ValueError(f"reduction = {reduction!r}: must be one of {REDUCTIONS}")
+    # The normal compliance [[a, d, e], [d, b, f], [e, f, c]] (axes 1, 2, 3), inverted by cofactors.
+    a_, b_, c_, d_, e_, f_ = 1.0 / E1, 1.0 / E2, 1.0 / E3, -n12 / E1, -n13 / E1, -n23 / E2
+    det = a_ * (b_ * c_ - f_ * f_) - d_ * (d_ * c_ - e_ * f_) + e_ * (d_ * f_ - b_ * e_)
+    C11, C22, C33 = (b_ * c_ - f_ * f_) / det, (a_ * c_ - e_ * e_) / det, (a_ * b_ - d_ * d_) / det
+    C12, C13, C23 = (e_ * f_ - d_ * c_) / det, (d_ * f_ - b_ * e_) / det, (d_ * e_ - a_ * f_) / det
+    q_tt = c2 * c2 * C11 + s2 * s2 * C22 + 2 * c2 * s2 * (C12 + 2 * G12)
+    q_tr = c2 * C13 + s2 * C23
+    q = q_tt * C33 - q_tr * q_tr
+    return C33 / q, -q_tr / q, q_tt / q, 1.0 / (c2 * G13 + s2 * G23)
+
+
+def shear_correction(bounds: tuple[float, ...], modulus: tuple[float, ...], shear: tuple[float, ...]) -> float:
+    """Energy-consistent shear correction κ of a flat layered strip (Whitney 1973), 0 < κ ≤ 1.
+
+    The shear flow of a bending state is S(z) = ∫_{z0}^{z} E(ζ)(ζ − z_n) dζ (per width, z_n the neutral
+    axis); equating its complementary energy ∫ S²/G dz / (EI_n)² to 1/(κ Σ G_k t_k) gives κ; 5/6 for one
+    homogeneous ply. ``bounds`` (k+1) are the ply interfaces [m], ``modulus``, ``shear`` (k) E_θ,k, G_k [Pa].
+    """
+    plies = list(zip(bounds[:-1], bounds[1:], modulus, shear, strict=True))
+    a = sum(E * (z1 - z0) for z0, z1, E, _ in plies)
+    zn = sum(E * (z1 * z1 - z0 * z0) for z0, z1, E, _ in plies) / (2 * a)
+    ei = sum(E * ((z1 - zn) ** 3 - (z0 - zn) ** 3) for z0, z1, E, _ in plies) / 3
+    flow0 = energy = ga = 0.0
+    for z0, z1, E, G in plies:
+        u0, u1 = z0 - zn, z1 - zn
+        c = flow0 - E * u0 * u0 / 2  # S = c + E u²/2 in the ply
+        energy += (c * c * (u1 - u0) + c * E * (u1**3 - u0**3) / 3 + E * E * (u1**5 - u0**5) / 20) / G
+        flow0 = c + E * u1 * u1 / 2
+        ga += G * (z1 - z0)
+    return ei * ei / (energy * ga)
+
+
+def _phi(tau: float) -> float:
+    """φ(τ) = atanh(τ)/τ − 1 = τ²/3 + τ⁴/5 + ..., accurate also for small τ."""
+    if tau >= _SERIES_LIMIT:
+        return math.atanh(tau) / tau - 1.0
+    x, acc = tau * tau, 0.0
+    for c in _SERIES:
+        acc = (acc + c) * x
+    return acc
+
+
+def section_integrals(
+    bounds: tuple[float, ...],
+    modulus: tuple[float, ...],
+    shear: tuple[float, ...],
+    density: tuple[float, ...] | None,
+    *,
+    radius: float,
+    width: float,
+    section: str,
+    shear_factor: float,
+) -> tuple[float, ...]:
+    """(D_m [N], D_mb [N m], D_b [N m²], D_s [N], m0 [kg/rad], m1 [kg m/rad], m2 [kg m²/rad]) of the plies
+    between ``bounds`` (s = r − R [m]) with moduli E_θ,k, G_k [Pa] and densities [kg/m³] (or None).
+
+    ``"exact"``: the stiffness integrals weighted by R/r, ``b R ∫ E (1, s, s²) ds/r``, and the masses
+    ``b ∫ ρ r (1, s, s²) ds``; ``"thin"``: R/r → 1 and r → R (Eq. (2.11)). docs/model.md §2, §18. Each
+    ply's integral is taken about its mid-radius r_m (s = s_m + u, |u| ≤ t/2), so that no digits are lost
+    to cancellation: ∫ du/r = 2 atanh(τ), ∫ u du/r = −t φ(τ), ∫ u² du/r = r_m t φ(τ), τ = t/(2 r_m).
+    """
+    R, b = radius, width
+    dm = dmb = db = ds = m0 = m1 = m2 = 0.0
+    for k in range(len(modulus)):
+        z0, z1 = bounds[k], bounds[k + 1]
+        t, sm = z1 - z0, (z0 + z1) / 2
+        t3 = t * t * t / 12  # ∫ u² du
+        if section == "thin":
+            w0, w1, w2 = t, sm * t, sm * sm * t + t3
+            r0, r1, r2 = R * t, R * sm * t, R * (sm * sm * t + t3)
+        else:
+            rm = R + sm
+            tau = t / (2 * rm)
+            log, phi = 2 * math.atanh(tau), _phi(tau)
+            j1, j2 = -t * phi, rm * t * phi
+            w0, w1, w2 = R * log, R * (sm * log + j1), R * (sm * sm * log + 2 * sm * j1 + j2)
+            r0, r1, r2 = rm * t, rm * sm * t + t3, rm * (sm * sm * t + t3) + 2 * sm * t3
+        E = modulus[k]
+        dm, dmb, db, ds = dm + E * w0, dmb + E * w1, db + E * w2, ds + shear[k] * w0
+        if density is not None:
+            rho = density[k]
+            m0, m1, m2 = m0 + rho * r0, m1 + rho * r1, m2 + rho * r2
+    return b * dm, b * dmb, b * db, shear_factor * b * ds, b * m0, b * m1, b * m2
+
+
+@dataclass(frozen=True, eq=False)
+class Layup:
+    """The plies of a ring, innermost first, with their in-plane moduli.
+
+    Attributes
+    ----------
+    bounds
+        (k+1) ply interfaces s = r − R [m], from −h/2 to h/2 (R the mid-thickness radius).
+    compliance
+        (k) the plies' compliance in the ring's plane (:func:`plane_compliance`).
+    density
+        (k) mass densities [kg/m³], or None when a ply's material has none.
+    modulus, shear
+        (k) hoop modulus E_θ,k (σ_rr = 0) and transverse shear modulus G_k [Pa] of each ply.
+    """
+
+    bounds: tuple[float, ...]
+    compliance: tuple[tuple[float, float, float, float], ...]
+    density: tuple[float, ...] | None
+    modulus: tuple[float, ...] = field(init=False)
+    shear: tuple[float, ...] = field(init=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "modulus", tuple(1.0 / c[0] for c in self.compliance))
+        object.__setattr__(self, "shear", tuple(1.0 / c[3] for c in self.compliance))
+
+    @classmethod
+    def from_plies(
+        cls,
+        constants: list[tuple[float, ...]],
+        angle: list[float],
+        thickness: list[float],
+        density: list[float] | None,
+        reduction: str,
+    ) -> Layup:
+        """From each ply's constants (9), angle [deg], thickness [m] and density [kg/m³] (or None for all)."""
+        total = sum(thickness)
+        bounds, s = [-total / 2], -total / 2
+        for t in thickness:
+            s += t
+            bounds.append(s)
+        bounds[-1] = total / 2
+        compliance = tuple(plane_compliance(c, a, reduction) for c, a in zip(constants, angle, strict=True))
+        return cls(bounds=tuple(bounds), compliance=compliance, density=None if density is None else tuple(density))
+
+    @property
+    def thickness(self) -> float:
+        """Total thickness h [m]."""
+        return self.bounds[-1] - self.bounds[0]
+
+    @cached_property
+    def averages(self) -> tuple[float, float, float | None]:
+        """Thickness averages (E_θ [Pa], G [Pa], ρ [kg/m³] or None): what the Ring's fields hold."""
+        t = [z1 - z0 for z0, z1 in zip(self.bounds[:-1], self.bounds[1:])]
+        h = self.thickness
+        rho = None if self.density is None else sum(r * x for r, x in zip(self.density, t)) / h
+        return sum(E * x for E, x in zip(self.modulus, t)) / h, sum(G * x for G, x in zip(self.shear, t)) / h, rho
+
+    @cached_property
+    def shear_factor(self) -> float:
+        """The layup's shear correction κ (:func:`shear_correction`)."""
+        return shear_correction(self.bounds, self.modulus, self.shear)
+
+    def constants(self, radius: float, width: float, section: str, shear_factor: float) -> tuple[float, ...]:
+        """The section constants of the layup (:func:`section_integrals`)."""
+        return section_integrals(
+            self.bounds, self.modulus, self.shear, self.density,
+            radius=radius, width=width, section=section, shear_factor=shear_factor,
+        )  # fmt: skip
+
+
+def _out(unit: str, description: str) -> Any:
+    return field(metadata=output(unit, description, kind="real"))
+
+
+@dataclass(frozen=True, eq=False)
+class EquivalentSection:
+    """A ring's section as a designer states it: stiffnesses, mass, neutral radius and the homogeneous ring
+    (E_θ, G, h) with the same EA, EI and κGA (``ringtire section``, docs/model.md §18)."""
+
+    section: str = field(metadata=output("", "section constants used: thin (1/r -> 1/R) or exact (1/r kept)"))
+    EA: float = _out("N", "extension stiffness D_m (the A of the layup times the curvature weight, times b)")
+    EI: float = _out("N m^2", "bending stiffness about the neutral radius, D_b - D_mb^2 / D_m")
+    EI_reference: float = _out("N m^2", "bending stiffness about the reference (mid-thickness) radius, D_b")
+    coupling: float = _out("N m", "extension-bending coupling D_mb about the reference radius (B times b)")
+    kGA: float = _out("N", "transverse shear stiffness D_s = kappa G A")
+    shear_factor: float = _out("-", "shear correction factor kappa of D_s")
+    mass_per_length: float = _out("kg/m", "mass per length of the reference circle, m0 / R (0 without density)")
+    neutral_radius: float = _out("m", "radius of the neutral fibre, R + D_mb / D_m")
+    radius: float = _out("m", "reference (mid-thickness) radius R")
+    thickness: float = _out("m", "thickness of the section (of the layup)")
+    E_theta: float = _out("Pa", "equivalent homogeneous ring: E_theta = EA / (b h_eq)")
+    G: float = _out("Pa", "equivalent homogeneous ring: G = kGA / (kappa b h_eq)")
+    h: float = _out("m", "equivalent homogeneous ring: thickness h_eq = sqrt(12 EI / EA)")
+    plies: int = field(metadata=output("-", "number of plies (0 for a homogeneous ring)", kind="count"))
+    tire: Any = field(default=None, metadata=output("", "", store="tire"))
+
+
+def equivalent_section(
+    constants: Any, *, radius: float, width: float, thickness: float, shear_factor: float, section: str, plies: int,
+    tire: Any = None,
+) -> EquivalentSection:
+    """The :class:`EquivalentSection` of section constants ``constants`` (D_m, D_mb, D_b, D_s, m0 attributes)."""
+    c = constants
+    ei = c.D_b - c.D_mb**2 / c.D_m
+    h_eq = math.sqrt(12 * ei / c.D_m)
+    return EquivalentSection(
+        section=section,
+        EA=c.D_m,
+        EI=ei,
+        EI_reference=c.D_b,
+        coupling=c.D_mb,
+        kGA=c.D_s,
+        shear_factor=shear_factor,
+        mass_per_length=c.m0 / radius,
+        neutral_radius=radius + c.D_mb / c.D_m,
+        radius=radius,
+        thickness=thickness,
+        E_theta=c.D_m / (width * h_eq),
+        G=c.D_s / (shear_factor * width * h_eq),
+        h=h_eq,
+        plies=plies,
+        tire=tire,
+    )
