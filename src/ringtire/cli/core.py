@@ -307,7 +307,7 @@ def emit(
         written.append(write_json(doc, args.json))
     if getattr(args, "save", None):
         written.extend(save_result(result, args.save))
-    if args.plot:
+    if getattr(args, "plot", None):
         plotting = _plotting()
         written.append(plotting.save_figure(plot(plotting), args.plot))
     for path in written:

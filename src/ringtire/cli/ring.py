@@ -1,4 +1,4 @@
-"""``ringtire static``, ``dynamic`` and ``modes``: the ring on its foundation under loads (thesis Ch. 2-3)."""
+"""``ringtire static``, ``dynamic``, ``modes`` and ``section``: the ring on its foundation (thesis Ch. 2-3)."""
 
 from __future__ import annotations
 
@@ -16,8 +16,11 @@ from ..io.results import (
     modes_summary_lines,
     modes_to_json,
     result_to_json,
+    section_summary_lines,
+    section_to_json,
     summary_lines,
 )
+from ..model.ring import ring_section
 from ..solvers.dynamic import solve_dynamic
 from ..solvers.modal import natural_frequencies
 from ..solvers.static import METHODS, solve_static
@@ -32,6 +35,7 @@ from .core import (
     command,
     describe_case,
     emit,
+    output_file,
     outputs,
     require_density,
     require_plotting,
@@ -146,3 +150,17 @@ def cmd_modes(args: argparse.Namespace) -> int:
     note = "" if kind == "linear" else f" (the {kind} foundation taken as linear: fully supported)"
     section(f"ringtire {__version__} modes: {case.source}, n = 0..{args.harmonics}{note}", modes_summary_lines(modes))
     return emit(args, case.source, partial(modes_to_json, modes), lambda p: p.modes_figure(modes))
+
+
+@command(
+    "section",
+    "the ring's section: EA, EI, coupling, kGA, mass per length, neutral radius, equivalent (E_theta, G, h)",
+    arg("case", type=Path, help="case file: [ring] (with [[ring.plies]] and [materials.NAME], or homogeneous)"),
+    arg("--json", type=output_file, metavar="OUT.json", help="write the section document (SI units)"),
+)
+def cmd_section(args: argparse.Namespace) -> int:
+    """Print and write the section constants of a case's ring (docs/model.md §18)."""
+    case = read_case(args.case)
+    sec = ring_section(case.tire)
+    section(f"ringtire {__version__} section: {case.source}", section_summary_lines(sec))
+    return emit(args, case.source, partial(section_to_json, sec), lambda p: None)

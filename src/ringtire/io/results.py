@@ -38,6 +38,7 @@ from .text import (
     contact_summary_lines,
     dynamic_summary_lines,
     modes_summary_lines,
+    section_summary_lines,
     roll_summary_lines,
     stiffness_summary_lines,
     summary_lines,
@@ -49,6 +50,8 @@ __all__ = [
     "result_to_json",
     "dynamic_result_to_json",
     "modes_to_json",
+    "section_to_json",
+    "section_summary_lines",
     "contact_result_to_json",
     "stiffness_to_json",
     "cleat_pass_to_json",
@@ -242,6 +245,12 @@ def modes_to_json(modes: Any) -> dict[str, Any]:
     ``lowest`` maps each kind to its lowest frequency per n (null where n has no mode of that kind).
     """
     return document(ModesRun(modes))
+
+
+def section_to_json(section: Any) -> dict[str, Any]:
+    """A JSON-ready document of a ring's section (:func:`~ringtire.model.ring.ring_section`, ``ringtire
+    section``): EA, EI, coupling, kGA, mass per length, neutral radius, the equivalent (E_theta, G, h)."""
+    return document(section)
 
 
 def stiffness_to_json(results: list[Any]) -> dict[str, Any]:

@@ -24,6 +24,7 @@ __all__ = [
     "roll_summary_lines",
     "campbell_summary_lines",
     "arcs_text",
+    "section_summary_lines",
 ]
 
 
@@ -262,3 +263,18 @@ def campbell_summary_lines(sweep: Any) -> list[str]:
             )
         )
     return lines
+
+
+def section_summary_lines(sec: Any) -> list[str]:
+    """The section of ``ringtire section`` (:class:`~ringtire.model.laminate.EquivalentSection`), one line each."""
+    plies = f"{sec.plies} plies" if sec.plies else "homogeneous"
+    return [
+        f"section ({sec.section}, {plies}): R = {sec.radius:.6g} m, h = {sec.thickness:.6g} m",
+        f"EA    = {sec.EA:.6g} N",
+        f"EI    = {sec.EI:.6g} N m^2 about the neutral radius ({sec.EI_reference:.6g} about R)",
+        f"coupling D_mb = {sec.coupling:.6g} N m",
+        f"kGA   = {sec.kGA:.6g} N (kappa = {sec.shear_factor:.6g})",
+        f"mass per length = {sec.mass_per_length:.6g} kg/m",
+        f"neutral radius  = {sec.neutral_radius:.6g} m (R {sec.neutral_radius - sec.radius:+.3e} m)",
+        f"equivalent homogeneous ring: E_theta = {sec.E_theta:.6g} Pa, G = {sec.G:.6g} Pa, h = {sec.h:.6g} m",
+    ]

@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError
 from ..params import Ring, Tire
-from .laminate import section_integrals
+from .laminate import EquivalentSection, equivalent_section, section_integrals
 
 __all__ = [
     "UR",
@@ -44,6 +44,7 @@ __all__ = [
     "PHI",
     "SectionConstants",
     "section_constants",
+    "ring_section",
     "operator_matrices",
     "stiffness",
     "compliance",
@@ -92,6 +93,16 @@ def section_constants(ring: Ring) -> SectionConstants:
             radius=R, width=b, section=ring.section, shear_factor=ring.shear_factor,
         )  # fmt: skip
     )
+
+
+def ring_section(tire: Tire) -> EquivalentSection:
+    """The tire's ring section as ``ringtire section`` reports it: EA, EI, coupling, κGA, mass per length,
+    neutral radius and the equivalent homogeneous (E_θ, G, h) (docs/model.md §18)."""
+    ring = tire.ring
+    return equivalent_section(
+        section_constants(ring), radius=ring.radius, width=ring.width, thickness=ring.thickness,
+        shear_factor=ring.shear_factor, section=ring.section, plies=len(ring.plies or ()), tire=tire,
+    )  # fmt: skip
 
 
 def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
