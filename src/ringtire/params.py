@@ -174,7 +174,7 @@ class Material:
         wanted = _ISOTROPIC_KEYS if iso else ORTHOTROPIC_KEYS
         missing = [k for k in wanted if getattr(self, k) is None]
         if missing:
-            kind = "an isotropic material needs E, nu" if iso else f"an orthotropic one {', '.join(wanted)}"
+            kind = "an isotropic material needs E, nu" if iso else f"an orthotropic one needs {', '.join(wanted)}"
             raise ParameterError(f"{who}: missing {', '.join(missing)} ({kind})")
         object.__setattr__(self, "_constants", self._filled())
         if iso:

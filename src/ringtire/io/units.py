@@ -33,6 +33,7 @@ UNIT_NAMES = {
     "N/rad": "a force per radian",
     "N/m/rad": "a stiffness per radian",
     "rad": "an angle",
+    "deg": "an angle",
     "kg/m^3": "a density",
     "N s/m^4": "a viscous damping per volume",
     "N s/m/rad": "a viscous damping per radian",
