@@ -94,28 +94,34 @@ def validate(obj: Any) -> None:
         if "unit" not in meta or meta.get("nested"):  # nested: objects that validate themselves (Ring.plies)
             continue
         value = getattr(obj, f.name)
-        unit = meta["unit"]
-        shown = f"{cls}.{f.name} = {value!r}" + (f" {unit}" if unit not in ("", "-") else "")
-        if value is None:
-            if meta["optional"]:
-                continue
-            raise ParameterError(f"{shown}: is required{_where(meta)}")
-        if meta["choices"] is not None:
-            # bool is an int: True == 1, so compare types too for flag fields.
-            if value not in meta["choices"] or type(value) is not type(meta["choices"][0]):
-                raise ParameterError(f"{shown}: must be one of {', '.join(map(repr, meta['choices']))}")
-            continue
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ParameterError(f"{shown}: must be a real number in {unit}{_where(meta)}")
-        # Written as `not (value > gt)` so that NaN fails every bound.
-        if not math.isfinite(value):
-            raise ParameterError(f"{shown}: must be finite{_where(meta)}")
-        if meta["gt"] is not None and not (value > meta["gt"]):
-            raise ParameterError(f"{shown}: must be > {meta['gt']:g}{_where(meta)}")
-        if meta["ge"] is not None and not (value >= meta["ge"]):
-            raise ParameterError(f"{shown}: must be >= {meta['ge']:g}{_where(meta)}")
-        if meta["le"] is not None and not (value <= meta["le"]):
-            raise ParameterError(f"{shown}: must be <= {meta['le']:g}{_where(meta)}")
+        rule = _broken_rule(value, meta)
+        if rule is not None:  # the message is built only for a bad value (validation runs on every build)
+            unit = meta["unit"]
+            shown = f"{cls}.{f.name} = {value!r}" + (f" {unit}" if unit not in ("", "-") else "")
+            raise ParameterError(f"{shown}: {rule}")
+
+
+def _broken_rule(value: Any, meta: Any) -> str | None:
+    """The rule of ``meta`` that ``value`` breaks, as a message tail, or None."""
+    if value is None:
+        return None if meta["optional"] else f"is required{_where(meta)}"
+    if meta["choices"] is not None:
+        # bool is an int: True == 1, so compare types too for flag fields.
+        if value not in meta["choices"] or type(value) is not type(meta["choices"][0]):
+            return f"must be one of {', '.join(map(repr, meta['choices']))}"
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return f"must be a real number in {meta['unit']}{_where(meta)}"
+    # Written as `not (value > gt)` so that NaN fails every bound.
+    if not math.isfinite(value):
+        return f"must be finite{_where(meta)}"
+    if meta["gt"] is not None and not (value > meta["gt"]):
+        return f"must be > {meta['gt']:g}{_where(meta)}"
+    if meta["ge"] is not None and not (value >= meta["ge"]):
+        return f"must be >= {meta['ge']:g}{_where(meta)}"
+    if meta["le"] is not None and not (value <= meta["le"]):
+        return f"must be <= {meta['le']:g}{_where(meta)}"
+    return None
 
 
 #: Keys of a ring that come from its plies when it has them (docs/model.md §18): giving one too is an error.
@@ -198,10 +204,10 @@ class Material:
             )
 
     def __hash__(self) -> int:
-        # The dataclass hash, kept: a ring's plies are hashed whenever their layup is looked up.
+        # The dataclass hash (of every field), kept: plies are hashed whenever their layup is looked up.
         cached = self.__dict__.get("_hash")
         if cached is None:
-            cached = hash(tuple(getattr(self, f.name) for f in fields(self)))
+            cached = hash((self.name, self._constants, self.E, self.nu, self.density))
             object.__setattr__(self, "_hash", cached)
         return cached  # type: ignore[no-any-return]
 
@@ -231,10 +237,10 @@ class Ply:
     angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §18"))
 
     def __hash__(self) -> int:
-        # The dataclass hash, kept: a ring's plies are hashed whenever their layup is looked up.
+        # The dataclass hash (of every field), kept: plies are hashed whenever their layup is looked up.
         cached = self.__dict__.get("_hash")
         if cached is None:
-            cached = hash(tuple(getattr(self, f.name) for f in fields(self)))
+            cached = hash((self.material, self.thickness, self.angle))
             object.__setattr__(self, "_hash", cached)
         return cached  # type: ignore[no-any-return]
 
