@@ -6,6 +6,7 @@
     ringtire dynamic CASE.toml [--json OUT.json] [--plot OUT.png] [--save BASE] [--progress | --no-progress]
                                [--harmonics N] [--method M]
     ringtire modes CASE.toml [--json OUT.json] [--plot OUT.png] [--harmonics N]
+    ringtire section CASE.toml [--json OUT.json]
     ringtire contact CASE.toml [--json OUT.json] [--plot OUT.png] [--save BASE] [--deflection M | --load N]
                                [--harmonics N] [--method lcp|feedback]
     ringtire stiffness CASE.toml --deflections D1,D2,... [--json OUT.json] [--plot OUT.png] [--harmonics N]
@@ -30,7 +31,7 @@ A usage error (an unknown command or option, a bad value, a missing argument) is
 ``error: ... (usage: ringtire COMMAND ...; see ringtire COMMAND --help)``, and exits 2.
 
 A subcommand is one function decorated with :func:`command`, which declares its arguments, in the module
-of its group (:mod:`~ringtire.cli.ring`: static, dynamic, modes; :mod:`~ringtire.cli.road`: contact,
+of its group (:mod:`~ringtire.cli.ring`: static, dynamic, modes, section; :mod:`~ringtire.cli.road`: contact,
 stiffness, cleat; :mod:`~ringtire.cli.rolling`: roll, campbell; :mod:`~ringtire.cli.demo`). It parses,
 calls the library and hands the result to :func:`~ringtire.cli.core.emit`, which prints the summary and
 writes the ``--json``, ``--save`` and ``--plot`` outputs. Adding a subcommand means adding one such function.
