@@ -7,6 +7,7 @@ import dataclasses
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import ringtire as rt
@@ -180,3 +181,25 @@ def test_layup_case_runs_through_static_and_modes_from_the_command_line(capsys):
     assert main(["modes", str(EXAMPLE), "--json", "modes.json", "--harmonics", "4"]) == 0
     modes = json.loads(Path("modes.json").read_text(encoding="utf-8"))["modes"]
     assert len(modes) == 15 and all(m["frequency_hz"] > 0 for m in modes)
+
+
+def test_layup_runs_through_contact_and_dynamics():
+    """The other solvers take a layup ring as it is: a cleat contact and a short collapsible pulse."""
+    import tomllib
+
+    from ringtire.contact import solve_contact
+
+    cases = ROOT / "examples" / "cases"
+    layup = tomllib.loads(EXAMPLE.read_text(encoding="utf-8"))
+    for name in ("contact_cleat.toml", "pulse_collapsible.toml"):
+        data = tomllib.loads((cases / name).read_text(encoding="utf-8"))
+        ring = {k: v for k, v in data["ring"].items() if k not in ("thickness", "E_theta", "G", "density", "E_r")}
+        data["ring"] = {**ring, "radius": 0.3348, "width": 0.168, "plies": layup["ring"]["plies"]}
+        data["materials"] = layup["materials"]
+        case = parse_case(data, source=name)
+        if case.road is not None:
+            result = solve_contact(case.tire, case.road, **case.contact_kwargs())
+            assert result.force[1] > 0
+        else:
+            result = rt.solve_dynamic(case.tire, case.excitation, **case.dynamic_kwargs())
+            assert np.all(np.isfinite(result.u_r_bottom)) and result.u_r_bottom.min() < 0
