@@ -270,9 +270,7 @@ def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
     if not plies or not all(isinstance(p, Ply) for p in plies):
         raise ParameterError(f"Ring.plies: must be a non-empty sequence of Ply, got {plies!r}")
     if reduction not in REDUCTIONS:
-        raise ParameterError(
-            f"Ring.ply_reduction = {reduction!r}: must be one of {', '.join(map(repr, REDUCTIONS))}"
-        )
+        raise ParameterError(f"Ring.ply_reduction = {reduction!r}: must be one of {', '.join(map(repr, REDUCTIONS))}")
     return plies
 
 

@@ -194,13 +194,17 @@ def test_stiffness_is_the_energy_hessian_of_an_unsymmetric_layup(section):
         plies=[Ply(material=CORD, thickness=0.004, angle=0.0), Ply(material=RUBBER, thickness=0.006),
                Ply(material=CORD, thickness=0.002, angle=60.0)],
     )  # fmt: skip
-    assert abs(section_constants(ring).D_mb) > 1e-3 * math.sqrt(section_constants(ring).D_m * section_constants(ring).D_b)
+    assert abs(section_constants(ring).D_mb) > 1e-3 * math.sqrt(
+        section_constants(ring).D_m * section_constants(ring).D_b
+    )
     free = Tire(ring=ring, foundation=Foundation(k_r=0.0))
     rng = np.random.default_rng(RNG_SEED)
     for n in (1, 2, 5, 13):
         u = (rng.normal(size=3) + 1j * rng.normal(size=3)) * np.array([1e-3, 1e-3, 1e-2])
         k = stiffness(free, [n])[0]
-        assert 0.5 * np.pi * float((u.conj() @ k @ u).real) == pytest.approx(_continuum_energy(ring, u, n), rel=ENERGY_RTOL)
+        assert 0.5 * np.pi * float((u.conj() @ k @ u).real) == pytest.approx(
+            _continuum_energy(ring, u, n), rel=ENERGY_RTOL
+        )
 
 
 @pytest.mark.parametrize("section", ["thin", "exact"])
@@ -275,7 +279,9 @@ def test_shear_correction_bounds_and_invariances():
         E, G = tuple(10 ** rng.uniform(6, 10.5, k)), tuple(10 ** rng.uniform(6, 8, k))
         kappa = shear_correction(bounds, E, G)
         assert 0 < kappa <= 1 + 1e-12  # Cauchy-Schwarz on ∫S dz = EI_n
-        assert shear_correction(tuple(np.add(bounds, 0.7)), tuple(3 * e for e in E), G) == pytest.approx(kappa, rel=1e-9)
+        assert shear_correction(tuple(np.add(bounds, 0.7)), tuple(3 * e for e in E), G) == pytest.approx(
+            kappa, rel=1e-9
+        )
         assert shear_correction(bounds, E, tuple(5 * g for g in G)) == pytest.approx(kappa, rel=1e-12)
         mirror = tuple(-z for z in bounds[::-1])
         assert shear_correction(mirror, E[::-1], G[::-1]) == pytest.approx(kappa, rel=1e-9)

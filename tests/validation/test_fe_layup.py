@@ -93,4 +93,6 @@ if __name__ == "__main__":
         for load in LOADS:
             u_fe = fe(band, load).centroid.u_r.min() * 1e3
             n = 800 if load == "point" else HARMONICS
-            print(f"{band:>10} {load:>9} {tire(band).ring.shear_factor:>7.3f} {u_fe:>9.4f} {100 * peak_error(band, load, n):>8.2f}")
+            print(
+                f"{band:>10} {load:>9} {tire(band).ring.shear_factor:>7.3f} {u_fe:>9.4f} {100 * peak_error(band, load, n):>8.2f}"
+            )

@@ -47,7 +47,9 @@ def resolve_layup(data: Mapping[str, Any], source: str) -> Mapping[str, Any]:
             f"{', '.join(LAYUP_KEYS[:4])} come from the layup (and E_r from the plies' E3)"
         )
     built = _materials(materials, source)
-    if not (isinstance(plies, Sequence) and not isinstance(plies, str)) or not all(isinstance(p, Mapping) for p in plies):
+    if not (isinstance(plies, Sequence) and not isinstance(plies, str)) or not all(
+        isinstance(p, Mapping) for p in plies
+    ):
         raise ParameterError(f"{source}: [ring] plies must be an array of tables (write [[ring.plies]] per ply)")
     if not plies:
         raise ParameterError(f"{source}: [ring] plies is empty: give at least one [[ring.plies]]")

@@ -38,8 +38,8 @@ from .text import (
     contact_summary_lines,
     dynamic_summary_lines,
     modes_summary_lines,
-    section_summary_lines,
     roll_summary_lines,
+    section_summary_lines,
     stiffness_summary_lines,
     summary_lines,
 )

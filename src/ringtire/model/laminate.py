@@ -218,10 +218,11 @@ class Layup:
     @cached_property
     def averages(self) -> tuple[float, float, float | None]:
         """Thickness averages (E_θ [Pa], G [Pa], ρ [kg/m³] or None): what the Ring's fields hold."""
-        t = [z1 - z0 for z0, z1 in zip(self.bounds[:-1], self.bounds[1:])]
+        t = [z1 - z0 for z0, z1 in zip(self.bounds[:-1], self.bounds[1:], strict=True)]
         h = self.thickness
-        rho = None if self.density is None else sum(r * x for r, x in zip(self.density, t)) / h
-        return sum(E * x for E, x in zip(self.modulus, t)) / h, sum(G * x for G, x in zip(self.shear, t)) / h, rho
+        rho = None if self.density is None else sum(r * x for r, x in zip(self.density, t, strict=True)) / h
+        E = sum(e * x for e, x in zip(self.modulus, t, strict=True)) / h
+        return E, sum(g * x for g, x in zip(self.shear, t, strict=True)) / h, rho
 
     @cached_property
     def shear_factor(self) -> float:
@@ -264,7 +265,14 @@ class EquivalentSection:
 
 
 def equivalent_section(
-    constants: Any, *, radius: float, width: float, thickness: float, shear_factor: float, section: str, plies: int,
+    constants: Any,
+    *,
+    radius: float,
+    width: float,
+    thickness: float,
+    shear_factor: float,
+    section: str,
+    plies: int,
     tire: Any = None,
 ) -> EquivalentSection:
     """The :class:`EquivalentSection` of section constants ``constants`` (D_m, D_mb, D_b, D_s, m0 attributes)."""

@@ -89,8 +89,14 @@ def section_constants(ring: Ring) -> SectionConstants:
     rho = None if ring.density is None else (ring.density,)
     return SectionConstants(
         *section_integrals(
-            (-h / 2, h / 2), (ring.E_theta,), (ring.G,), rho,
-            radius=R, width=b, section=ring.section, shear_factor=ring.shear_factor,
+            (-h / 2, h / 2),
+            (ring.E_theta,),
+            (ring.G,),
+            rho,
+            radius=R,
+            width=b,
+            section=ring.section,
+            shear_factor=ring.shear_factor,
         )  # fmt: skip
     )
 

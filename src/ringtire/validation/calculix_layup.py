@@ -82,15 +82,15 @@ def layer_radii(radius: float, bounds: Sequence[float], layer: float) -> tuple[F
     interval, so that both sides have the same count.
     """
     cuts = sorted({*bounds, 0.0})
-    lower = [(a, b) for a, b in zip(cuts[:-1], cuts[1:]) if b <= 0]
-    upper = [(a, b) for a, b in zip(cuts[:-1], cuts[1:]) if a >= 0]
+    lower = [(a, b) for a, b in zip(cuts[:-1], cuts[1:], strict=True) if b <= 0]
+    upper = [(a, b) for a, b in zip(cuts[:-1], cuts[1:], strict=True) if a >= 0]
     counts = [[max(1, int(np.ceil((b - a) / layer - 1e-9))) for a, b in side] for side in (lower, upper)]
     short = 0 if sum(counts[0]) < sum(counts[1]) else 1
     sides = (lower, upper)
     widths = [b - a for a, b in sides[short]]
     counts[short][int(np.argmax(widths))] += abs(sum(counts[1]) - sum(counts[0]))
     radii, plies = [radius + cuts[0]], []
-    for (a, b), m in zip(lower + upper, counts[0] + counts[1]):
+    for (a, b), m in zip(lower + upper, counts[0] + counts[1], strict=True):
         ply = int(np.searchsorted(np.asarray(bounds), (a + b) / 2) - 1)
         radii += list(radius + a + (b - a) * np.arange(1, m + 1) / m)
         plies += [ply] * m
@@ -136,7 +136,10 @@ def write_layup_deck(
     layer_of_element = np.arange(n_el) // n_circ  # build_mesh orders elements layer by layer
     for k in range(len(ring.plies)):
         elements = np.flatnonzero(plies[layer_of_element] == k) + 1
-        out += [f"*ELSET, ELSET=EPLY{k}", *(", ".join(map(str, elements[i : i + 16])) for i in range(0, elements.size, 16))]
+        out += [
+            f"*ELSET, ELSET=EPLY{k}",
+            *(", ".join(map(str, elements[i : i + 16])) for i in range(0, elements.size, 16)),
+        ]
     out += ccx.spring_elements(group, radial_el, radial_el + n_springs, spring_nodes, hub, ground)
     out += ["*ORIENTATION, NAME=CYL, SYSTEM=CYLINDRICAL", "0., 0., 0., 0., 0., 1."]
     out += ply_elastic(tire, scale)

@@ -347,7 +347,10 @@ def spring_cards(fnd: Foundation, name: str, weight: float, scale: float, radius
 
 def ring_material(ring: Ring, scale: float) -> list[str]:
     """The cylindrical orientation ``CYL`` and the orthotropic material ``RING`` (E_r, E_θ, G, ν = 0),
-    moduli divided by ``scale``. ``ring.E_r`` defaults to E_θ (the continuum needs it)."""
+    moduli divided by ``scale``. ``ring.E_r`` defaults to E_θ (the continuum needs it). A laminated ring is
+    refused: its plies need their own materials (:mod:`ringtire.validation.calculix_layup`)."""
+    if ring.plies is not None:
+        raise ParameterError("Ring.plies: the homogeneous FE ring has one material; use validation.calculix_layup")
     e_r = (ring.E_r if ring.E_r is not None else ring.E_theta) / scale
     e_t, g = ring.E_theta / scale, ring.G / scale
     # D1111 D1122 D2222 D1133 D2233 D3333 D1212 D1313 / D2323: local 1 = r, 2 = θ, 3 = z; ν = 0.
