@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 
 import numpy as np
 import pytest
@@ -285,3 +286,19 @@ def test_shear_correction_bounds_and_invariances():
         assert shear_correction(bounds, E, tuple(5 * g for g in G)) == pytest.approx(kappa, rel=1e-12)
         mirror = tuple(-z for z in bounds[::-1])
         assert shear_correction(mirror, E[::-1], G[::-1]) == pytest.approx(kappa, rel=1e-9)
+
+
+#: Building a tire from 10 plies (issue target: adds < 0.1 ms; ~60 µs measured on a loaded 2-core machine,
+#: benchmarks/bench_layup.py). The test allows 10× that, so that it fails on a regression, not on a busy machine.
+BUILD_LIMIT = 1e-3
+
+
+@pytest.mark.slow
+def test_building_a_ten_ply_tire_is_cheap():
+    fnd = Foundation(k_r=1e5)
+    layups = [[Ply(material=CORD if k % 2 else RUBBER, thickness=1e-3 * (1 + 1e-9 * i), angle=20.0 * (-1) ** k)
+               for k in range(10)] for i in range(300)]  # fmt: skip
+    start = time.perf_counter()
+    for plies in layups:  # a new layup each time: nothing cached
+        Tire(ring=Ring.from_plies(radius=0.3, width=0.1, plies=plies), foundation=fnd)
+    assert (time.perf_counter() - start) / len(layups) < BUILD_LIMIT
