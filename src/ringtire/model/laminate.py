@@ -13,8 +13,8 @@ ring's strain energy (docs/model.md §2), integrated over the plies with the exa
 laminate theory times the curvature weight R/r. The thin-ring option replaces R/r by 1 and gives A, B, D
 themselves. κ is the energy-consistent shear correction of the layup (:func:`shear_correction`).
 
-Everything here is plain numbers and arrays, vectorised over the plies, so that the parameter classes
-(:mod:`ringtire.params`) can use it when a ring is built.
+Everything here works on plain numbers (it imports nothing of ringtire's parameters), so that the
+parameter classes (:mod:`ringtire.params`) can use it when a ring is built.
 
 References
 ----------
@@ -48,7 +48,7 @@ __all__ = [
 #: ``"plane-stress"``: σ_yy = τ_θy = τ_ry = 0 in every ply (free lateral faces, the default);
 #: ``"plane-strain"``: ε_yy = γ_θy = γ_ry = 0 (the width held, a band much wider than it bends).
 REDUCTIONS = ("plane-stress", "plane-strain")
-#: The nine constants of an orthotropic material, in the order of the arrays below.
+#: The nine constants of an orthotropic material, in the order of a ply's ``constants``.
 ORTHOTROPIC_KEYS = ("E1", "E2", "E3", "nu12", "nu13", "nu23", "G12", "G13", "G23")
 #: Half-thickness over mid-radius τ of a ply below which φ(τ) = atanh(τ)/τ − 1 is summed as its series
 #: (16 terms: τ^34 < 1e-17 of φ), where the closed form loses digits to cancellation (5e-12 at h/R = 1/15).
