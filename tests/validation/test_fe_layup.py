@@ -38,15 +38,24 @@ CORD = Material(
     name="cord", E1=20.4e9, E2=30.2e6, E3=30.2e6, nu12=0.39, nu13=0.39, nu23=0.52,
     G12=10.2e6, G13=10.2e6, G23=9.92e6, density=1150.0,
 )  # fmt: skip
-BANDS = {"cross-ply": (0.0, 90.0), "angle-ply": (25.0, -25.0)}
+RUBBER = Material(name="rubber", E=4.8e6, nu=0.45, density=1100.0)
+#: The bands as (material, thickness [m], angle [deg]) per ply, innermost first; R [m], b [m].
+BANDS = {
+    "cross-ply": (((CORD, 0.003348, 0.0), (CORD, 0.003348, 90.0)), 0.3348, 0.168),
+    "angle-ply": (((CORD, 0.003348, 25.0), (CORD, 0.003348, -25.0)), 0.3348, 0.168),
+}
+#: Printed by the script, not tested: a sandwich shear band (0° cord faces on a rubber core), where one
+#: section rotation for all plies is 5 % too soft (docs/model.md §18).
+SANDWICH = {"sandwich": (((CORD, 1e-3, 0.0), (RUBBER, 0.01, 0.0), (CORD, 1e-3, 0.0)), 0.30, 0.18)}
 FOUNDATION = Foundation(k_r=1e5, k_theta=2.5e4)
 LOADS = {"gaussian": GaussianLoad(radial=-1000.0, sigma=0.02, edge="outer"), "point": PointLoad(radial=-1000.0,
                                                                                                   edge="outer")}  # fmt: skip
 
 
 def tire(band: str) -> Tire:
-    plies = [Ply(material=CORD, thickness=0.003348, angle=a) for a in BANDS[band]]
-    return Tire(ring=Ring.from_plies(radius=0.3348, width=0.168, plies=plies), foundation=FOUNDATION)
+    layup, radius, width = {**BANDS, **SANDWICH}[band]
+    plies = [Ply(material=m, thickness=t, angle=a) for m, t, a in layup]
+    return Tire(ring=Ring.from_plies(radius=radius, width=width, plies=plies), foundation=FOUNDATION)
 
 
 @functools.cache
@@ -89,7 +98,7 @@ def test_the_layup_is_meshed_ply_by_ply():
 
 if __name__ == "__main__":
     print(f"{'band':>10} {'load':>9} {'kappa':>7} {'u_FE mm':>9} {'error %':>8}")
-    for band in BANDS:
+    for band in {**BANDS, **SANDWICH}:
         for load in LOADS:
             u_fe = fe(band, load).centroid.u_r.min() * 1e3
             n = 800 if load == "point" else HARMONICS
