@@ -25,7 +25,7 @@ from typing import Any
 
 from .engine.laws import LAWS, FoundationLaw
 from .exceptions import ModelValidityWarning, ParameterError
-from .model.laminate import ORTHOTROPIC_KEYS, REDUCTIONS, Layup
+from .model.laminate import ORTHOTROPIC_KEYS, REDUCTIONS, Layup, isotropic_constants, stiffness_rule
 
 __all__ = [
     "Material",
@@ -133,6 +133,15 @@ LAYUP_MATCH = 1e-12
 _ISOTROPIC_KEYS = ("E", "nu")
 
 
+def _kept_hash(obj: Any, key: Any) -> int:
+    """hash(key()), computed once per (immutable) object."""
+    cached = obj.__dict__.get("_hash")
+    if cached is None:
+        cached = hash(key())
+        object.__setattr__(obj, "_hash", cached)
+    return cached  # type: ignore[no-any-return]
+
+
 def _modulus(symbol: str) -> Any:
     return field(default=None, metadata=spec("Pa", gt=0, le=MAX_MODULUS, symbol=symbol, optional=True))
 
@@ -184,46 +193,20 @@ class Material:
         if missing:
             kind = "an isotropic material needs E, nu" if iso else f"an orthotropic one needs {', '.join(wanted)}"
             raise ParameterError(f"{who}: missing {', '.join(missing)} ({kind})")
-        object.__setattr__(self, "_constants", self._filled())
-        if iso:
-            if not (-1.0 < self.nu < 0.5):
-                raise ParameterError(
-                    f"{who}: nu = {self.nu!r}: the stiffness is not positive definite: must be -1 < nu < 0.5"
-                )
-            return
-        E1, E2, E3, n12, n13, n23 = self.constants[:6]
-        n21, n31, n32 = n12 * E2 / E1, n13 * E3 / E1, n23 * E3 / E2
-        minor = 1.0 - n12 * n21
-        det = minor - n13 * n31 - n23 * n32 - 2.0 * n12 * n23 * n31
-        if not (minor > 0 and det > 0):
-            rule = (
-                f"1 - nu12 nu21 = {minor:.4g} must be > 0" if not minor > 0 else
-                f"1 - nu12 nu21 - nu13 nu31 - nu23 nu32 - 2 nu12 nu23 nu31 = {det:.4g} must be > 0"
-            )  # fmt: skip
-            raise ParameterError(
-                f"{who}: nu12 = {n12!r}, nu13 = {n13!r}, nu23 = {n23!r}: the stiffness is not positive definite: "
-                f"{rule} (nu21 = nu12 E2/E1, nu31 = nu13 E3/E1, nu32 = nu23 E3/E2)"
-            )
+        object.__setattr__(self, "_constants", isotropic_constants(self.E, self.nu) if iso else
+                           tuple(getattr(self, k) for k in ORTHOTROPIC_KEYS))  # fmt: skip
+        broken = stiffness_rule(self._constants)  # type: ignore[attr-defined]
+        if broken is not None:
+            given = f"nu = {self.nu!r}" if iso else f"nu12 = {self.nu12!r}, nu13 = {self.nu13!r}, nu23 = {self.nu23!r}"
+            raise ParameterError(f"{who}: {given}: the stiffness is not positive definite: {broken}")
 
-    def __hash__(self) -> int:
-        # The dataclass hash (of every field), kept: plies are hashed whenever their layup is looked up.
-        cached = self.__dict__.get("_hash")
-        if cached is None:
-            cached = hash((self.name, self._constants, self.E, self.nu, self.density))
-            object.__setattr__(self, "_hash", cached)
-        return cached  # type: ignore[no-any-return]
+    def __hash__(self) -> int:  # the dataclass hash (of every field), kept: plies are hashed on every lookup
+        return _kept_hash(self, lambda: (self.name, self._constants, self.E, self.nu, self.density))
 
     @property
     def constants(self) -> tuple[float, ...]:
         """(E1, E2, E3, ν12, ν13, ν23, G12, G13, G23) [Pa, -], those of an isotropic material filled in."""
         return self._constants  # type: ignore[attr-defined, no-any-return]
-
-    def _filled(self) -> tuple[float, ...]:
-        if self.E is None:
-            return tuple(getattr(self, k) for k in ORTHOTROPIC_KEYS)
-        E, nu = self.E, self.nu
-        G = E / (2.0 * (1.0 + nu))
-        return (E, E, E, nu, nu, nu, G, G, G)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -238,13 +221,8 @@ class Ply:
     thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §18"))
     angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §18"))
 
-    def __hash__(self) -> int:
-        # The dataclass hash (of every field), kept: plies are hashed whenever their layup is looked up.
-        cached = self.__dict__.get("_hash")
-        if cached is None:
-            cached = hash((self.material, self.thickness, self.angle))
-            object.__setattr__(self, "_hash", cached)
-        return cached  # type: ignore[no-any-return]
+    def __hash__(self) -> int:  # the dataclass hash (of every field), kept: see Material
+        return _kept_hash(self, lambda: (self.material, self.thickness, self.angle))
 
     def __post_init__(self) -> None:
         if not isinstance(self.material, Material):

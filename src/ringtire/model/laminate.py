@@ -36,6 +36,8 @@ from ..schema import output
 __all__ = [
     "REDUCTIONS",
     "ORTHOTROPIC_KEYS",
+    "isotropic_constants",
+    "stiffness_rule",
     "plane_compliance",
     "Layup",
     "shear_correction",
@@ -58,6 +60,32 @@ _SERIES = tuple(1.0 / (2 * k + 1) for k in range(16, 0, -1))  # Horner order: τ
 # Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
 # per-call cost (~1 µs) exceeds the work (the target: building a 10-ply ring adds under 0.1 ms), and a
 # homogeneous ring is the one-ply case of the same integrals (docs/model.md §18).
+
+
+def isotropic_constants(E: float, nu: float) -> tuple[float, ...]:
+    """The nine constants (:data:`ORTHOTROPIC_KEYS`) of an isotropic material: G = E / (2 (1 + ν))."""
+    G = E / (2.0 * (1.0 + nu))
+    return (E, E, E, nu, nu, nu, G, G, G)
+
+
+def stiffness_rule(constants: tuple[float, ...]) -> str | None:
+    """The rule by which the normal compliance of ``constants`` (E > 0) is not positive definite, or None.
+
+    Its leading minors: 1 − ν12ν21 > 0 and 1 − ν12ν21 − ν13ν31 − ν23ν32 − 2ν12ν23ν31 > 0 (ν_ji = ν_ij E_j/E_i);
+    for an isotropic material that is −1 < ν < 1/2.
+    """
+    E1, E2, E3, n12, n13, n23 = constants[:6]
+    if E1 == E2 == E3 and n12 == n13 == n23:
+        return None if -1.0 < n12 < 0.5 else "must be -1 < nu < 0.5"
+    n21, n31, n32 = n12 * E2 / E1, n13 * E3 / E1, n23 * E3 / E2
+    minor = 1.0 - n12 * n21
+    det = minor - n13 * n31 - n23 * n32 - 2.0 * n12 * n23 * n31
+    if minor > 0 and det > 0:
+        return None
+    ratios = "(nu21 = nu12 E2/E1, nu31 = nu13 E3/E1, nu32 = nu23 E3/E2)"
+    if not minor > 0:
+        return f"1 - nu12 nu21 = {minor:.4g} must be > 0 {ratios}"
+    return f"1 - nu12 nu21 - nu13 nu31 - nu23 nu32 - 2 nu12 nu23 nu31 = {det:.4g} must be > 0 {ratios}"
 
 
 @lru_cache(maxsize=1024)
