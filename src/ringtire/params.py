@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field, fields
-from functools import lru_cache
+from functools import cache, lru_cache
 from typing import Any
 
 from .engine.laws import LAWS, FoundationLaw
@@ -90,17 +90,19 @@ def validate(obj: Any) -> None:
     ParameterError
         Naming the class, the field, the value with its unit, and the rule.
     """
-    cls = type(obj).__name__
-    for f in fields(obj):
-        meta = f.metadata
-        if "unit" not in meta or meta.get("nested"):  # nested: objects that validate themselves (Ring.plies)
-            continue
-        value = getattr(obj, f.name)
+    for name, meta in _spec_fields(type(obj)):
+        value = getattr(obj, name)
         rule = _broken_rule(value, meta)
         if rule is not None:  # the message is built only for a bad value (validation runs on every build)
             unit = meta["unit"]
-            shown = f"{cls}.{f.name} = {value!r}" + (f" {unit}" if unit not in ("", "-") else "")
+            shown = f"{type(obj).__name__}.{name} = {value!r}" + (f" {unit}" if unit not in ("", "-") else "")
             raise ParameterError(f"{shown}: {rule}")
+
+
+@cache
+def _spec_fields(cls: type) -> tuple[tuple[str, Any], ...]:
+    """(name, spec) of the fields of ``cls`` that :func:`validate` checks; ``nested`` ones check themselves."""
+    return tuple((f.name, f.metadata) for f in fields(cls) if "unit" in f.metadata and not f.metadata.get("nested"))
 
 
 def _broken_rule(value: Any, meta: Any) -> str | None:
