@@ -203,3 +203,14 @@ def test_layup_runs_through_contact_and_dynamics():
         else:
             result = rt.solve_dynamic(case.tire, case.excitation, **case.dynamic_kwargs())
             assert np.all(np.isfinite(result.u_r_bottom)) and result.u_r_bottom.min() < 0
+
+
+def test_section_needs_only_the_ring(capsys):
+    """The issue's snippet alone (materials and ring, no [foundation]) is enough for ``ringtire section``."""
+    text = ISSUE_TOML[: ISSUE_TOML.index("[foundation]")]
+    assert main(["section", str(_write(text)), "--json", "s.json"]) == 0
+    doc = json.loads(Path("s.json").read_text(encoding="utf-8"))
+    assert doc["EA"] == section_constants(read_case(_write(ISSUE_TOML)).tire.ring).D_m
+    _write(text)
+    assert main(["static", "case.toml"]) == 2  # the other commands still need [foundation]
+    assert "missing section [foundation]" in capsys.readouterr().err

@@ -155,12 +155,17 @@ def cmd_modes(args: argparse.Namespace) -> int:
 @command(
     "section",
     "the ring's section: EA, EI, coupling, kGA, mass per length, neutral radius, equivalent (E_theta, G, h)",
-    arg("case", type=Path, help="case file: [ring] (with [[ring.plies]] and [materials.NAME], or homogeneous)"),
+    arg(
+        "case",
+        type=Path,
+        help="case file: [ring] (with [[ring.plies]] and [materials.NAME], or homogeneous); "
+        "[foundation] and the other sections are not needed",
+    ),
     arg("--json", type=output_file, metavar="OUT.json", help="write the section document (SI units)"),
 )
 def cmd_section(args: argparse.Namespace) -> int:
     """Print and write the section constants of a case's ring (docs/model.md §18)."""
-    case = read_case(args.case)
+    case = read_case(args.case, ring_only=True)
     sec = ring_section(case.tire)
     section(f"ringtire {__version__} section: {case.source}", section_summary_lines(sec))
     return emit(args, case.source, partial(section_to_json, sec), lambda p: None)

@@ -53,8 +53,11 @@ MAX_NESTING = 16
 _DIGITS = re.compile(r"[0-9][0-9_]*")
 
 
-def read_case(path: str | Path) -> Case:
+def read_case(path: str | Path, *, ring_only: bool = False) -> Case:
     """Read a TOML case file.
+
+    With ``ring_only`` (``ringtire section``) a case without ``[foundation]`` is read as a free ring
+    (K_r = K_θ = 0): what is asked for is the ring's section only.
 
     Raises
     ------
@@ -66,7 +69,7 @@ def read_case(path: str | Path) -> Case:
     """
     path = Path(path)
     source = printable(str(path))
-    return _parse_text(_decode(path.read_bytes(), source), source, base=path.parent)
+    return _parse_text(_decode(path.read_bytes(), source), source, base=path.parent, ring_only=ring_only)
 
 
 def _decode(raw: bytes, source: str) -> str:
@@ -85,7 +88,7 @@ def _decode(raw: bytes, source: str) -> str:
     return text
 
 
-def _parse_text(text: str, source: str, base: Path | None = None) -> Case:
+def _parse_text(text: str, source: str, base: Path | None = None, ring_only: bool = False) -> Case:
     try:
         data = tomllib.loads(text.removeprefix("\ufeff"))
     except tomllib.TOMLDecodeError as err:
@@ -96,6 +99,8 @@ def _parse_text(text: str, source: str, base: Path | None = None) -> Case:
         longest = max(_DIGITS.finditer(text), key=lambda m: m.end() - m.start(), default=None)
         line = "" if longest is None else f"line {text.count(chr(10), 0, longest.start()) + 1}: "
         raise ParameterError(f"{source}: {line}an integer with too many digits: out of range for any key") from None
+    if ring_only and "foundation" not in data:
+        data["foundation"] = {"k_r": 0.0}
     return parse_case(data, source=source, base=base)
 
 
