@@ -68,13 +68,14 @@ def spec(
     gt: float | None = None,
     ge: float | None = None,
     le: float | None = None,
+    lt: float | None = None,
     symbol: str = "",
     ref: str = "",
     choices: tuple[str, ...] | None = None,
     optional: bool = False,
 ) -> dict[str, Any]:
     """Metadata of a parameter field: unit, bounds, thesis symbol and reference."""
-    return dict(unit=unit, gt=gt, ge=ge, le=le, symbol=symbol, ref=ref, choices=choices, optional=optional)
+    return dict(unit=unit, gt=gt, ge=ge, le=le, lt=lt, symbol=symbol, ref=ref, choices=choices, optional=optional)
 
 
 def _where(meta: dict[str, Any]) -> str:
@@ -125,10 +126,12 @@ def _broken_rule(value: Any, meta: Any) -> str | None:
         return f"must be >= {meta['ge']:g}{_where(meta)}"
     if meta["le"] is not None and not (value <= meta["le"]):
         return f"must be <= {meta['le']:g}{_where(meta)}"
+    if meta.get("lt") is not None and not (value < meta["lt"]):
+        return f"must be < {meta['lt']:g}{_where(meta)}"
     return None
 
 
-#: Keys of a ring that come from its plies when it has them (docs/model.md §18): giving one too is an error.
+#: Keys of a ring that come from its plies when it has them (docs/model.md §20): giving one too is an error.
 LAYUP_KEYS = ("thickness", "E_theta", "G", "density", "E_r")
 #: Relative difference within which a ring's thickness, E_θ, G and ρ agree with those of its plies.
 LAYUP_MATCH = 1e-12
@@ -154,7 +157,7 @@ def _ratio(symbol: str) -> Any:
 
 @dataclass(frozen=True, kw_only=True)
 class Material:
-    """A ply material, orthotropic (E1 ... G23) or isotropic (E, nu), docs/model.md §18.
+    """A ply material, orthotropic (E1 ... G23) or isotropic (E, nu), docs/model.md §20.
 
     Axes: 1 = the fibre direction, 2 = across the fibre in the ply, 3 = through the thickness (radial).
     ν_ij is the contraction in j under a stress in i (ν_ji = ν_ij E_j / E_i). An isotropic material has
@@ -213,15 +216,15 @@ class Material:
 
 @dataclass(frozen=True, kw_only=True)
 class Ply:
-    """One layer of a laminated ring: its material, thickness and fibre angle (docs/model.md §18).
+    """One layer of a laminated ring: its material, thickness and fibre angle (docs/model.md §20).
 
     ``angle`` [deg] is between the fibres (material axis 1) and the circumferential direction, in the
     circumferential-axial plane.
     """
 
     material: Material
-    thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §18"))
-    angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §18"))
+    thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §20"))
+    angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §20"))
 
     def __hash__(self) -> int:  # the dataclass hash (of every field), kept: see Material
         return _kept_hash(self, lambda: (self.material, self.thickness, self.angle))
@@ -259,7 +262,7 @@ def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
 def layup_fields(plies: Any, reduction: Any = "plane-stress") -> dict[str, Any]:
     """The fields of :class:`Ring` that a layup gives: ``plies`` (a tuple), ``thickness``, ``E_theta``,
     ``G`` and ``density`` (the thickness averages, density None if a ply's material has none), and the
-    defaults ``shear_factor`` (the layup's κ) and ``section = "exact"`` (docs/model.md §18)."""
+    defaults ``shear_factor`` (the layup's κ) and ``section = "exact"`` (docs/model.md §20)."""
     plies = _check_plies(plies, reduction)
     layup = _layup(plies, reduction)
     E, G, rho = layup.averages
@@ -300,11 +303,16 @@ class Ring:
         velocity), in the radial and tangential directions, Eq. (3.9).
     plies
         A laminated ring: its plies, innermost first (build it with :meth:`from_plies`). The section
-        constants then come from the layup (docs/model.md §18), and ``thickness``, ``E_theta``, ``G`` and
+        constants then come from the layup (docs/model.md §20), and ``thickness``, ``E_theta``, ``G`` and
         ``density`` hold the layup's total thickness and its thickness averages (they must agree with it).
     ply_reduction
         How the plies' stiffness is reduced to the ring's plane across the width: ``"plane-stress"``
-        (default, free lateral faces) or ``"plane-strain"`` (the width held), docs/model.md §18.
+        (default, free lateral faces) or ``"plane-strain"`` (the width held), docs/model.md §20.
+    loss_factor
+        Hysteretic (frequency-independent) loss factor η of the ring material, in [0, 2): the complex moduli
+        E_θ (1 + iη), G (1 + iη) at every frequency, the usual model of filled rubber. Applied where a
+        frequency is defined: steady rolling (harmonic n at n|Ω|) and the frequency response; left out of the
+        time-domain (Newmark) runs and the free vibration (docs/model.md §18).
     """
 
     radius: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="R", ref="Sec. 2.3"))
@@ -322,15 +330,16 @@ class Ring:
     extensible: bool = field(default=True, metadata=spec("-", choices=(True, False), ref="Table 5, Fig. 18"))
     damping_r: float = field(default=0.0, metadata=spec("N s/m^4", ge=0, symbol="C_Rr", ref="Eq. (3.9)"))
     damping_theta: float = field(default=0.0, metadata=spec("N s/m^4", ge=0, symbol="C_Rθ", ref="Eq. (3.9)"))
+    loss_factor: float = field(default=0.0, metadata=spec("-", ge=0, lt=2, symbol="η", ref="docs/model.md §18"))
     plies: tuple[Ply, ...] | None = field(
-        default=None, metadata={**spec("", optional=True, ref="docs/model.md §18"), "nested": True}
+        default=None, metadata={**spec("", optional=True, ref="docs/model.md §20"), "nested": True}
     )
-    ply_reduction: str = field(default="plane-stress", metadata=spec("-", choices=REDUCTIONS, ref="docs/model.md §18"))
+    ply_reduction: str = field(default="plane-stress", metadata=spec("-", choices=REDUCTIONS, ref="docs/model.md §20"))
 
     @classmethod
     def from_plies(cls, *, plies: Any, **kwargs: Any) -> Ring:
         """A laminated ring: ``radius``, ``width`` and the other keywords of :class:`Ring`, but not
-        thickness, E_theta, G, density or E_r, which come from ``plies`` (docs/model.md §18).
+        thickness, E_theta, G, density or E_r, which come from ``plies`` (docs/model.md §20).
 
         ``shear_factor`` defaults to the layup's energy-consistent κ and ``section`` to ``"exact"`` (the
         curvature weight over the plies).
@@ -382,7 +391,7 @@ class Ring:
 
     @property
     def laminate(self) -> Layup | None:
-        """The layup of ``plies`` (interfaces, ply moduli, κ), None for a homogeneous ring (docs/model.md §18)."""
+        """The layup of ``plies`` (interfaces, ply moduli, κ), None for a homogeneous ring (docs/model.md §20)."""
         return self.__dict__.get("_laminate")
 
     @property

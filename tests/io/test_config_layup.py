@@ -1,5 +1,5 @@
 """Laminated rings in case files and on the command line: ``[materials.NAME]``, ``[[ring.plies]]``,
-``ringtire section`` (docs/model.md §18), and the bad input the issue names, one line each, exit 2."""
+``ringtire section`` (docs/model.md §20), and the bad input the issue names, one line each, exit 2."""
 
 from __future__ import annotations
 

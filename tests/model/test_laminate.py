@@ -1,4 +1,4 @@
-"""The laminated section of docs/model.md §18 (``ringtire.model.laminate``) against what it did not produce.
+"""The laminated section of docs/model.md §20 (``ringtire.model.laminate``) against what it did not produce.
 
 * the ply reduction against a 4th-order tensor rotation and condensation done here with numpy, and
   against the textbook closed forms (Jones, *Mechanics of Composite Materials*: 1/S̄11 of a ply in plane

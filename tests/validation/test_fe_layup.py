@@ -1,4 +1,4 @@
-"""Finite-element cross-check of a laminated ring's section (docs/model.md §18), built and run here.
+"""Finite-element cross-check of a laminated ring's section (docs/model.md §20), built and run here.
 
 Each band is solved twice: by :func:`ringtire.solve_static` (harmonic Timoshenko ring whose section comes
 from its plies: exact curvature weight, coupling D_mb, the layup's shear correction κ) and by
@@ -45,7 +45,7 @@ BANDS = {
     "angle-ply": (((CORD, 0.003348, 25.0), (CORD, 0.003348, -25.0)), 0.3348, 0.168),
 }
 #: Printed by the script, not tested: a sandwich shear band (0° cord faces on a rubber core), where one
-#: section rotation for all plies is 5 % too soft (docs/model.md §18).
+#: section rotation for all plies is 5 % too soft (docs/model.md §20).
 SANDWICH = {"sandwich": (((CORD, 1e-3, 0.0), (RUBBER, 0.01, 0.0), (CORD, 1e-3, 0.0)), 0.30, 0.18)}
 FOUNDATION = Foundation(k_r=1e5, k_theta=2.5e4)
 LOADS = {"gaussian": GaussianLoad(radial=-1000.0, sigma=0.02, edge="outer"), "point": PointLoad(radial=-1000.0,

@@ -164,7 +164,7 @@ def cmd_modes(args: argparse.Namespace) -> int:
     arg("--json", type=output_file, metavar="OUT.json", help="write the section document (SI units)"),
 )
 def cmd_section(args: argparse.Namespace) -> int:
-    """Print and write the section constants of a case's ring (docs/model.md §18)."""
+    """Print and write the section constants of a case's ring (docs/model.md §20)."""
     case = read_case(args.case, ring_only=True)
     sec = ring_section(case.tire)
     section(f"ringtire {__version__} section: {case.source}", section_summary_lines(sec))

@@ -1,4 +1,4 @@
-"""Laminated rings in case files: ``[materials.NAME]`` and ``[[ring.plies]]`` (docs/model.md §18).
+"""Laminated rings in case files: ``[materials.NAME]`` and ``[[ring.plies]]`` (docs/model.md §20).
 
 Reading: :func:`resolve_layup` turns the materials and the plies of a case's mapping into
 :class:`~ringtire.params.Material` and :class:`~ringtire.params.Ply` objects and puts into ``[ring]`` the

@@ -1,4 +1,4 @@
-"""Section constants of a laminated ring from its ply layup (docs/model.md §18).
+"""Section constants of a laminated ring from its ply layup (docs/model.md §20).
 
 A ply is an orthotropic layer (1 = fibre, 2 = across the fibre in the ply, 3 = radial) whose fibres make
 the angle α with the circumferential direction θ, in the θ-y (circumferential-axial) plane. Its 3-D
@@ -59,7 +59,7 @@ _SERIES = tuple(1.0 / (2 * k + 1) for k in range(16, 0, -1))  # Horner order: τ
 
 # Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
 # per-call cost (~1 µs) exceeds the work (the target: building a 10-ply ring adds under 0.1 ms), and a
-# homogeneous ring is the one-ply case of the same integrals (docs/model.md §18).
+# homogeneous ring is the one-ply case of the same integrals (docs/model.md §20).
 
 
 def isotropic_constants(E: float, nu: float) -> tuple[float, ...]:
@@ -165,7 +165,7 @@ def section_integrals(
     between ``bounds`` (s = r − R [m]) with moduli E_θ,k, G_k [Pa] and densities [kg/m³] (or None).
 
     ``"exact"``: the stiffness integrals weighted by R/r, ``b R ∫ E (1, s, s²) ds/r``, and the masses
-    ``b ∫ ρ r (1, s, s²) ds``; ``"thin"``: R/r → 1 and r → R (Eq. (2.11)). docs/model.md §2, §18. Each
+    ``b ∫ ρ r (1, s, s²) ds``; ``"thin"``: R/r → 1 and r → R (Eq. (2.11)). docs/model.md §2, §20. Each
     ply's integral is taken about its mid-radius r_m (s = s_m + u, |u| ≤ t/2), so that no digits are lost
     to cancellation: ∫ du/r = 2 atanh(τ), ∫ u du/r = −t φ(τ), ∫ u² du/r = r_m t φ(τ), τ = t/(2 r_m).
     """
@@ -272,7 +272,7 @@ def _out(unit: str, description: str) -> Any:
 @dataclass(frozen=True, eq=False)
 class EquivalentSection:
     """A ring's section as a designer states it: stiffnesses, mass, neutral radius and the homogeneous ring
-    (E_θ, G, h) with the same EA, EI and κGA (``ringtire section``, docs/model.md §18)."""
+    (E_θ, G, h) with the same EA, EI and κGA (``ringtire section``, docs/model.md §20)."""
 
     section: str = field(metadata=output("", "section constants used: thin (1/r -> 1/R) or exact (1/r kept)"))
     EA: float = _out("N", "extension stiffness D_m (the A of the layup times the curvature weight, times b)")

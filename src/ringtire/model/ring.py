@@ -78,7 +78,7 @@ class SectionConstants:
 def section_constants(ring: Ring) -> SectionConstants:
     """Section constants, thin (Eq. (2.11): 1/r → 1/R) or exact (log integrals, docs/model.md §2).
 
-    A laminated ring (``ring.plies``) integrates the same energy over its plies (docs/model.md §18); its
+    A laminated ring (``ring.plies``) integrates the same energy over its plies (docs/model.md §20); its
     coupling D_mb and mass moment m1 are then non-zero for an unsymmetric layup, also in the thin option.
     """
     R, b = ring.radius, ring.width
@@ -103,7 +103,7 @@ def section_constants(ring: Ring) -> SectionConstants:
 
 def ring_section(tire: Tire) -> EquivalentSection:
     """The tire's ring section as ``ringtire section`` reports it: EA, EI, coupling, κGA, mass per length,
-    neutral radius and the equivalent homogeneous (E_θ, G, h) (docs/model.md §18)."""
+    neutral radius and the equivalent homogeneous (E_θ, G, h) (docs/model.md §20)."""
     ring = tire.ring
     return equivalent_section(
         section_constants(ring), radius=ring.radius, width=ring.width, thickness=ring.thickness,

@@ -1,4 +1,4 @@
-"""Plane finite-element model of a layered band on its foundation, solved with CalculiX (docs/model.md §18).
+"""Plane finite-element model of a layered band on its foundation, solved with CalculiX (docs/model.md §20).
 
 The independent check of a laminated ring's section (:mod:`ringtire.model.laminate`): the band is meshed
 ply by ply as a 2-D continuum in the r-θ plane, each ply with its own orthotropic properties there, so
