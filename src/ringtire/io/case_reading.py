@@ -23,6 +23,7 @@ from ..exceptions import ParameterError
 from ..params import Tire
 from ..solvers.options import is_integer
 from .case import Case
+from .case_layup import MATERIALS, resolve_layup
 from .case_schema import SCHEMA, Link, Section, section_label
 from .case_tables import build
 from .units import printable, show_section, show_value
@@ -52,8 +53,11 @@ MAX_NESTING = 16
 _DIGITS = re.compile(r"[0-9][0-9_]*")
 
 
-def read_case(path: str | Path) -> Case:
+def read_case(path: str | Path, *, ring_only: bool = False) -> Case:
     """Read a TOML case file.
+
+    With ``ring_only`` (``ringtire section``) a case without ``[foundation]`` is read as a free ring
+    (K_r = K_θ = 0): what is asked for is the ring's section only.
 
     Raises
     ------
@@ -65,7 +69,7 @@ def read_case(path: str | Path) -> Case:
     """
     path = Path(path)
     source = printable(str(path))
-    return _parse_text(_decode(path.read_bytes(), source), source, base=path.parent)
+    return _parse_text(_decode(path.read_bytes(), source), source, base=path.parent, ring_only=ring_only)
 
 
 def _decode(raw: bytes, source: str) -> str:
@@ -84,7 +88,7 @@ def _decode(raw: bytes, source: str) -> str:
     return text
 
 
-def _parse_text(text: str, source: str, base: Path | None = None) -> Case:
+def _parse_text(text: str, source: str, base: Path | None = None, ring_only: bool = False) -> Case:
     try:
         data = tomllib.loads(text.removeprefix("\ufeff"))
     except tomllib.TOMLDecodeError as err:
@@ -95,6 +99,8 @@ def _parse_text(text: str, source: str, base: Path | None = None) -> Case:
         longest = max(_DIGITS.finditer(text), key=lambda m: m.end() - m.start(), default=None)
         line = "" if longest is None else f"line {text.count(chr(10), 0, longest.start()) + 1}: "
         raise ParameterError(f"{source}: {line}an integer with too many digits: out of range for any key") from None
+    if ring_only and "foundation" not in data:
+        data["foundation"] = {"k_r": 0.0}
     return parse_case(data, source=source, base=base)
 
 
@@ -127,12 +133,13 @@ def parse_case(data: Mapping[str, Any], source: str = "<dict>", *, base: str | P
     if not isinstance(data, Mapping):
         raise ParameterError(f"{source}: a case must be a table of sections, got {type(data).__name__}")
     _check_nesting(data, source)
+    data = resolve_layup(data, source)
     known = {s.key: s for s in SCHEMA}
     unknown = [k for k in data if k not in known]
     if unknown:
         raise ParameterError(
             f"{source}: unknown section{'s' if len(unknown) > 1 else ''} {', '.join(map(show_section, unknown))} "
-            f"(allowed: {', '.join(section_label(s) for s in SCHEMA)})"
+            f"(allowed: {', '.join(section_label(s) for s in SCHEMA)}, [{MATERIALS}.NAME])"
         )
     missing = [s for s in SCHEMA if s.required and s.key not in data]
     if missing:

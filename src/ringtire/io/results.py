@@ -40,6 +40,7 @@ from .text import (
     modes_summary_lines,
     resistance_summary_lines,
     roll_summary_lines,
+    section_summary_lines,
     stiffness_summary_lines,
     summary_lines,
 )
@@ -50,6 +51,8 @@ __all__ = [
     "result_to_json",
     "dynamic_result_to_json",
     "modes_to_json",
+    "section_to_json",
+    "section_summary_lines",
     "contact_result_to_json",
     "stiffness_to_json",
     "cleat_pass_to_json",
@@ -247,6 +250,12 @@ def modes_to_json(modes: Any) -> dict[str, Any]:
     ``lowest`` maps each kind to its lowest frequency per n (null where n has no mode of that kind).
     """
     return document(ModesRun(modes))
+
+
+def section_to_json(section: Any) -> dict[str, Any]:
+    """A JSON-ready document of a ring's section (:func:`~ringtire.model.ring.ring_section`, ``ringtire
+    section``): EA, EI, coupling, kGA, mass per length, neutral radius, the equivalent (E_theta, G, h)."""
+    return document(section)
 
 
 def stiffness_to_json(results: list[Any]) -> dict[str, Any]:
