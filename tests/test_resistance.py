@@ -129,7 +129,12 @@ def test_thin_ring_at_low_speed_matches_the_closed_form(eta):
     assert np.abs(state.coeffs[1:, UR]) == pytest.approx(np.abs(w), rel=LOW_SPEED_TOL)
     parts = dissipation(state)
     ring = tire.ring
-    viscous = np.pi * omega**2 * np.sum(n**2 * np.abs(w) ** 2) * (tire.foundation.c_r + ring.damping_r * ring.area * ring.radius)
+    viscous = (
+        np.pi
+        * omega**2
+        * np.sum(n**2 * np.abs(w) ** 2)
+        * (tire.foundation.c_r + ring.damping_r * ring.area * ring.radius)
+    )
     hysteretic = np.pi * abs(omega) * eta * np.sum(n * bend * np.abs(w) ** 2)
     assert parts.total == pytest.approx(viscous + hysteretic, rel=LOW_SPEED_TOL)
     assert parts.ring_hysteretic == pytest.approx(hysteretic, rel=LOW_SPEED_TOL, abs=0.0)
@@ -239,7 +244,9 @@ def test_resistance_command_refuses_a_bad_loss_factor(tmp_path, capsys, value):
     from ringtire.cli import main
 
     case = tmp_path / "case.toml"
-    case.write_text(default_contact_case_path().read_text().replace("density = 1100.0", f"density = 1100.0\nloss_factor = {value}"))
+    case.write_text(
+        default_contact_case_path().read_text().replace("density = 1100.0", f"density = 1100.0\nloss_factor = {value}")
+    )
     assert main(["resistance", str(case), "--speeds", "30", "--loads", "1000"]) == 2
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and "loss_factor" in lines[0], lines

@@ -115,3 +115,18 @@ def test_a_compensation_that_cannot_converge_goes_straight_to_its_fallback(monke
     scale = np.abs(by_active_set.u_r).max()
     np.testing.assert_allclose(by_fallback.u_r, by_active_set.u_r, rtol=0, atol=1e-6 * scale)
     assert np.array_equal(by_fallback.collapsed, by_active_set.collapsed)
+
+
+def test_an_energy_descent_at_its_round_off_floor_hands_the_state_to_the_checks():
+    """A foundation 10^9 times the ring's bending, pre-compressed so that every spring collapses under the road:
+    the descent's residual settles at ~1e-9 (sets flipping at round-off) instead of repeating its sets; it
+    stops there, and the support check refuses the state with the physical reason instead of a ConvergenceError
+    after 300 Newton steps."""
+    from ringtire.exceptions import EquilibriumError
+
+    ring = rt.Ring(radius=0.3399587811795209, thickness=0.013361349584340224, width=0.21968087468966638,
+                   E_theta=63812093375.77688, G=707647056.786511, section="thin")  # fmt: skip
+    fnd = rt.Foundation(k_r=3632394867097.755, kind="collapsible", pre_deformation=-3.4398690720636664e-05)
+    tire = rt.Tire(ring=ring, foundation=fnd, tread=Tread(thickness=0.0019596197479120514, modulus=617703.4405599484))
+    with pytest.raises(EquilibriumError, match="no unique equilibrium"):
+        solve_contact(tire, deflection=0.0013711680865784914, harmonics=81)

@@ -36,6 +36,9 @@ __all__ = ["applies", "descend", "DESCENT_LIMIT", "DESCENT_RTOL"]
 DESCENT_LIMIT = 300
 #: Largest |r − ψ(w)| relative to the forces accepted at a solution reached by a line search (round-off).
 DESCENT_RTOL = 1e-11
+#: Newton points whose residual, steady within 10 % and below STALL_RTOL, end the descent (:func:`_stalled`):
+#: the round-off floor of an ill-conditioned set problem (1e-9 seen at foundations 10^8 times the ring's bending).
+STALL_STEPS, STALL_RTOL = 5, 1e-8
 #: Fractions of the removed springs restored in a step whose Hessian is not positive definite.
 RESTORE = (1e-9, 1e-6, 1e-3, 0.1, 0.5)
 #: Displacement, relative to the start's scale, beyond which the energy is taken as unbounded (no equilibrium).
@@ -75,6 +78,15 @@ def _newton(op: GridOperator, a: NDArray[np.float64], b: NDArray[np.float64], z_
         if np.all(np.diag(fac[0]) > 1e-10 * np.sqrt(np.abs(np.diag(hess)))):
             return cho_solve(fac, rhs), restore > 0
     raise EquilibriumError("energy descent: no step restores the ring's support (the energy is not bounded)")
+
+
+def _stalled(history: list[float]) -> bool:
+    """Whether the Newton points' residual has settled at its round-off floor: the last :data:`STALL_STEPS`
+    within 10 % of each other and below :data:`STALL_RTOL` (sets flipping at points whose d is round-off, in
+    an ill-conditioned problem, keep the iteration from repeating its sets exactly). The callers' checks
+    of equilibrium and complementarity then judge the state."""
+    last = history[-STALL_STEPS:]
+    return len(last) == STALL_STEPS and max(last) <= STALL_RTOL and max(last) - min(last) <= 0.1 * max(last)
 
 
 def _slope(w, r, dw, dr, t, op, beta, k_t, g, unilateral) -> float:
@@ -136,7 +148,7 @@ def descend(
         chi_n, act_n, f_n, p_n = _laws(op, w_n, beta, k_t, g, unilateral)
         scale = max(float(np.abs(r_n).max()), float(np.abs(f_n - p_n).max()), 1e-300)
         history.append(float(np.abs(r_n - (f_n - p_n)).max()) / scale)
-        if not restored and np.array_equal(chi_n, chi) and np.array_equal(act_n, act):
+        if (not restored and np.array_equal(chi_n, chi) and np.array_equal(act_n, act)) or _stalled(history):
             return np.where(chi, op.alpha * w_n + beta, 0.0), p_n, chi, act, history
         t = _line_search(w, r, w_n - w, r_n - r, op, beta, k_t, g, unilateral)
         w, r = w + t * (w_n - w), r + t * (r_n - r)
