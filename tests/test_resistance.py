@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from ringtire.excitations import Forcing, HalfSine
 from ringtire.exceptions import ModelValidityWarning, ParameterError
+from ringtire.excitations import Forcing, HalfSine
 from ringtire.io.config import default_contact_case
 from ringtire.loads import GaussianLoad, fourier_sum
 from ringtire.model import harmonics as fourier
