@@ -56,9 +56,13 @@ def _sample(generator, count: int, seed: int, contact: bool) -> dict[str, int]:
     return counts
 
 
+#: Measured on 600 contact designs (seed 8, 2026-12-17): 583 solved, 14 refused with a reason, 3 failed (0.5 %,
+#: was 12, 2 %, before the equilibrium check's round-off scale and the descent's round-off floor): rings on
+#: foundations of k_r <= 16 N/m/rad without k_theta, pre-compressed, whose tread compression is ~1e-8 of the
+#: deflection (the ring translates almost freely), where the lcp ends 1e-7 of the deflection off the gap checks.
 KNOWN_GAP = pytest.mark.xfail(
-    reason="contact: the energy descent's checks refuse ~3 % of random designs (penetration or Signorini residuals "
-    "above the lcp's GAP_TOL after the descent; out of equilibrium on coarse series); not yet at the 99.9 % target",
+    reason="contact: 0.5 % of random designs (nearly free rings on soft, pre-compressed foundations) still end off "
+    "the lcp's gap tolerance; not yet at the 99.9 % target",
     strict=False,
 )
 
