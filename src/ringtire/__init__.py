@@ -10,6 +10,7 @@ from .exceptions import (
     ConvergenceError,
     EquilibriumError,
     ModelValidityWarning,
+    NoContactError,
     ParameterError,
     RingtireError,
 )
@@ -40,6 +41,7 @@ __all__ = [
     "frequency_response",
     "chirp_response",
     "RingtireError",
+    "NoContactError",
     "ParameterError",
     "ConvergenceError",
     "EquilibriumError",

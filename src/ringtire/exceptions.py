@@ -26,6 +26,13 @@ class ParameterError(RingtireError, ValueError):
     """
 
 
+class NoContactError(ParameterError):
+    """The tire does not touch the road at the given deflection (before or after it deforms): no contact force.
+
+    A load search (:func:`ringtire.contact.load.deflection_for_load`) reads it as a road force of zero.
+    """
+
+
 class ConvergenceError(RingtireError, RuntimeError):
     """An iterative solver did not converge.
 

@@ -62,3 +62,21 @@ def test_a_contact_at_a_load_takes_a_few_contact_solves():
         res = solve_contact(case.tire, road, load=load, harmonics=64)
         assert res.force[1] == pytest.approx(load, rel=LOAD_RTOL)
         assert res.timings["contact_solves"] <= FEW_SOLVES
+
+
+def test_a_ring_that_contracts_off_the_road_is_refused_and_a_load_still_found():
+    """Spokes pre-compressed by 1 mm on a ring in the balancing hoop tension: collapsed, they let the ring contract
+    by K_r u0 R/(E_θ A) = 7.5 µm (K_r per radian). At a 5 µm deflection the tread does not touch the road once the ring has
+    deformed (refused: no contact force, was a 'solution' of zero force); a load is found beyond it."""
+    from ringtire.exceptions import NoContactError
+    from ringtire.params import Foundation, Ring, Tire, Tread
+
+    ring = Ring(radius=0.30, thickness=0.02, width=0.10, E_theta=2.0e9, G=7.7e8)
+    fnd = Foundation(k_r=1e5, k_theta=1e4, kind="collapsible", pre_deformation=-1e-3)
+    tire = Tire(ring=ring, foundation=fnd, tread=Tread(thickness=0.01, modulus=1e7))
+    contraction = fnd.k_r * abs(fnd.pre_deformation) * ring.radius / (ring.E_theta * ring.area)
+    assert contraction == pytest.approx(7.5e-6, rel=1e-3)
+    with pytest.raises(NoContactError, match="does not touch the road"):
+        solve_contact(tire, Flat(), deflection=5e-6, harmonics=32)
+    res = solve_contact(tire, Flat(), load=50.0, harmonics=32)
+    assert res.force[1] == pytest.approx(50.0, rel=LOAD_RTOL) and res.deflection > contraction

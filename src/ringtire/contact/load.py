@@ -16,7 +16,7 @@ import warnings
 from collections.abc import Callable
 from typing import Any
 
-from ..exceptions import ConvergenceError, ParameterError
+from ..exceptions import ConvergenceError, NoContactError, ParameterError
 
 __all__ = ["deflection_for_load", "LOAD_RTOL", "MAX_LOAD_SOLVES", "FIRST_INDENTATION"]
 
@@ -63,8 +63,11 @@ def deflection_for_load(
     for _ in range(MAX_LOAD_SOLVES):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            res = solve(touch + x)
-        fz = float(res.force[1])
+            try:
+                res = solve(touch + x)
+                fz = float(res.force[1])
+            except NoContactError:  # the ring moves away from the road at this deflection: no force
+                res, fz = None, 0.0
         if abs(fz - load) <= rtol * load:
             for w in caught:
                 warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
@@ -98,7 +101,7 @@ def _next_indentation(
         x0, f0 = points[-2]
         if f0 > 0 and f1 > 0 and f0 != f1 and x0 != x1:
             p = min(max(math.log(f1 / f0) / math.log(x1 / x0), 0.25), 8.0)
-    step = x1 * (load / f1) ** (1 / p) if f1 > 0 else 2 * x1
+    step = x1 * (load / f1) ** (1 / p) if f1 > 0 else 2 * x1  # no force yet: go deeper
     if lo < step < hi:
         return step
     if hi >= most and lo >= most * (1 - 1e-6):

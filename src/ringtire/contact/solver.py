@@ -51,7 +51,7 @@ from ..engine.contact import ContactProblem, contact_state, feedback, lcp
 from ..engine.foundation import check_support
 from ..engine.operator import static_operator
 from ..engine.threads import single_threaded
-from ..exceptions import ConvergenceError, ModelValidityWarning, ParameterError
+from ..exceptions import ConvergenceError, ModelValidityWarning, NoContactError, ParameterError
 from ..loads import fourier_sum
 from ..model import harmonics as fourier
 from ..model.ring import UR, compliance
@@ -197,6 +197,13 @@ def solve_contact(
     g = pb.g0 - w + p / pb.k_t
     depth = float(-pb.g0.min())
     worst = float(np.min(np.where(window_mask, g, np.inf)))
+    if not np.any(p > 0):
+        raise NoContactError(
+            f"deflection = {delta:g} m: the deformed ring does not touch the road (no contact pressure; the tread "
+            f"clears it by {worst:.4g} m): the ring moves away from the road by more than the deflection (e.g. a "
+            f"{tire.foundation.kind} foundation reduced under its pre-deformation "
+            f"{tire.foundation.pre_deformation:g} m lets the ring contract); increase the deflection"
+        )
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if worst < -tol:
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
@@ -244,7 +251,7 @@ def _contact_problem(
 ) -> tuple[ContactProblem, NDArray[np.complex128], NDArray[np.complex128]]:
     """The grid problem of the contact: operator, w_lin of the other loads, g0; and the compliance and loads."""
     if not np.any(g0 < 0):
-        raise ParameterError(
+        raise NoContactError(
             f"deflection = {delta:g} m lifts the tire off the road: the closest road point is {float(np.min(g0)):.4g} m "
             "below the tread (no contact); increase the deflection"
         )
