@@ -197,13 +197,7 @@ def solve_contact(
     g = pb.g0 - w + p / pb.k_t
     depth = float(-pb.g0.min())
     worst = float(np.min(np.where(window_mask, g, np.inf)))
-    if not np.any(p > 0):
-        raise NoContactError(
-            f"deflection = {delta:g} m: the deformed ring does not touch the road (no contact pressure; the tread "
-            f"clears it by {worst:.4g} m): the ring moves away from the road by more than the deflection (e.g. a "
-            f"{tire.foundation.kind} foundation reduced under its pre-deformation "
-            f"{tire.foundation.pre_deformation:g} m lets the ring contract); increase the deflection"
-        )
+    _check_touches(tire, p, worst, delta)
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if worst < -tol:
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
@@ -298,6 +292,18 @@ def _solve_in_window(
             return f, p, chi, act, window_mask, history
         window_mask = window_mask | outside | np.roll(outside, 1) | np.roll(outside, -1)
     raise ConvergenceError("contact: the contact window kept growing", history)
+
+
+def _check_touches(tire: Tire, p: NDArray[np.float64], clearance: float, delta: float) -> None:
+    """Some contact pressure: else the deformed ring does not touch the road (NoContactError)."""
+    if not np.any(p > 0):
+        fnd = tire.foundation
+        raise NoContactError(
+            f"deflection = {delta:g} m: the deformed ring does not touch the road (no contact pressure; the tread "
+            f"clears it by {clearance:.4g} m): the ring moves away from the road by more than the deflection (e.g. "
+            f"a {fnd.kind} foundation reduced under its pre-deformation {fnd.pre_deformation:g} m lets the ring "
+            "contract); increase the deflection"
+        )
 
 
 def _check_ring_position(tire: Tire, w: NDArray[np.float64], delta: float, r_rim: float) -> None:
