@@ -197,12 +197,12 @@ def solve_contact(
     g = pb.g0 - w + p / pb.k_t
     depth = float(-pb.g0.min())
     worst = float(np.min(np.where(window_mask, g, np.inf)))
+    if pb.unilateral:
+        check_support(tire.foundation, theta, chi)  # first: an unsupported ring's state means nothing
     _check_touches(tire, p, worst, delta)
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if worst < -tol:
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
-    if pb.unilateral:
-        check_support(tire.foundation, theta, chi)
     _check_ring_position(tire, w, delta, r_rim)
     _check_complementarity(p, g, window_mask, method, tol, history)
     static = _ring_solution(tire, pb, c, q_ext, f, p, chi, tuple(loads), foundation_method, history, rotation)
