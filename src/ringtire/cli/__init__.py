@@ -19,6 +19,7 @@
     ringtire study STUDY.toml --out RESULTS.nc [--zarr RESULTS.zarr] [--workers N] [--scheduler ADDR]
                               [--batch-size K] [--resume] [--force] [--sensitivity sobol|morris]
                               [--plot OUT.png] [--plot-sensitivity OUT.png] [--plot-pareto OUT.png]
+    ringtire fit FIT.toml [--json OUT.json] [--plot OUT.png] [--write-case FITTED.toml]
     ringtire demo [--out DIR] [--write-case FILE]
     ringtire --version
 
@@ -34,7 +35,7 @@ A usage error (an unknown command or option, a bad value, a missing argument) is
 
 A subcommand is one function decorated with :func:`command`, which declares its arguments, in the module
 of its group (:mod:`~ringtire.cli.ring`: static, dynamic, modes; :mod:`~ringtire.cli.road`: contact,
-stiffness, cleat; :mod:`~ringtire.cli.rolling`: roll, campbell; :mod:`~ringtire.cli.study`;
+stiffness, cleat; :mod:`~ringtire.cli.rolling`: roll, campbell; :mod:`~ringtire.cli.study`; :mod:`~ringtire.cli.fit`;
 :mod:`~ringtire.cli.demo`). It parses,
 calls the library and hands the result to :func:`~ringtire.cli.core.emit`, which prints the summary and
 writes the ``--json``, ``--save`` and ``--plot`` outputs. Adding a subcommand means adding one such function.

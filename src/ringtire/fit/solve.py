@@ -1,6 +1,6 @@
 """Fit a tire's parameters to measured data: multi-start trust-region least squares (docs/model.md §20).
 
-:func:`fit` screens a sample of starting points (one batched evaluation), runs
+:func:`fit` screens a sample of starting points (a Latin hypercube, one batched evaluation), runs
 ``scipy.optimize.least_squares`` (trust-region reflective, within the bounds, in the parameters' scaled
 coordinates) from the base case and from the best screened points, keeps the lowest cost, and computes
 the uncertainty from a central-difference Jacobian at the optimum (:mod:`ringtire.fit.uncertainty`).
@@ -55,7 +55,7 @@ def _data(items: Sequence[Any]) -> list[DataSet]:
 
 
 def _screen(problem: Problem, starts: int, seed: int) -> list[np.ndarray]:
-    """x = 0 (the base case) and the ``starts − 1`` lowest-cost points of a Sobol' sample of the box."""
+    """x = 0 (the base case) and the ``starts − 1`` lowest-cost points of a Latin hypercube sample of the box."""
     first = np.zeros(len(problem.parameters))
     if starts <= 1:
         return [first]
@@ -68,7 +68,7 @@ def _screen(problem: Problem, starts: int, seed: int) -> list[np.ndarray]:
         lo.append(max(a, -half))
         hi.append(min(b, half))
     count = SCREEN_PER_START * starts
-    u = qmc.Sobol(d=len(lo), scramble=True, rng=np.random.default_rng(seed)).random(count)
+    u = qmc.LatinHypercube(d=len(lo), rng=np.random.default_rng(seed)).random(count)
     xs = qmc.scale(u, lo, hi) if np.all(np.array(hi) > np.array(lo)) else np.array(lo) + u * 0
     cost = 0.5 * np.sum(problem.residuals(xs) ** 2, axis=1)
     best = np.argsort(cost)[: starts - 1]

@@ -14,7 +14,7 @@ counter-clockwise (:mod:`ringtire.plotting.common`).
 Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~ringtire.plotting.dynamic`
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
-rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.common` (what they
+rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.fit` (fits to data), :mod:`~ringtire.plotting.common` (what they
 share). Everything public is importable from ``ringtire.plotting``.
 
 References
@@ -47,6 +47,7 @@ from .dynamic import (
     plot_snapshots,
     plot_time_history,
 )
+from .fit import fit_figure, plot_fit_data
 from .modal import modes_figure, plot_frequency_response, plot_frequency_table, plot_modes
 from .rolling import (
     CAMPBELL_FIGURE_MAX_HZ,
@@ -110,6 +111,8 @@ __all__ = [
     "plot_sensitivity",
     "plot_pareto",
     "study_figure",
+    "fit_figure",
+    "plot_fit_data",
     "save_figure",
     "require_matplotlib",
     "auto_scale",

@@ -1,0 +1,56 @@
+"""Plots of a fit (:class:`~ringtire.fit.FitResult`): each data set against the fitted model, with residuals."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .common import require_matplotlib, zero_line
+
+__all__ = ["fit_figure", "plot_fit_data"]
+
+#: Axis labels of the data kinds' inputs and measured values.
+_LABELS = {"deflection": "deflection δ [mm]", "load": "load F_z [kN]", "n": "wave number n"}
+_SCALE = {"deflection": 1e3, "load": 1e-3, "n": 1.0}
+_Y = {"stiffness": ("force F_z [kN]", 1e-3), "frequencies": ("frequency [Hz]", 1.0),
+      "contact_length": ("contact length [mm]", 1e3)}  # fmt: skip
+
+
+def plot_fit_data(result: Any, index: int, *, axes: Any = None) -> Any:
+    """Data set ``index`` of ``result``: measured points and the fitted model over its input (top), and the
+    residual model − measured in % of the data's range (bottom). ``axes``: two Axes, or None for new ones."""
+    plt = require_matplotlib()
+    if axes is None:
+        _, axes = plt.subplots(2, 1, sharex=True, figsize=(5.5, 5), gridspec_kw={"height_ratios": [3, 1]})
+    d, model, misfit = result.data[index], result.predictions[index], result.misfits[index]
+    name = d.x_name
+    x = d.x[name] * _SCALE[name]
+    label, factor = _Y[d.kind]
+    order = np.argsort(x, kind="stable")
+    top, bottom = axes
+    top.plot(x, d.y * factor, "o", color="tab:blue", label="measured")
+    top.plot(x[order], model[order] * factor, "-" if d.kind != "frequencies" else "s", color="tab:orange",
+             mfc="none", label="fitted model")  # fmt: skip
+    top.set_ylabel(label)
+    top.set_title(f"{d.label} ({d.kind}): RMS {misfit.percent_of_range:.2g} % of range", fontsize=9)
+    top.legend(fontsize=8)
+    bottom.plot(x, 100 * (model - d.y) / d.span, "o", color="tab:red", ms=4)
+    zero_line(bottom)
+    bottom.set_ylabel("residual [%]")
+    bottom.set_xlabel(_LABELS[name])
+    return axes
+
+
+def fit_figure(result: Any) -> Any:
+    """Every data set of a fit side by side (:func:`plot_fit_data`), the fitted values in the title."""
+    plt = require_matplotlib()
+    k = len(result.data)
+    fig, axes = plt.subplots(2, k, figsize=(4.8 * k, 5.2), squeeze=False, gridspec_kw={"height_ratios": [3, 1]})
+    for i in range(k):
+        plot_fit_data(result, i, axes=axes[:, i])
+    text = ", ".join(f"{e.parameter.symbol} = {e.value:.4g} {e.parameter.unit}" + ("" if e.determined else " (?)")
+                     for e in result.estimates)  # fmt: skip
+    fig.suptitle(("fit: " if result.converged else "fit (NOT converged): ") + text, fontsize=9)
+    fig.tight_layout()
+    return fig
