@@ -207,6 +207,9 @@ def data_set(
             raise ParameterError(f"{where}: column {name} has a value that is not finite")
     if len(yv) == 0:
         raise ParameterError(f"{where}: no data points")
+    if not np.all(yv > 0):
+        bad = float(yv[np.argmax(~(yv > 0))])
+        raise ParameterError(f"{where}: {yname} = {bad:g} {yunit}: measured values must be > 0 (residuals are relative)")
     if "n" in x and not (np.all(x["n"] >= 0) and np.all(x["n"] == np.round(x["n"]))):
         raise ParameterError(f"{where}: column n = {show_value(x['n'].tolist())}: wave numbers must be integers >= 0")
     for name in ("deflection", "load"):

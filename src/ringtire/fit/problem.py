@@ -1,8 +1,9 @@
 """The least-squares problem of a fit: scaled residuals of every data set, batched over parameter sets.
 
-The residual of point i of data set k is ``r_i = √w_k (model_i − measured_i) / s_k``, with ``w_k`` the data
-set's relative weight and ``s_k`` the RMS of its measured values (so that data in newtons and in hertz are
-counted alike, each relative to its own size). The residuals are a function of the scaled coordinates ``x``
+The residual of point i of data set k is relative, ``r_i = √w_k (model_i − measured_i) / measured_i``, with
+``w_k`` the data set's relative weight: data in newtons and in hertz are counted alike, and a measurement
+error proportional to the value (a constant relative noise, as of a load cell's or an analyser's accuracy
+class) gives residuals of one variance, the assumption of the intervals (:mod:`ringtire.fit.uncertainty`). The residuals are a function of the scaled coordinates ``x``
 of the parameters (:class:`~ringtire.fit.model.Parameter`). :meth:`Problem.residuals` evaluates a stack of
 parameter sets at once: the frequencies of the whole stack are one stacked eigenproblem, and so the
 finite-difference Jacobian (:meth:`Problem.jacobian`) and the multi-start screening cost one batched call.
@@ -104,7 +105,7 @@ class Problem:
 
     def scale(self, predictions: list[np.ndarray]) -> np.ndarray:
         """Residuals (k, m) of predictions; a failed row's residuals are :data:`FAILED_RESIDUAL`."""
-        parts = [np.sqrt(d.weight) * (p - d.y) / d.scale for d, p in zip(self.data, predictions)]
+        parts = [np.sqrt(d.weight) * (p - d.y) / d.y for d, p in zip(self.data, predictions)]
         r = np.concatenate(parts, axis=1)
         bad = ~np.all(np.isfinite(r), axis=1)
         self.failures += int(bad.sum())

@@ -7,9 +7,8 @@ are already in units of each set's size and weighted), the covariance of the sca
     C = σ² Σ_{i determined} v_i v_iᵀ / s_i²
 
 A direction v_i is **undetermined** when ``s_i <= RANK_RTOL · s_max`` (the data do not depend on it: a
-rank-deficient Jacobian) or when one standard error along it, σ / s_i, exceeds :data:`SPREAD_LIMIT` (the
-data leave it free to move by more than that in the scaled coordinate: a factor e^0.5 ≈ 1.65 of a log
-parameter). A parameter with a share of at least :data:`INVOLVED` in an undetermined direction is flagged
+rank-deficient Jacobian) or when its 95 % half-interval, t σ / s_i, exceeds :data:`SPREAD_LIMIT` = ln 2
+(the data leave it free to move by more than a factor 2 either way, for log parameters). A parameter with a share of at least :data:`INVOLVED` in an undetermined direction is flagged
 undetermined, and the direction is named (``k_r and E_θ only as their ratio k_r/E_θ``); it gets no
 standard error. The others' standard errors and 95 % intervals are those of C with Student's t at m − p
 degrees of freedom, symmetric in x (so in log scale for a log parameter).
@@ -30,8 +29,9 @@ __all__ = ["Undetermined", "Uncertainty", "uncertainty", "RANK_RTOL", "SPREAD_LI
 #: Relative singular value at or below which a direction is structurally undetermined: far above the
 #: noise of the central-difference Jacobian (~1e-6 relative, :data:`~ringtire.fit.problem.CENTRAL_STEP`).
 RANK_RTOL = 1e-4
-#: Standard error along a direction (scaled coordinate) above which the data do not determine it.
-SPREAD_LIMIT = 0.5
+#: 95 % half-interval along a direction (scaled coordinate) above which the data do not determine it:
+#: a factor 2 either way of a log parameter's combination.
+SPREAD_LIMIT = math.log(2)
 #: Share |v_ij| of a parameter in an undetermined direction from which it is named as undetermined.
 INVOLVED = 0.1
 #: The confidence level of the intervals.
@@ -136,6 +136,7 @@ def uncertainty(jac: np.ndarray, residuals: np.ndarray, parameters: Sequence[Par
     m, p = jac.shape
     dof = m - p
     sigma = math.sqrt(float(residuals @ residuals) / dof) if dof > 0 else math.inf
+    t = float(student.ppf(0.5 + LEVEL / 2, dof)) if dof > 0 else math.inf
     _, s, vt = np.linalg.svd(jac, full_matrices=False)
     s_max = float(s[0]) if s.size and s[0] > 0 else 1.0
     undetermined: list[Undetermined] = []
@@ -145,7 +146,7 @@ def uncertainty(jac: np.ndarray, residuals: np.ndarray, parameters: Sequence[Par
         v = vt[i] / (np.sign(vt[i][np.argmax(np.abs(vt[i]))]) or 1.0)
         structural = s[i] <= RANK_RTOL * s_max
         spread = math.inf if structural else sigma / s[i]
-        if structural or spread > SPREAD_LIMIT:
+        if structural or t * spread > SPREAD_LIMIT:
             involved = [j for j in range(p) if abs(v[j]) >= INVOLVED]
             flagged.update(involved)
             undetermined.append(
@@ -157,6 +158,5 @@ def uncertainty(jac: np.ndarray, residuals: np.ndarray, parameters: Sequence[Par
             cov += sigma**2 * np.outer(v, v) / s[i] ** 2
     undetermined = _merged(parameters, undetermined)
     errors = tuple(None if j in flagged or not math.isfinite(sigma) else float(math.sqrt(cov[j, j])) for j in range(p))
-    t = float(student.ppf(0.5 + LEVEL / 2, dof)) if dof > 0 else math.inf
     return Uncertainty(x_error=errors, covariance=cov, t=t, sigma=sigma, singular_values=tuple(float(x / s_max) for x in s),
                        undetermined=tuple(undetermined))  # fmt: skip

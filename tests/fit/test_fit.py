@@ -1,0 +1,124 @@
+"""ringtire.fit: synthetic data made by the model at known parameters are recovered, exactly without noise
+and within the reported 95 % intervals with 1 % noise (a coverage check over seeds); parameters the data
+do not determine are reported, with their combination."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from ringtire.fit import data_set, fit
+from ringtire.fit.model import make_parameter, predict, with_values
+from ringtire.io.config import read_case
+
+from .conftest import BASE
+
+TRUTH = {"foundation.k_r": 1e5, "ring.E_theta": 2e9}
+DEFLECTIONS = np.linspace(0.002, 0.02, 10)
+N = np.arange(1, 9)
+#: Relative error of a noise-free recovery: least_squares stops at ftol = xtol = 1e-10 on the scaled
+#: residuals, the contact solver's rtol is 1e-10; 1e-6 leaves a wide margin over both.
+EXACT_RTOL = 1e-6
+#: Coverage of the 95 % intervals required over the seeded trials (the issue: 90 of 100).
+COVERAGE = 0.90
+
+
+def model_data(truth, kinds=("stiffness", "frequencies"), n=N):
+    """The model's own stiffness curve and frequencies at ``truth`` (SI arrays)."""
+    case = read_case(BASE)
+    params = [make_parameter(case, k, where="truth") for k in truth]
+    skeleton = {"stiffness": data_set("stiffness", {"deflection": DEFLECTIONS, "force": DEFLECTIONS}),
+                "frequencies": data_set("frequencies", {"n": n, "frequency": n + 1.0})}  # fmt: skip
+    got = predict([with_values(case, params, list(truth.values()))], [skeleton[k] for k in kinds])
+    return {k: g[0] for k, g in zip(kinds, got)}
+
+
+def items(values, noise=0.0, seed=0, n=N):
+    rng = np.random.default_rng(seed)
+    out = []
+    for kind, y in values.items():
+        y = y * (1 + noise * rng.standard_normal(y.shape))
+        out.append({"kind": kind, "deflection": DEFLECTIONS, "force": y} if kind == "stiffness"
+                   else {"kind": kind, "n": n, "frequency": y})  # fmt: skip
+    return out
+
+
+def test_noise_free_data_are_recovered_exactly():
+    truth = {**TRUTH, "tread.modulus": 1e7}  # the base case starts at k_r 2e5, E_θ 1e9, E_t 2e7
+    result = fit(BASE, list(truth), items(model_data(truth)), starts=1)
+    assert result.converged
+    for e, value in zip(result.estimates, truth.values()):
+        assert e.value == pytest.approx(value, rel=EXACT_RTOL)
+        assert e.determined and e.contains(value)
+    assert all(m.percent_of_range < 1e-6 for m in result.misfits)
+    text = json.dumps(result.to_dict(), allow_nan=False)  # never NaN in a result
+    assert '"converged": true' in text
+
+
+def _coverage(truth, values, trials, **kw):
+    hits = np.zeros(len(truth))
+    determined = np.zeros(len(truth))
+    for seed in range(trials):
+        result = fit(BASE, list(truth), items(values, noise=0.01, seed=seed), starts=1, **kw)
+        determined += [e.determined for e in result.estimates]
+        hits += [e.contains(v) for e, v in zip(result.estimates, truth.values())]
+    return hits / np.maximum(determined, 1), determined
+
+
+def test_intervals_cover_the_truth_in_90_of_100_noisy_frequency_fits():
+    truth = TRUTH
+    coverage, determined = _coverage(truth, model_data(truth, ("frequencies",)), 100)
+    assert np.all(determined == 100)
+    assert np.all(coverage >= COVERAGE), coverage
+
+
+@pytest.mark.slow
+def test_intervals_cover_the_truth_with_a_stiffness_curve_and_three_frequencies():
+    truth = TRUTH
+    values = model_data(truth, ("stiffness", "frequencies"), n=np.arange(1, 4))
+    hits = np.zeros(2)
+    for seed in range(100):
+        data = items(values, noise=0.01, seed=seed, n=np.arange(1, 4))
+        result = fit(BASE, list(truth), data, starts=1)
+        assert all(e.determined for e in result.estimates)
+        hits += [e.contains(v) for e, v in zip(result.estimates, truth.values())]
+    assert np.all(hits >= 100 * COVERAGE), hits
+
+
+def test_a_stiffness_curve_alone_does_not_determine_k_r_and_E_theta_frequencies_do():
+    values = model_data(TRUTH)
+    alone = fit(BASE, list(TRUTH), items({"stiffness": values["stiffness"]}, noise=0.01, seed=3), starts=1)
+    assert alone.undetermined == tuple(TRUTH)
+    (d,) = alone.uncertainty.undetermined
+    assert set(d.keys) == set(TRUTH) and "K_r and E_θ only as" in d.text
+    # the combination named is the one the data fix: along the undetermined direction both move together
+    assert d.direction[0] * d.direction[1] < 0 and d.singular_value < 0.05
+    freqs = {"frequencies": values["frequencies"][:3]}
+    both = fit(BASE, list(TRUTH), items({"stiffness": values["stiffness"]}, noise=0.01, seed=3)
+               + items(freqs, noise=0.01, seed=3, n=N[:3]), starts=1)  # fmt: skip
+    assert both.undetermined == ()
+    assert all(e.contains(v) for e, v in zip(both.estimates, TRUTH.values()))
+
+
+def test_a_parameter_the_data_do_not_depend_on_is_structurally_undetermined():
+    # the tread is massless and not part of the modes' stiffness: frequencies do not depend on its modulus
+    values = model_data({"foundation.k_r": 1e5}, ("frequencies",))
+    result = fit(BASE, ["foundation.k_r", "tread.modulus"], items(values), starts=1)
+    (d,) = result.uncertainty.undetermined
+    assert d.keys == ("tread.modulus",) and d.text == "E_t is not determined by the data"
+    assert math.isinf(d.spread) and d.singular_value <= 1e-4
+    assert result.estimates[0].determined and result.estimates[0].value == pytest.approx(1e5, rel=EXACT_RTOL)
+    assert result.to_dict()["correlation"]["matrix"] == [[1.0, None], [None, None]]
+
+
+def test_the_starts_of_a_multi_start_agree_on_a_well_posed_fit():
+    values = model_data(TRUTH, ("frequencies",))
+    result = fit(BASE, list(TRUTH), items(values, noise=0.01, seed=1), starts=3, seed=2)
+    assert len(result.starts) == 3 and result.starts_agree
+    ends = np.array([s.end for s in result.starts])
+    assert np.allclose(ends, ends[0], rtol=1e-4)
+    # one batched screening (8 per start) and the local fits: counted, and timed per evaluation
+    assert result.evaluations > 24 and 0 < result.seconds_per_evaluation < 1
