@@ -34,7 +34,7 @@ def measured(truth: dict[str, float], sets: list, seed: int) -> list[np.ndarray]
 
 
 def write(name: str, header: str, columns: list[np.ndarray], fmt: str) -> None:
-    rows = "\n".join(fmt.format(*r) for r in zip(*columns))
+    rows = "\n".join(fmt.format(*r) for r in zip(*columns, strict=False))
     (HERE / name).write_text(f"# synthetic: make_data.py, {NOISE:.0%} noise\n{header}\n{rows}\n", encoding="utf-8")
 
 

@@ -33,7 +33,7 @@ def model_data(truth, kinds=("stiffness", "frequencies"), n=N):
     skeleton = {"stiffness": data_set("stiffness", {"deflection": DEFLECTIONS, "force": DEFLECTIONS}),
                 "frequencies": data_set("frequencies", {"n": n, "frequency": n + 1.0})}  # fmt: skip
     got = predict([with_values(case, params, list(truth.values()))], [skeleton[k] for k in kinds])
-    return {k: g[0] for k, g in zip(kinds, got)}
+    return {k: g[0] for k, g in zip(kinds, got, strict=False)}
 
 
 def items(values, noise=0.0, seed=0, n=N):
@@ -50,7 +50,7 @@ def test_noise_free_data_are_recovered_exactly():
     truth = {**TRUTH, "tread.modulus": 1e7}  # the base case starts at k_r 2e5, E_θ 1e9, E_t 2e7
     result = fit(BASE, list(truth), items(model_data(truth)), starts=1)
     assert result.converged
-    for e, value in zip(result.estimates, truth.values()):
+    for e, value in zip(result.estimates, truth.values(), strict=False):
         assert e.value == pytest.approx(value, rel=EXACT_RTOL)
         assert e.determined and e.contains(value)
     assert all(m.percent_of_range < 1e-6 for m in result.misfits)
@@ -64,7 +64,7 @@ def _coverage(truth, values, trials, **kw):
     for seed in range(trials):
         result = fit(BASE, list(truth), items(values, noise=0.01, seed=seed), starts=1, **kw)
         determined += [e.determined for e in result.estimates]
-        hits += [e.contains(v) for e, v in zip(result.estimates, truth.values())]
+        hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
     return hits / np.maximum(determined, 1), determined
 
 
@@ -84,7 +84,7 @@ def test_intervals_cover_the_truth_with_a_stiffness_curve_and_three_frequencies(
         data = items(values, noise=0.01, seed=seed, n=np.arange(1, 4))
         result = fit(BASE, list(truth), data, starts=1)
         assert all(e.determined for e in result.estimates)
-        hits += [e.contains(v) for e, v in zip(result.estimates, truth.values())]
+        hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
     assert np.all(hits >= 100 * COVERAGE), hits
 
 
@@ -100,7 +100,7 @@ def test_a_stiffness_curve_alone_does_not_determine_k_r_and_E_theta_frequencies_
     both = fit(BASE, list(TRUTH), items({"stiffness": values["stiffness"]}, noise=0.01, seed=3)
                + items(freqs, noise=0.01, seed=3, n=N[:3]), starts=1)  # fmt: skip
     assert both.undetermined == ()
-    assert all(e.contains(v) for e, v in zip(both.estimates, TRUTH.values()))
+    assert all(e.contains(v) for e, v in zip(both.estimates, TRUTH.values(), strict=False))
 
 
 def test_a_parameter_the_data_do_not_depend_on_is_structurally_undetermined():

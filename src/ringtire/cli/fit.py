@@ -51,6 +51,9 @@ def cmd_fit(args: argparse.Namespace) -> int:
     for path in written:
         out(f"wrote {path}")
     if not result.converged:
-        print(f"error: the fit did not converge: cost {result.cost:.4g}, gradient norm {result.gradient_norm:.3g}", file=sys.stderr)
+        print(
+            f"error: the fit did not converge: cost {result.cost:.4g}, gradient norm {result.gradient_norm:.3g}",
+            file=sys.stderr,
+        )
         return EXIT_FAILED
     return EXIT_OK

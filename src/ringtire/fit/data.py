@@ -130,7 +130,7 @@ def read_table(path: str | Path, kind: str, *, where: str) -> DataSet:
     names, units = [], []
     for cell in header:
         m = _HEADER.fullmatch(cell)
-        name, unit = ((m["name"], m["unit"] or "") if m else (cell.strip(), ""))
+        name, unit = (m["name"], m["unit"] or "") if m else (cell.strip(), "")
         name = name.strip().lower()
         if name in _SUFFIXED and not unit:
             name, unit = _SUFFIXED[name]
@@ -157,7 +157,9 @@ def _number(row: Sequence[str], j: int, path: Path, line: int, name: str) -> flo
     try:
         value = float(row[j])
     except ValueError:
-        raise ParameterError(f"{path} line {line}: {show_value(row[j].strip())} is not a number (column {name})") from None
+        raise ParameterError(
+            f"{path} line {line}: {show_value(row[j].strip())} is not a number (column {name})"
+        ) from None
     if not math.isfinite(value):
         raise ParameterError(f"{path} line {line}: {row[j].strip()} in column {name}: must be finite")
     return value
@@ -209,7 +211,9 @@ def data_set(
         raise ParameterError(f"{where}: no data points")
     if not np.all(yv > 0):
         bad = float(yv[np.argmax(~(yv > 0))])
-        raise ParameterError(f"{where}: {yname} = {bad:g} {yunit}: measured values must be > 0 (residuals are relative)")
+        raise ParameterError(
+            f"{where}: {yname} = {bad:g} {yunit}: measured values must be > 0 (residuals are relative)"
+        )
     if "n" in x and not (np.all(x["n"] >= 0) and np.all(x["n"] == np.round(x["n"]))):
         raise ParameterError(f"{where}: column n = {show_value(x['n'].tolist())}: wave numbers must be integers >= 0")
     for name in ("deflection", "load"):

@@ -96,7 +96,7 @@ def make_parameter(case: Any, key: Any, bounds: tuple[float, float] | None = Non
     """
     if not isinstance(key, str) or key.count(".") != 1 or key.split(".")[0] not in PARTS:
         raise ParameterError(
-            f"{where} {show_value(key)}: expected a dotted key of {', '.join(PARTS)}, e.g. \"foundation.k_r\""
+            f'{where} {show_value(key)}: expected a dotted key of {", ".join(PARTS)}, e.g. "foundation.k_r"'
         )
     section, name = key.split(".")
     part = getattr(case.tire, section)
@@ -141,7 +141,7 @@ def make_parameter(case: Any, key: Any, bounds: tuple[float, float] | None = Non
 def with_values(case: Any, parameters: Sequence[Parameter], values: Sequence[float]) -> Any:
     """``case`` with the fitted parameters set to ``values`` (SI): its parts replaced and so re-validated."""
     grouped: dict[str, dict[str, float]] = {}
-    for p, v in zip(parameters, values):
+    for p, v in zip(parameters, values, strict=False):
         grouped.setdefault(p.section, {})[p.name] = float(v)
     parts = {s: dataclasses.replace(getattr(case.tire, s), **kw) for s, kw in grouped.items()}
     return dataclasses.replace(case, tire=dataclasses.replace(case.tire, **parts))
@@ -200,7 +200,7 @@ def _frequencies(cases: Sequence[Any], d: DataSet) -> np.ndarray:
     out = np.empty((len(cases), len(n)))
     for i, case in enumerate(cases):
         modes = natural_frequencies(case.tire, int(n.max()))
-        for j, (nj, kind) in enumerate(zip(n, d.kinds)):
+        for j, (nj, kind) in enumerate(zip(n, d.kinds, strict=False)):
             out[i, j] = modes.frequency_hz[nj, 0] if kind in ("", "lowest") else modes.lowest(kind)[nj]
     if not np.all(np.isfinite(out)):
         bad = int(np.flatnonzero(~np.all(np.isfinite(out), axis=0))[0])

@@ -3,7 +3,8 @@
 The residual of point i of data set k is relative, ``r_i = √w_k (model_i − measured_i) / measured_i``, with
 ``w_k`` the data set's relative weight: data in newtons and in hertz are counted alike, and a measurement
 error proportional to the value (a constant relative noise, as of a load cell's or an analyser's accuracy
-class) gives residuals of one variance, the assumption of the intervals (:mod:`ringtire.fit.uncertainty`). The residuals are a function of the scaled coordinates ``x``
+class) gives residuals of one variance, the assumption of the intervals (:mod:`ringtire.fit.uncertainty`).
+The residuals are a function of the scaled coordinates ``x``
 of the parameters (:class:`~ringtire.fit.model.Parameter`). :meth:`Problem.residuals` evaluates a stack of
 parameter sets at once: the frequencies of the whole stack are one stacked eigenproblem, and so the
 finite-difference Jacobian (:meth:`Problem.jacobian`) and the multi-start screening cost one batched call.
@@ -89,7 +90,7 @@ class Problem:
                 ok.append(True)
             except FAILURES:
                 ok.append(False)
-        good = [c for c, o in zip(cases, ok) if o] if cases else []
+        good = cases  # the parameter sets that make a valid case, in order
         out = [np.full((len(xs), d.size), np.nan) for d in self.data]
         if good:
             try:
@@ -105,7 +106,7 @@ class Problem:
 
     def scale(self, predictions: list[np.ndarray]) -> np.ndarray:
         """Residuals (k, m) of predictions; a failed row's residuals are :data:`FAILED_RESIDUAL`."""
-        parts = [np.sqrt(d.weight) * (p - d.y) / d.y for d, p in zip(self.data, predictions)]
+        parts = [np.sqrt(d.weight) * (p - d.y) / d.y for d, p in zip(self.data, predictions, strict=False)]
         r = np.concatenate(parts, axis=1)
         bad = ~np.all(np.isfinite(r), axis=1)
         self.failures += int(bad.sum())

@@ -123,20 +123,32 @@ class FitResult:
             "correlation": {"keys": [e.parameter.key for e in self.estimates], "matrix": u.correlation()},
             "singular_values": list(u.singular_values),
             "undetermined": [
-                {"keys": list(d.keys), "direction": list(d.direction), "singular_value": d.singular_value,
-                 "standard_error": _finite(d.spread), "text": d.text}
+                {
+                    "keys": list(d.keys),
+                    "direction": list(d.direction),
+                    "singular_value": d.singular_value,
+                    "standard_error": _finite(d.spread),
+                    "text": d.text,
+                }
                 for d in u.undetermined
             ],  # fmt: skip
             "data": [
-                {**m.to_dict(), "x": {k: v.tolist() for k, v in d.x.items()}, "measured": d.y.tolist(),
-                 "model": [_finite(v) for v in p.tolist()], "weight": d.weight}
-                for m, d, p in zip(self.misfits, self.data, self.predictions)
+                {
+                    **m.to_dict(),
+                    "x": {k: v.tolist() for k, v in d.x.items()},
+                    "measured": d.y.tolist(),
+                    "model": [_finite(v) for v in p.tolist()],
+                    "weight": d.weight,
+                }
+                for m, d, p in zip(self.misfits, self.data, self.predictions, strict=False)
             ],  # fmt: skip
             "evaluations": self.evaluations,
             "seconds": self.seconds,
             "seconds_per_evaluation": self.seconds_per_evaluation,
-            "starts": [{"start": list(s.start), "end": list(s.end), "cost": s.cost, "converged": s.converged}
-                       for s in self.starts],  # fmt: skip
+            "starts": [
+                {"start": list(s.start), "end": list(s.end), "cost": s.cost, "converged": s.converged}
+                for s in self.starts
+            ],  # fmt: skip
             "starts_agree": self.starts_agree,
         }
 
@@ -166,7 +178,7 @@ class FitResult:
 def misfits(data: Sequence[DataSet], predictions: Sequence[np.ndarray]) -> tuple[Misfit, ...]:
     """RMS residual of each data set, and in % of its range."""
     out = []
-    for d, p in zip(data, predictions):
+    for d, p in zip(data, predictions, strict=False):
         rms = float(np.sqrt(np.mean((p - d.y) ** 2)))
         rms = rms if math.isfinite(rms) else math.inf
         out.append(Misfit(label=d.label, kind=d.kind, unit=DATA_KINDS[d.kind].y[1], points=d.size, rms=rms,

@@ -133,7 +133,9 @@ def read_fit(path: str | Path) -> FitSpec:
         raise ParameterError(f"{source}: [fit] parameters = {show_value(keys)}: expected a list of dotted case keys")
     raw_bounds = table.get("bounds", {})
     if not isinstance(raw_bounds, Mapping):
-        raise ParameterError(f"{source}: [fit] bounds = {show_value(raw_bounds)}: expected a table key = [lower, upper]")
+        raise ParameterError(
+            f"{source}: [fit] bounds = {show_value(raw_bounds)}: expected a table key = [lower, upper]"
+        )
     bounds = {}
     for key, pair in raw_bounds.items():
         where = f"{source}: [fit.bounds] {show_key(key)}"

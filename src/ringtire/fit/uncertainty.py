@@ -8,7 +8,8 @@ are already in units of each set's size and weighted), the covariance of the sca
 
 A direction v_i is **undetermined** when ``s_i <= RANK_RTOL · s_max`` (the data do not depend on it: a
 rank-deficient Jacobian) or when its 95 % half-interval, t σ / s_i, exceeds :data:`SPREAD_LIMIT` = ln 2
-(the data leave it free to move by more than a factor 2 either way, for log parameters). A parameter with a share of at least :data:`INVOLVED` in an undetermined direction is flagged
+(the data leave it free to move by more than a factor 2 either way, for log parameters).
+A parameter with a share of at least :data:`INVOLVED` in an undetermined direction is flagged
 undetermined, and the direction is named (``k_r and E_θ only as their ratio k_r/E_θ``); it gets no
 standard error. The others' standard errors and 95 % intervals are those of C with Student's t at m − p
 degrees of freedom, symmetric in x (so in log scale for a log parameter).
@@ -121,8 +122,11 @@ def _merged(parameters: Sequence[Parameter], found: list[Undetermined]) -> list[
             out.append(g[0])
             continue
         symbols = [p.symbol for p in parameters if p.key in keys]
-        what = (f"{', '.join(symbols)} are not determined by the data (neither alone nor combined)" if len(g) >= len(keys)
-                else f"{', '.join(symbols)}: only {len(keys) - len(g)} combination(s) of them are determined")
+        what = (
+            f"{', '.join(symbols)} are not determined by the data (neither alone nor combined)"
+            if len(g) >= len(keys)
+            else f"{', '.join(symbols)}: only {len(keys) - len(g)} combination(s) of them are determined"
+        )
         worst = min(g, key=lambda e: e.singular_value)
         out.append(Undetermined(keys=keys, direction=worst.direction, singular_value=worst.singular_value,
                                 spread=max(e.spread for e in g), text=what))  # fmt: skip
