@@ -4,9 +4,11 @@ with 1 % Gaussian noise (seeded), as CSV files with units in their headers.
     python examples/fit/make_data.py          # writes plate.csv, modes.csv, footprint.csv, npt_*.csv here
     ringtire fit examples/fit/known_tire.toml --json fit.json --plot fit.png --write-case fitted.toml
     ringtire fit examples/fit/npt.toml --plot npt_fit.png
+    ringtire fit examples/fit/cleat.toml --json cleat_fit.json --plot cleat_fit.png
 
 The known tire: k_r = 1e5 N/m/rad, k_θ = 3e4 N/m/rad, E_θ = 2 GPa, E_t = 10 MPa (tire.toml starts from other
 values). The non-pneumatic tire: k_r = 1.5e5 N/m/rad, E_θ = 3 GPa, from a stiffness curve and three frequencies.
+The cleat test: k_r = 1e5 N/m/rad, c_r = 36 N s/m/rad (cleat_tire.toml).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from ringtire.io.config import read_case
 HERE = Path(__file__).parent
 KNOWN = {"foundation.k_r": 1e5, "foundation.k_theta": 3e4, "ring.E_theta": 2e9, "tread.modulus": 1e7}
 NPT = {"foundation.k_r": 1.5e5, "ring.E_theta": 3e9}
+CLEAT = {"foundation.k_r": 1e5, "foundation.c_r": 36.0}
 NOISE = 0.01
 
 
@@ -51,6 +54,23 @@ def main() -> None:
     force, freq = measured(NPT, sets[:2], seed=2)
     write("npt_plate.csv", "deflection (mm),force (N)", [defl * 1e3, force], "{:.3f},{:.3f}")
     write("npt_modes.csv", "n,frequency (Hz)", [n[1:4], freq[1:4]], "{:d},{:.4f}")
+    write_cleat()
+
+
+def write_cleat() -> None:
+    """The axle forces of a roll over a 10 × 20 mm cleat at 30 km/h, with noise of 1 % of each channel's range."""
+    t = np.linspace(0.001, 0.035, 60)
+    opts = {"speed": 30 / 3.6, "deflection": 0.02, "start": 0.15,
+            "cleat": {"shape": "rectangular", "height": 0.01, "width": 0.02}}  # fmt: skip
+    skeleton = data_set("cleat", {"time": t, "force_x": t, "force_z": t}, options=opts)
+    case = read_case(HERE / "cleat_tire.toml")
+    params = [make_parameter(case, k, where="truth") for k in CLEAT]
+    (y,) = predict([with_values(case, params, list(CLEAT.values()))], [skeleton])
+    fx, fz = y[0, : t.size], y[0, t.size :]
+    rng = np.random.default_rng(3)
+    fx = fx + NOISE * np.ptp(fx) * rng.standard_normal(t.size)
+    fz = fz + NOISE * np.ptp(fz) * rng.standard_normal(t.size)
+    write("cleat_30kmh.csv", "time (ms),force_x (N),force_z (N)", [t * 1e3, fx, fz], "{:.4f},{:.3f},{:.3f}")
 
 
 if __name__ == "__main__":

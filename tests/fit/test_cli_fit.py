@@ -80,7 +80,7 @@ BAD = [
     ("parameters = [\"foundation.k_r\", \"ring.E_theta\"]", 'parameters = ["foundation.k_rr"]', "k_rr", "no such key"),
     ("[fit]\n", '[fit]\nbounds = { "foundation.k_r" = ["1e6", "1e7"] }\n', "foundation.k_r", "excludes the base"),
     ("[fit]\n", '[fit]\nbounds = { "foundation.k_r" = ["1e6", "1e5"] }\n', "foundation.k_r", "lower must be < upper"),
-    ('kind = "frequencies"', 'kind = "cleat"', "cleat", "not fitted by this version"),
+    ('kind = "frequencies"', 'kind = "cleat"', "cleat", "needs speed"),
     ('kind = "frequencies"', 'kind = "modes"', "modes", "must be one of"),
 ]  # fmt: skip
 
@@ -119,3 +119,20 @@ def test_a_contact_kind_on_a_case_without_tread_is_refused(folder, capsys):
     (folder / "tire.toml").write_text(base)
     code, out, err = run(capsys, "fit", folder / "npt.toml")
     assert code == 2 and err.count("\n") == 1 and "stiffness" in err and "[tread]" in err, err
+
+
+@pytest.mark.slow
+def test_cli_identifies_stiffness_and_damping_from_a_cleat_test_within_a_minute(folder, capsys):
+    import time
+
+    start = time.perf_counter()
+    code, out, err = run(capsys, "fit", folder / "cleat.toml", "--json", folder / "cleat.json")
+    seconds = time.perf_counter() - start
+    assert code == 0, err
+    doc = json.loads((folder / "cleat.json").read_text())
+    truth = {"foundation.k_r": 1e5, "foundation.c_r": 36.0}  # make_data.py (the base starts at 1.3e5, 20)
+    for p in doc["parameters"]:
+        assert p["determined"] and p["lower_95"] <= truth[p["key"]] <= p["upper_95"]
+    (d,) = doc["data"]
+    assert d["kind"] == "cleat" and d["points"] == 120 and d["percent_of_range"] < 1.5  # 1 % noise
+    assert seconds < 60  # the bound for a cleat-history fit

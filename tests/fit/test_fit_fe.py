@@ -9,10 +9,10 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from ringtire.params import Foundation, Ring, Tire, Tread
 from ringtire.fit import data_set, fit
 from ringtire.fit.model import predict
 from ringtire.io.case_reading import parse_case
+from ringtire.params import Foundation, Ring, Tire, Tread
 from ringtire.validation.calculix_contact import solve_contact_fe
 from ringtire.validation.calculix_modal import natural_frequencies_fe
 

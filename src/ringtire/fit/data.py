@@ -24,13 +24,18 @@ import numpy as np
 from ..exceptions import ParameterError
 from ..io.units import show_key, show_value, to_si
 
-__all__ = ["Kind", "DATA_KINDS", "DataSet", "read_table", "data_set", "MAX_DATA_BYTES"]
+__all__ = ["Kind", "DATA_KINDS", "CLEAT_OPTIONS", "DataSet", "read_table", "data_set", "MAX_DATA_BYTES"]
 
 
 @dataclass(frozen=True)
 class Kind:
     """A kind of measurement: its ``x`` columns (name → SI unit; one of them when ``one_of``), its measured
-    column ``y`` and unit, an optional text column, whether it needs a tread (a road contact) or a density."""
+    column ``y`` and unit, an optional text column, whether it needs a tread (a road contact) or a density.
+
+    A kind with ``channels`` measures several columns over the same ``x`` (the cleat test's F_x and F_z
+    over time): ``y`` holds them one after the other and ``kinds`` names the channel of each point. Its
+    residuals are counted in units of each channel's range (``relative = False``: forces that cross zero);
+    the other kinds' relative to each measured value."""
 
     name: str
     x: Mapping[str, str]
@@ -40,6 +45,8 @@ class Kind:
     text: str | None = None
     contact: bool = False
     density: bool = False
+    channels: tuple[str, ...] = ()
+    relative: bool = True
 
 
 DATA_KINDS: dict[str, Kind] = {
@@ -52,12 +59,18 @@ DATA_KINDS: dict[str, Kind] = {
              text="kind", density=True),
         Kind("contact_length", {"load": "N", "deflection": "m"}, ("length", "m"),
              "contact patch length on a flat road at a load or a deflection", one_of=True, contact=True),
+        Kind("cleat", {"time": "s"}, ("force", "N"),
+             "axle forces F_x, F_z of a roll over a cleat at a speed and a deflection, over time",
+             contact=True, density=True, channels=("force_x", "force_z"), relative=False),
     )
 }  # fmt: skip
 
 #: Column names with their unit as a suffix, as the issue's example writes them.
 _SUFFIXED = {"frequency_hz": ("frequency", "Hz"), "length_m": ("length", "m"), "force_n": ("force", "N")}
 _HEADER = re.compile(r"\s*(?P<name>[^([]+?)\s*(?:[(\[](?P<unit>[^)\]]*)[)\]])?\s*")
+#: The options of a cleat test's roll (SI): speed (m/s), deflection (m), cleat (the fields of a
+#: :class:`~ringtire.roads.Cleat`) required; start (m), step (s), harmonics optional.
+CLEAT_OPTIONS = ("speed", "deflection", "cleat", "start", "step", "harmonics")
 #: Largest data file read [bytes]: a measurement table of ~10^5 rows.
 MAX_DATA_BYTES = 16 * 2**20
 
@@ -93,6 +106,19 @@ class DataSet:
         return span if span > 0 else self.scale
 
     @property
+    def denominator(self) -> np.ndarray:
+        """Per point, what its residual is divided by: the measured value (a relative kind), or the range of
+        the point's channel."""
+        if DATA_KINDS[self.kind].relative:
+            return self.y
+        out = np.empty_like(self.y)
+        for channel in set(self.kinds):
+            mask = np.array([k == channel for k in self.kinds])
+            span = float(np.ptp(self.y[mask]))
+            out[mask] = span if span > 0 else max(float(np.max(np.abs(self.y[mask]))), 1.0)
+        return out
+
+    @property
     def x_name(self) -> str:
         return next(iter(self.x))
 
@@ -103,8 +129,9 @@ def _unit_factor(unit: str, si: str, where: str) -> float:
     return to_si(f"1 {unit.strip()}", si, where=where)
 
 
-def read_table(path: str | Path, kind: str, *, where: str) -> DataSet:
-    """Read the CSV file of a data set of ``kind`` → :class:`DataSet` (weight 1, labelled by the file name).
+def read_table(path: str | Path, kind: str, *, where: str, options: Mapping[str, Any] | None = None) -> DataSet:
+    """Read the CSV file of a data set of ``kind`` → :class:`DataSet` (weight 1, labelled by the file name;
+    ``options``: a cleat test's roll, see :data:`CLEAT_OPTIONS`).
 
     Raises
     ------
@@ -137,7 +164,7 @@ def read_table(path: str | Path, kind: str, *, where: str) -> DataSet:
         names.append(name)
         units.append(unit)
     columns: dict[str, np.ndarray] = {}
-    wanted = {**spec.x, spec.y[0]: spec.y[1]}
+    wanted = {**spec.x, spec.y[0]: spec.y[1], **{c: spec.y[1] for c in spec.channels}}
     for name, si in wanted.items():
         if name not in names:
             continue
@@ -148,7 +175,8 @@ def read_table(path: str | Path, kind: str, *, where: str) -> DataSet:
     if spec.text is not None and spec.text in names:
         j = names.index(spec.text)
         kinds = tuple((r[j].strip() if j < len(r) else "") for _, r in rows[1:])
-    return data_set(kind, columns, y=columns.get(spec.y[0]), label=path.name, kinds=kinds, where=f"{where}: {path}")
+    y = None if spec.channels else columns.get(spec.y[0])
+    return data_set(kind, columns, y=y, label=path.name, kinds=kinds, options=options, where=f"{where}: {path}")
 
 
 def _number(row: Sequence[str], j: int, path: Path, line: int, name: str) -> float:
@@ -163,6 +191,26 @@ def _number(row: Sequence[str], j: int, path: Path, line: int, name: str) -> flo
     if not math.isfinite(value):
         raise ParameterError(f"{path} line {line}: {row[j].strip()} in column {name}: must be finite")
     return value
+
+
+def _channels(spec: Kind, columns: Mapping[str, Any], where: str) -> tuple[dict[str, Any], Any, tuple[str, ...]]:
+    """The columns of a kind with channels as one ``y`` (the channels one after the other), ``x`` repeated."""
+    missing = [c for c in (*spec.x, *spec.channels) if columns.get(c) is None]
+    if missing:
+        need = ", ".join([f"{c} ({u})" for c, u in spec.x.items()] + [f"{c} ({spec.y[1]})" for c in spec.channels])
+        raise ParameterError(f"{where}: no column {missing[0]} (a {spec.name} data set needs {need})")
+    try:
+        parts = [np.asarray(columns[c], dtype=float).reshape(-1) for c in (*spec.x, *spec.channels)]
+    except (TypeError, ValueError):
+        raise ParameterError(f"{where}: {spec.name} columns must be numbers") from None
+    x, rest = parts[0], parts[1:]
+    for c, v in zip(spec.channels, rest, strict=True):
+        if len(v) != len(x):
+            raise ParameterError(
+                f"{where}: column {c} has {len(v)} values, {next(iter(spec.x))} {len(x)}: must be equal"
+            )
+    kinds = tuple(c for c in spec.channels for _ in range(len(x)))
+    return {next(iter(spec.x)): np.tile(x, len(rest))}, np.concatenate(rest), kinds
 
 
 def data_set(
@@ -189,6 +237,8 @@ def data_set(
         raise ParameterError(f"{where}: kind = {show_value(kind)}: unknown (kinds: {', '.join(DATA_KINDS)})")
     spec = DATA_KINDS[kind]
     yname, yunit = spec.y
+    if spec.channels:
+        columns, y, kinds = _channels(spec, columns, where)
     y = columns.get(yname) if y is None else y
     if y is None:
         raise ParameterError(f"{where}: no column {yname} ({yunit}) (a {kind} data set needs it)")
@@ -209,18 +259,28 @@ def data_set(
             raise ParameterError(f"{where}: column {name} has a value that is not finite")
     if len(yv) == 0:
         raise ParameterError(f"{where}: no data points")
-    if not np.all(yv > 0):
+    if spec.relative and not np.all(yv > 0):
         bad = float(yv[np.argmax(~(yv > 0))])
         raise ParameterError(
             f"{where}: {yname} = {bad:g} {yunit}: measured values must be > 0 (residuals are relative)"
         )
     if "n" in x and not (np.all(x["n"] >= 0) and np.all(x["n"] == np.round(x["n"]))):
         raise ParameterError(f"{where}: column n = {show_value(x['n'].tolist())}: wave numbers must be integers >= 0")
+    if "time" in x and not (
+        np.all(x["time"] >= 0) and np.all(np.diff(x["time"][: len(yv) // max(len(spec.channels), 1)]) > 0)
+    ):
+        raise ParameterError(f"{where}: column time must be >= 0 and increasing (s from the start of the roll)")
     for name in ("deflection", "load"):
         if name in x and not np.all(x[name] > 0):
             raise ParameterError(f"{where}: column {name} has a value <= 0: deflections and loads must be > 0")
     if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not weight > 0 or not math.isfinite(weight):
         raise ParameterError(f"{where}: weight = {show_value(weight)}: must be a number > 0")
+    if kind == "cleat":
+        missing = [k for k in CLEAT_OPTIONS[:3] if k not in (options or {})]
+        if missing:
+            raise ParameterError(
+                f"{where}: a cleat data set needs its roll's {missing[0]} (speed m/s, deflection m, cleat)"
+            )
     kinds = tuple(kinds)
     if kinds and len(kinds) != len(yv):
         raise ParameterError(f"{where}: column kind has {len(kinds)} values, {yname} {len(yv)}: must be equal")

@@ -9,7 +9,8 @@ parameter may move by :data:`DEFAULT_DECADES` decades either way, clipped to its
 finite rule on both sides needs ``[fit.bounds]``.
 
 The predictions: ``stiffness`` the vertical force F_z [N] of the road contact on a flat road at each
-deflection (:func:`~ringtire.contact.stiffness_curve`); ``contact_length`` the contact length [m] at each load
+deflection (:func:`~ringtire.contact.stiffness_curve`); ``cleat`` the axle forces of a roll over a cleat
+(:func:`~ringtire.rolling.roll`, one Newmark run per parameter set); ``contact_length`` the contact length [m] at each load
 or deflection; ``frequencies`` the lowest natural frequency [Hz] at each n (of the mode kind given, where
 the data name one): one stacked eigenproblem for a whole batch of parameter sets
 (:func:`~ringtire.study.outputs.batch_frequencies`). The contact kinds solve per parameter set.
@@ -19,13 +20,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..exceptions import ParameterError
+from ..exceptions import ModelValidityWarning, ParameterError
 from ..io.case_schema import field_specs
 from ..io.units import show_key, show_value
 from .data import DATA_KINDS, DataSet
@@ -189,6 +191,33 @@ def _contact_prediction(case: Any, d: DataSet) -> np.ndarray:
     return np.array([r.contact_length for r in results])
 
 
+#: Cut-off harmonic of a cleat test's roll without ``harmonics`` in its [[data]] table (as the example roll).
+CLEAT_HARMONICS = 32
+
+
+def _cleat_prediction(case: Any, d: DataSet) -> np.ndarray:
+    """The axle forces F_x, F_z [N] of a roll over the data set's cleat, at its times (linear interpolation
+    of the time steps). The roll's warnings (a time step coarse for accuracy) are dropped: they would repeat
+    at every evaluation."""
+    from ..roads import Cleat
+    from ..rolling import plan_roll, roll
+
+    o = d.options
+    t = d.x["time"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ModelValidityWarning)
+        plan = plan_roll(case.tire, Cleat(**o["cleat"]), speed=o["speed"], deflection=o["deflection"],
+                         harmonics=o.get("harmonics", CLEAT_HARMONICS), hoop_tension_choice=case.hoop_tension,
+                         dt=o.get("step"), start=o.get("start"), duration=float(t.max()))  # fmt: skip
+        result = roll(case.tire, Cleat(**o["cleat"]), plan, progress=False)
+    hub = result.hub_force
+    out = np.empty(d.size)
+    for j, channel in enumerate(DATA_KINDS["cleat"].channels):
+        mask = np.array([k == channel for k in d.kinds])
+        out[mask] = np.interp(t[mask], result.t, hub[:, j])
+    return out
+
+
 def _frequencies(cases: Sequence[Any], d: DataSet) -> np.ndarray:
     n = d.x["n"].astype(int)
     if not d.kinds or all(k in ("", "lowest") for k in d.kinds):
@@ -214,6 +243,8 @@ def predict(cases: Sequence[Any], data: Sequence[DataSet]) -> list[np.ndarray]:
     for d in data:
         if d.kind == "frequencies":
             out.append(_frequencies(cases, d))
+        elif d.kind == "cleat":
+            out.append(np.stack([_cleat_prediction(c, d) for c in cases]))
         else:
             out.append(np.stack([_contact_prediction(c, d) for c in cases]))
     return out

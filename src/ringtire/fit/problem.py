@@ -4,10 +4,12 @@ The residual of point i of data set k is relative, ``r_i = √w_k (model_i − m
 ``w_k`` the data set's relative weight: data in newtons and in hertz are counted alike, and a measurement
 error proportional to the value (a constant relative noise, as of a load cell's or an analyser's accuracy
 class) gives residuals of one variance, the assumption of the intervals (:mod:`ringtire.fit.uncertainty`).
-The residuals are a function of the scaled coordinates ``x``
-of the parameters (:class:`~ringtire.fit.model.Parameter`). :meth:`Problem.residuals` evaluates a stack of
-parameter sets at once: the frequencies of the whole stack are one stacked eigenproblem, and so the
-finite-difference Jacobian (:meth:`Problem.jacobian`) and the multi-start screening cost one batched call.
+The cleat test's forces, which cross zero, are divided by the range of their channel instead.
+
+The residuals are a function of the scaled coordinates ``x`` of the parameters
+(:class:`~ringtire.fit.model.Parameter`). :meth:`Problem.residuals` evaluates a stack of parameter sets at
+once: the frequencies of the whole stack are one stacked eigenproblem, and so the finite-difference
+Jacobian (:meth:`Problem.jacobian`) and the multi-start screening cost one batched call.
 """
 
 from __future__ import annotations
@@ -106,7 +108,7 @@ class Problem:
 
     def scale(self, predictions: list[np.ndarray]) -> np.ndarray:
         """Residuals (k, m) of predictions; a failed row's residuals are :data:`FAILED_RESIDUAL`."""
-        parts = [np.sqrt(d.weight) * (p - d.y) / d.y for d, p in zip(self.data, predictions, strict=False)]
+        parts = [np.sqrt(d.weight) * (p - d.y) / d.denominator for d, p in zip(self.data, predictions, strict=False)]
         r = np.concatenate(parts, axis=1)
         bad = ~np.all(np.isfinite(r), axis=1)
         self.failures += int(bad.sum())

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..io.units import show_value
-from .data import DataSet, data_set
+from .data import CLEAT_OPTIONS, DataSet, data_set
 from .model import check_data_fits, make_parameter
 from .problem import Problem
 from .result import Estimate, FitResult, Start, misfits
@@ -48,9 +48,11 @@ def _data(items: Sequence[Any]) -> list[DataSet]:
             continue
         if not isinstance(item, Mapping) or "kind" not in item:
             raise ParameterError(f"data[{i}] = {show_value(item)}: expected a DataSet or a mapping with a kind")
-        extra = {k: v for k, v in item.items() if k not in ("kind", "weight", "label", "kinds")}
+        roll = CLEAT_OPTIONS if item["kind"] == "cleat" else ()
+        extra = {k: v for k, v in item.items() if k not in ("kind", "weight", "label", "kinds", *roll)}
+        options = {k: item[k] for k in roll if k in item}
         out.append(data_set(item["kind"], extra, weight=item.get("weight", 1.0), label=item.get("label", ""),
-                            kinds=item.get("kinds", ()), where=f"data[{i}]"))  # fmt: skip
+                            kinds=item.get("kinds", ()), options=options, where=f"data[{i}]"))  # fmt: skip
     return out
 
 

@@ -12,9 +12,15 @@
     [fit.bounds]                              # optional; defaults from each parameter's own rules
     "foundation.k_r" = ["1e4", "1e7"]         # numbers (SI) or strings with units
     [[data]]
-    kind = "stiffness"                        # stiffness | frequencies | contact_length
+    kind = "stiffness"                        # stiffness | frequencies | contact_length | cleat
     file = "plate.csv"                        # relative to this file; units in the header allowed
     weight = 1.0                              # relative weight of this data set
+    [[data]]
+    kind = "cleat"                            # a rolling cleat test: columns time (s), force_x, force_z (N)
+    file = "cleat_30kmh.csv"
+    speed = "30 km/h"                         # the roll: speed, deflection, the cleat; optional start
+    deflection = "20 mm"                      # (the road shift at t = 0, default: the roll's), step (s),
+    cleat = { shape = "rectangular", height = "10 mm", width = "20 mm" }   # harmonics (default 32)
 
 Every error is one :class:`~ringtire.ParameterError` line naming the file and the key.
 """
@@ -39,10 +45,13 @@ __all__ = ["FitSpec", "read_fit", "METHODS", "PLANNED_KINDS"]
 #: Fitting methods: scipy.optimize.least_squares with the trust-region reflective algorithm.
 METHODS = ("least_squares",)
 #: Data kinds of the issue that this version does not fit yet (refused with a one-line message).
-PLANNED_KINDS = ("cleat",)
+PLANNED_KINDS: tuple[str, ...] = ()
 _TOP_KEYS = ("base", "fit", "data")
 _FIT_KEYS = ("parameters", "method", "bounds", "starts", "max_evaluations", "seed")
 _DATA_KEYS = ("kind", "file", "weight", "label")
+#: The keys of a cleat test's [[data]] table, with their SI units ("" for the cleat's table, "int" harmonics).
+_CLEAT_KEYS = {"speed": "m/s", "deflection": "m", "cleat": "", "start": "m", "step": "s", "harmonics": "int"}
+_CLEAT_FIELDS = {"height": "m", "width": "m", "bevel": "m", "position": "m"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,8 +168,8 @@ def read_fit(path: str | Path) -> FitSpec:
 
 def _data_set(item: Mapping[str, Any], i: int, folder: Path, source: str) -> DataSet:
     where = f"{source}: [[data]] {i + 1}"
-    _unknown(item, _DATA_KEYS, where)
     kind = item.get("kind")
+    _unknown(item, _DATA_KEYS + (tuple(_CLEAT_KEYS) if kind == "cleat" else ()), where)
     if kind in PLANNED_KINDS:
         raise ParameterError(
             f"{where}: kind = {kind!r}: not fitted by this version of ringtire (kinds: {', '.join(DATA_KINDS)})"
@@ -172,9 +181,44 @@ def _data_set(item: Mapping[str, Any], i: int, folder: Path, source: str) -> Dat
         raise ParameterError(f'{where}: file = {show_value(file)}: expected a CSV file name, e.g. "plate.csv"')
     if not (folder / file).is_file():
         raise ParameterError(f"{where}: file = {show_value(file)}: no such file ({folder / file})")
-    table = read_table(folder / file, kind, where=where)
+    options = _cleat_options(item, where) if kind == "cleat" else {}
+    table = read_table(folder / file, kind, where=where, options=options)
     weight = item.get("weight", 1.0)
     if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0 < weight < float("inf"):
         raise ParameterError(f"{where}: weight = {show_value(weight)}: must be a number > 0")
     label = item.get("label", table.label)
     return replace(table, weight=float(weight), label=str(label))
+
+
+def _cleat_options(item: Mapping[str, Any], where: str) -> dict[str, Any]:
+    """The roll of a cleat test: speed, deflection and cleat (required), start, step, harmonics (SI)."""
+    from ..roads import CLEAT_SHAPES, Cleat
+
+    for key in ("speed", "deflection", "cleat"):
+        if key not in item:
+            raise ParameterError(f'{where}: kind = "cleat" needs {key} ({_CLEAT_KEYS[key] or "a table"})'
+                                 ' e.g. speed = "30 km/h", deflection = "20 mm", cleat = { shape = "rectangular", '
+                                 'height = "10 mm", width = "20 mm" }')  # fmt: skip
+    out: dict[str, Any] = {}
+    for key, unit in _CLEAT_KEYS.items():
+        if key not in item:
+            continue
+        value = item[key]
+        if unit == "int":
+            if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= 1000:
+                raise ParameterError(f"{where}: {key} = {show_value(value)}: must be an integer in 1..1000")
+            out[key] = value
+        elif unit:
+            out[key] = to_si(value, unit, where=f"{where}: {key}")
+    table = item["cleat"]
+    if not isinstance(table, Mapping) or table.get("shape") not in CLEAT_SHAPES:
+        raise ParameterError(f"{where}: cleat = {show_value(table)}: expected a table with shape (one of "
+                             f"{', '.join(CLEAT_SHAPES)}), height, width (m)")  # fmt: skip
+    _unknown(table, ("shape", *_CLEAT_FIELDS), f"{where}: cleat")
+    cleat = {"shape": table["shape"], **{k: to_si(v, _CLEAT_FIELDS[k], where=f"{where}: cleat {k}")
+                                        for k, v in table.items() if k != "shape"}}  # fmt: skip
+    Cleat(**cleat)  # checked as a road's cleat is
+    out["cleat"] = cleat
+    if not out["speed"] > 0 or not out["deflection"] > 0:
+        raise ParameterError(f"{where}: speed and deflection must be > 0")
+    return out

@@ -11,10 +11,11 @@ from .common import require_matplotlib, zero_line
 __all__ = ["fit_figure", "plot_fit_data"]
 
 #: Axis labels of the data kinds' inputs and measured values.
-_LABELS = {"deflection": "deflection δ [mm]", "load": "load F_z [kN]", "n": "wave number n"}
-_SCALE = {"deflection": 1e3, "load": 1e-3, "n": 1.0}
+_LABELS = {"deflection": "deflection δ [mm]", "load": "load F_z [kN]", "n": "wave number n", "time": "time [ms]"}
+_SCALE = {"deflection": 1e3, "load": 1e-3, "n": 1.0, "time": 1e3}
 _Y = {"stiffness": ("force F_z [kN]", 1e-3), "frequencies": ("frequency [Hz]", 1.0),
-      "contact_length": ("contact length [mm]", 1e3)}  # fmt: skip
+      "contact_length": ("contact length [mm]", 1e3), "cleat": ("axle force [kN]", 1e-3)}  # fmt: skip
+_CHANNEL_COLORS = ("tab:blue", "tab:green", "tab:purple")
 
 
 def plot_fit_data(result: Any, index: int, *, axes: Any = None) -> Any:
@@ -27,15 +28,19 @@ def plot_fit_data(result: Any, index: int, *, axes: Any = None) -> Any:
     name = d.x_name
     x = d.x[name] * _SCALE[name]
     label, factor = _Y[d.kind]
-    order = np.argsort(x, kind="stable")
     top, bottom = axes
-    top.plot(x, d.y * factor, "o", color="tab:blue", label="measured")
-    top.plot(x[order], model[order] * factor, "-" if d.kind != "frequencies" else "s", color="tab:orange",
-             mfc="none", label="fitted model")  # fmt: skip
+    channels = list(dict.fromkeys(d.kinds)) if d.kind == "cleat" else [None]
+    for j, channel in enumerate(channels):
+        mask = np.array([k == channel for k in d.kinds]) if channel else np.ones(d.size, bool)
+        xs, order = x[mask], np.argsort(x[mask], kind="stable")
+        tag = f" {channel}" if channel else ""
+        top.plot(xs, d.y[mask] * factor, "o", ms=3 if channel else 6, color=_CHANNEL_COLORS[j], label="measured" + tag)
+        top.plot(xs[order], model[mask][order] * factor, "-" if d.kind != "frequencies" else "s", color="tab:orange",
+                 mfc="none", label="fitted model" if j == 0 else None)  # fmt: skip
     top.set_ylabel(label)
     top.set_title(f"{d.label} ({d.kind}): RMS {misfit.percent_of_range:.2g} % of range", fontsize=9)
     top.legend(fontsize=8)
-    bottom.plot(x, 100 * (model - d.y) / d.span, "o", color="tab:red", ms=4)
+    bottom.plot(x, 100 * (model - d.y) / d.span, "o", color="tab:red", ms=3 if d.kind == "cleat" else 4)
     zero_line(bottom)
     bottom.set_ylabel("residual [%]")
     bottom.set_xlabel(_LABELS[name])
