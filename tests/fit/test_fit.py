@@ -122,3 +122,29 @@ def test_the_starts_of_a_multi_start_agree_on_a_well_posed_fit():
     assert np.allclose(ends, ends[0], rtol=1e-4)
     # one batched screening (8 per start) and the local fits: counted, and timed per evaluation
     assert result.evaluations > 24 and 0 < result.seconds_per_evaluation < 1
+
+
+@pytest.mark.parametrize(
+    ("parameters", "data", "kw", "message"),
+    [
+        (["foundation.k_r", "foundation.k_r"], None, {}, "a key appears twice"),
+        (["foundation.k_r"], None, {"bounds": {"ring.G": (1, 2)}}, "not among the parameters"),
+        (["ring.section"], None, {}, "cannot vary"),
+        (["foundation.k_r_compression"], None, {}, "not set in the base case"),
+        (["foundation.pre_deformation"], None, {}, "give [fit.bounds]"),
+        (["foundation.k_r"], [{"kind": "frequencies", "n": [1, 2], "frequency": [50.0, -1.0]}], {}, "must be > 0"),
+        (["foundation.k_r"], [{"kind": "frequencies", "n": [1.5, 2], "frequency": [50.0, 60.0]}], {}, "integers"),
+        (["foundation.k_r"], [{"kind": "stiffness", "deflection": [0.01], "force": [1.0, 2.0]}], {}, "must be equal"),
+        (["foundation.k_r"], [{"kind": "cleat", "time": [0.0, 0.01], "force_x": [0, 1], "force_z": [1, 2]}], {},
+         "needs its roll's speed"),
+        (["foundation.k_r"], [{"kind": "plate"}], {}, "unknown"),
+        (["foundation.k_r"], None, {"starts": 0}, "starts = 0"),
+    ],
+)  # fmt: skip
+def test_bad_python_input_is_one_parameter_error_naming_it(parameters, data, kw, message):
+    from ringtire.exceptions import ParameterError
+
+    data = data or [{"kind": "frequencies", "n": [1, 2, 3], "frequency": [50.0, 70.0, 120.0]}]
+    with pytest.raises(ParameterError, match=None) as err:
+        fit(BASE, parameters, data, **kw)
+    assert message in str(err.value) and "\n" not in str(err.value)

@@ -17,8 +17,9 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..io.units import show_value
+from ..study.evaluate import FAILURES
 from .data import CLEAT_OPTIONS, DataSet, data_set
-from .model import check_data_fits, make_parameter
+from .model import check_data_fits, make_parameter, predict
 from .problem import Problem
 from .result import Estimate, FitResult, Start, misfits
 from .uncertainty import uncertainty
@@ -71,7 +72,7 @@ def _screen(problem: Problem, starts: int, seed: int) -> list[np.ndarray]:
         hi.append(min(b, half))
     count = SCREEN_PER_START * starts
     u = qmc.LatinHypercube(d=len(lo), rng=np.random.default_rng(seed)).random(count)
-    xs = qmc.scale(u, lo, hi) if np.all(np.array(hi) > np.array(lo)) else np.array(lo) + u * 0
+    xs = qmc.scale(u, lo, hi)  # lo < 0 < hi or lo = 0 < hi: the base value lies within its bounds
     cost = 0.5 * np.sum(problem.residuals(xs) ** 2, axis=1)
     best = np.argsort(cost)[: starts - 1]
     return [first, *[xs[i] for i in best]]
@@ -129,10 +130,10 @@ def fit(
     sets = _data(data)
     check_data_fits(case, sets, params, where=where)
     problem = Problem(case=case, parameters=params, data=sets)
-    first = problem.residuals(np.zeros((1, len(params))))
-    if problem.failures:
-        raise ParameterError(f"{where}: the base case cannot be solved for the data (the model fails at the start)")
-    del first
+    try:  # the base case's own error, not a failed evaluation among many
+        predict([case], sets)
+    except FAILURES as err:
+        raise ParameterError(f"{where}: the model fails at the base case: {' '.join(str(err).split())}") from None
     runs = [(x0, _local(problem, x0, max_evaluations)) for x0 in _screen(problem, starts, seed)]
     best = min(runs, key=lambda r: r[1].cost)[1]
     x = best.x
