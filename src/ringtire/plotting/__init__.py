@@ -14,8 +14,8 @@ counter-clockwise (:mod:`ringtire.plotting.common`).
 Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~ringtire.plotting.dynamic`
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
-rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.fit` (fits to data), :mod:`~ringtire.plotting.common` (what they
-share). Everything public is importable from ``ringtire.plotting``.
+rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.fit` (fits to data),
+:mod:`~ringtire.plotting.common` (what they share). Everything public is importable from ``ringtire.plotting``.
 
 References
 ----------
