@@ -58,6 +58,11 @@ def test_noise_free_data_are_recovered_exactly():
     assert '"converged": true' in text
 
 
+#: Noisy fits of the combined (contact and modal) data: ten contact solves an evaluation make each ~0.4 s, so 40
+#: seeds (the binomial spread of 95 % coverage over 40 trials is ±1.4 hits: 36 of 40 is 90 %).
+COMBINED_TRIALS = 40
+
+
 def _coverage(truth, values, trials, **kw):
     hits = np.zeros(len(truth))
     determined = np.zeros(len(truth))
@@ -80,12 +85,12 @@ def test_intervals_cover_the_truth_with_a_stiffness_curve_and_three_frequencies(
     truth = TRUTH
     values = model_data(truth, ("stiffness", "frequencies"), n=np.arange(1, 4))
     hits = np.zeros(2)
-    for seed in range(100):
+    for seed in range(COMBINED_TRIALS):
         data = items(values, noise=0.01, seed=seed, n=np.arange(1, 4))
         result = fit(BASE, list(truth), data, starts=1)
         assert all(e.determined for e in result.estimates)
         hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
-    assert np.all(hits >= 100 * COVERAGE), hits
+    assert np.all(hits >= COMBINED_TRIALS * COVERAGE), hits
 
 
 def test_a_stiffness_curve_alone_does_not_determine_k_r_and_E_theta_frequencies_do():
