@@ -1,0 +1,26 @@
+"""Virtual rig tests of a tire and their reduction to a rigid-ring (MF-Swift style) model, docs/model.md §21.
+
+``vertical`` and ``footprint`` (flat-plate load-deflection and contact length, :mod:`.vertical`), ``modal``
+(the modes on a clamped hub and the belt's rigid-ring modes, :mod:`.modal`), and :func:`reduce` to the
+parameters of :class:`ringtire.rigidring.RigidRing` (:mod:`.reduce`).
+"""
+
+from .modal import BeltMode, ModalTest, belt_inertia, belt_mass, modal_test
+from .reduce import Reduction, reduce
+from .vertical import FootprintTest, LoadSweep, VerticalTest, footprint_test, load_sweep, vertical_test
+
+__all__ = [
+    "BeltMode",
+    "ModalTest",
+    "modal_test",
+    "belt_mass",
+    "belt_inertia",
+    "Reduction",
+    "reduce",
+    "LoadSweep",
+    "load_sweep",
+    "VerticalTest",
+    "vertical_test",
+    "FootprintTest",
+    "footprint_test",
+]

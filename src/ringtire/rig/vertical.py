@@ -1,0 +1,183 @@
+"""The flat-plate rig tests: load-deflection (``vertical``) and contact length (``footprint``), docs/model.md §21.1.
+
+The tire on a fixed hub is pressed onto a flat plate (:func:`~ringtire.contact.solve_contact` on a flat
+road) from first contact to a maximum load, at evenly spaced axle deflections. The ``vertical`` test reports
+the force F_z(δ), its secant F/δ and tangent dF/dδ stiffness and the least-squares fit F = c1 δ + c2 δ²
+(the Magic Formula's vertical form, Q_FZ1 and Q_FZ2); the ``footprint`` test reports the contact length
+2a(F_z) and the fit a/R0 = Q_RA2 ρ/R0 + Q_RA1 √(ρ/R0), ρ = F_z/C_z (the MF-Swift contact-patch form).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..contact import solve_contact, stiffness_curve
+from ..exceptions import ParameterError
+from ..params import Tire
+
+__all__ = ["LoadSweep", "load_sweep", "VerticalTest", "vertical_test", "FootprintTest", "footprint_test"]
+
+#: Deflections of a sweep by default (the fits have 2 coefficients; 12 points show their residual).
+SWEEP_POINTS = 12
+
+
+@dataclass(frozen=True, eq=False)
+class LoadSweep:
+    """Contacts on a flat plate at ``deflection`` [m] (ascending, > 0) up to ``max_load`` [N]."""
+
+    tire: Tire
+    max_load: float
+    deflection: NDArray[np.float64]
+    contacts: tuple[Any, ...]
+
+    @property
+    def force(self) -> NDArray[np.float64]:
+        """Vertical force carried F_z [N] per deflection."""
+        return np.array([c.force[1] for c in self.contacts])
+
+    @property
+    def contact_length(self) -> NDArray[np.float64]:
+        """Contact length 2a [m] along the road per deflection."""
+        return np.array([c.contact_length for c in self.contacts])
+
+
+def load_sweep(tire: Tire, max_load: float, *, points: int = SWEEP_POINTS, **contact: Any) -> LoadSweep:
+    """Contacts on a flat plate at ``points`` deflections δ_max/points .. δ_max, δ_max carrying ``max_load``.
+
+    ``contact`` are the options of :func:`~ringtire.contact.solve_contact` (harmonics, grid_points,
+    rim_radius, method); a deflection or load among them is ignored.
+
+    Raises
+    ------
+    ParameterError
+        ``max_load`` not a finite force > 0, ``points`` < 3, no tread, or a load the tire cannot carry before
+        it bottoms on the rim.
+    """
+    if not (isinstance(max_load, (int, float)) and np.isfinite(max_load) and max_load > 0):
+        raise ParameterError(f"max_load = {max_load!r} N: must be a finite vertical load > 0")
+    if not (isinstance(points, int) and points >= 3):
+        raise ParameterError(f"points = {points!r}: a load sweep needs an integer >= 3 (the fits have 2 coefficients)")
+    options = {k: v for k, v in contact.items() if k not in ("deflection", "load")}
+    top = solve_contact(tire, None, load=float(max_load), **options)
+    deflections = top.deflection * np.arange(1, points + 1) / points
+    contacts = stiffness_curve(tire, None, deflections[:-1], **options)
+    return LoadSweep(tire=tire, max_load=float(max_load), deflection=deflections, contacts=(*contacts, top))
+
+
+def quadratic_fit(x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[float, float]:
+    """(c1, c2) of the least-squares y ≈ c1 x + c2 x² through the origin."""
+    a = np.stack([x, x**2], axis=1)
+    (c1, c2), *_ = np.linalg.lstsq(a, y, rcond=None)
+    return float(c1), float(c2)
+
+
+@dataclass(frozen=True, eq=False)
+class VerticalTest:
+    """Load-deflection of a flat-plate test: ``c1`` [N/m] and ``c2`` [N/m²] of F = c1 δ + c2 δ²."""
+
+    sweep: LoadSweep
+    c1: float
+    c2: float
+
+    @property
+    def secant(self) -> NDArray[np.float64]:
+        """Secant stiffness F/δ [N/m] per deflection."""
+        return self.sweep.force / self.sweep.deflection
+
+    @property
+    def tangent(self) -> NDArray[np.float64]:
+        """Tangent stiffness dF/dδ [N/m] per deflection (second-order finite differences of the data,
+        with F(0) = 0 prepended)."""
+        d = np.concatenate([[0.0], self.sweep.deflection])
+        f = np.concatenate([[0.0], self.sweep.force])
+        return np.gradient(f, d, edge_order=2)[1:]
+
+    def fitted(self, deflection: Any) -> NDArray[np.float64]:
+        """The fit's force [N] at ``deflection`` [m]."""
+        d = np.asarray(deflection, dtype=float)
+        return self.c1 * d + self.c2 * d**2
+
+    def deflection_at(self, load: float) -> float:
+        """The fit's deflection [m] carrying ``load`` [N] (its positive root)."""
+        if self.c2 == 0:
+            return load / self.c1
+        return float((-self.c1 + np.sqrt(self.c1**2 + 4 * self.c2 * load)) / (2 * self.c2))
+
+    def stiffness_at(self, load: float) -> float:
+        """The fit's tangent stiffness c1 + 2 c2 δ [N/m] at ``load`` [N]."""
+        return self.c1 + 2 * self.c2 * self.deflection_at(load)
+
+    @property
+    def fit_rms(self) -> float:
+        """RMS of the fit's residual over the sweep, relative to the maximum load [-]."""
+        return float(np.sqrt(np.mean((self.fitted(self.sweep.deflection) - self.sweep.force) ** 2)) / self.sweep.max_load)
+
+    def to_dict(self) -> dict[str, Any]:
+        s = self.sweep
+        return {
+            "max_load": s.max_load,
+            "deflection": s.deflection.tolist(),
+            "force_z": s.force.tolist(),
+            "secant_stiffness": self.secant.tolist(),
+            "tangent_stiffness": self.tangent.tolist(),
+            "fit": {"c1": self.c1, "c2": self.c2, "rms_relative": self.fit_rms},
+        }
+
+
+def vertical_test(tire: Tire, max_load: float, **kw: Any) -> VerticalTest:
+    """The flat-plate load-deflection test to ``max_load`` [N] (options as :func:`load_sweep`)."""
+    sweep = load_sweep(tire, max_load, **kw)
+    c1, c2 = quadratic_fit(sweep.deflection, sweep.force)
+    return VerticalTest(sweep=sweep, c1=c1, c2=c2)
+
+
+@dataclass(frozen=True, eq=False)
+class FootprintTest:
+    """Contact length against load: the fit a/R0 = q_ra2 ρ/R0 + q_ra1 √(ρ/R0), ρ = F_z/C_z [-, -]."""
+
+    sweep: LoadSweep
+    vertical_stiffness: float
+    q_ra1: float
+    q_ra2: float
+
+    def half_length(self, load: Any) -> NDArray[np.float64]:
+        """The fit's half contact length a [m] at ``load`` [N]."""
+        r0 = self.sweep.tire.outer_radius
+        rho = np.asarray(load, dtype=float) / (self.vertical_stiffness * r0)
+        return r0 * (self.q_ra2 * rho + self.q_ra1 * np.sqrt(rho))
+
+    @property
+    def fit_rms(self) -> float:
+        """RMS of the fit's residual in 2a, relative to the longest contact [-]."""
+        length = self.sweep.contact_length
+        return float(np.sqrt(np.mean((2 * self.half_length(self.sweep.force) - length) ** 2)) / length.max())
+
+    def to_dict(self) -> dict[str, Any]:
+        s = self.sweep
+        return {
+            "max_load": s.max_load,
+            "force_z": s.force.tolist(),
+            "deflection": s.deflection.tolist(),
+            "contact_length": s.contact_length.tolist(),
+            "fit": {
+                "q_ra1": self.q_ra1,
+                "q_ra2": self.q_ra2,
+                "vertical_stiffness": self.vertical_stiffness,
+                "rms_relative": self.fit_rms,
+            },
+        }
+
+
+def footprint_test(tire: Tire, max_load: float, *, vertical: VerticalTest | None = None, **kw: Any) -> FootprintTest:
+    """Contact length against load to ``max_load`` [N]; C_z of the fit is the vertical test's c1 (run here
+    unless given: the two tests share one sweep)."""
+    vertical = vertical if vertical is not None else vertical_test(tire, max_load, **kw)
+    sweep = vertical.sweep
+    r0 = tire.outer_radius
+    rho = sweep.force / (vertical.c1 * r0)
+    q_ra1, q_ra2 = quadratic_fit(np.sqrt(rho), sweep.contact_length / 2 / r0)  # a/R0 = q_ra1 √ρ' + q_ra2 ρ'
+    return FootprintTest(sweep=sweep, vertical_stiffness=vertical.c1, q_ra1=q_ra1, q_ra2=q_ra2)
