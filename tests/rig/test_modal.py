@@ -56,7 +56,7 @@ def car():
     """The 205/55 R16 example's reduction at 4 kN (linear foundation, inflated)."""
     case = read_case("examples/cases/car_205_55R16.toml")
     vertical = vertical_test(case.tire, 8000.0, harmonics=64)
-    return case, reduce(vertical, footprint_test(case.tire, 8000.0, vertical=vertical), modal_test(case.tire), fnomin=4000.0)
+    return case, reduce(vertical, footprint_test(case.tire, 8000.0, fnomin=4000.0, vertical=vertical), modal_test(case.tire), fnomin=4000.0)
 
 
 def test_rigid_ring_reproduces_the_vertical_curve(car):

@@ -70,7 +70,7 @@ def test_stiffnesses_and_fit(vertical):
 
 
 def test_footprint_matches_the_closed_form_and_its_fit(rigid_tire, vertical):
-    fp = footprint_test(rigid_tire, 6000.0, vertical=vertical)
+    fp = footprint_test(rigid_tire, 6000.0, fnomin=3000.0, vertical=vertical)
     expected = np.array([rigid_belt_contact(rigid_tire, d)[1] for d in vertical.sweep.deflection])
     spacing = 2 * np.pi * rigid_tire.outer_radius / fp.sweep.contacts[0].theta.size
     np.testing.assert_allclose(fp.sweep.contact_length, expected, rtol=0, atol=LENGTH_SPACINGS * spacing)

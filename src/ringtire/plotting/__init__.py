@@ -14,7 +14,7 @@ counter-clockwise (:mod:`ringtire.plotting.common`).
 Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~ringtire.plotting.dynamic`
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
-rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.common` (what they
+rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.rig` (rig tests), :mod:`~ringtire.plotting.common` (what they
 share). Everything public is importable from ``ringtire.plotting``.
 
 References
@@ -57,6 +57,7 @@ from .rolling import (
     plot_roll,
     plot_speed_sweep,
 )
+from .rig import plot_footprint_test, plot_hub_transmissibility, plot_modal_test, plot_rig, plot_vertical_test
 from .static import (
     DEFAULT_SCALE_FRACTION,
     auto_scale,
@@ -110,6 +111,11 @@ __all__ = [
     "plot_sensitivity",
     "plot_pareto",
     "study_figure",
+    "plot_vertical_test",
+    "plot_footprint_test",
+    "plot_modal_test",
+    "plot_rig",
+    "plot_hub_transmissibility",
     "save_figure",
     "require_matplotlib",
     "auto_scale",

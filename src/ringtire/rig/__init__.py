@@ -6,7 +6,7 @@ parameters of :class:`ringtire.rigidring.RigidRing` (:mod:`.reduce`).
 """
 
 from .modal import BeltMode, ModalTest, belt_inertia, belt_mass, modal_test
-from .reduce import Reduction, reduce
+from .reduce import UNITS, Reduction, reduce, run_rigs
 from .vertical import FootprintTest, LoadSweep, VerticalTest, footprint_test, load_sweep, vertical_test
 
 __all__ = [
@@ -17,6 +17,8 @@ __all__ = [
     "belt_inertia",
     "Reduction",
     "reduce",
+    "run_rigs",
+    "UNITS",
     "LoadSweep",
     "load_sweep",
     "VerticalTest",

@@ -23,10 +23,10 @@ from typing import Any
 
 from ..exceptions import ParameterError
 from ..rigidring import RigidRing
-from .modal import ModalTest
-from .vertical import FootprintTest, VerticalTest
+from .modal import ModalTest, modal_test
+from .vertical import FootprintTest, VerticalTest, footprint_test, vertical_test
 
-__all__ = ["Reduction", "reduce"]
+__all__ = ["Reduction", "reduce", "run_rigs", "UNITS"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -109,3 +109,24 @@ def reduce(vertical: VerticalTest, footprint: FootprintTest, modal: ModalTest, *
             f"{model.belt_stiffness:.6g} N/m: no residual spring in series (docs/model.md §21.3)"
         )
     return Reduction(model=model, fnomin=float(fnomin), vertical=vertical, footprint=footprint, modal=modal)
+
+
+#: Units of the rig documents' keys (the JSON of ``ringtire rig`` and ``ringtire export``).
+UNITS = {
+    "max_load": "N", "deflection": "m", "force_z": "N", "secant_stiffness": "N/m", "tangent_stiffness": "N/m",
+    "c1": "N/m", "c2": "N/m^2", "rms_relative": "-", "contact_length": "m", "q_ra1": "-", "q_ra2": "-",
+    "vertical_stiffness": "N/m", "frequency_hz": "Hz", "damping_ratio": "-", "rigidity": "-", "belt_mass": "kg",
+    "belt_inertia": "kg m^2", "unloaded_radius": "m", "belt_stiffness": "N/m", "belt_damping": "N s/m",
+    "rotation_stiffness": "N m/rad", "rotation_damping": "N m s/rad", "vertical_c1": "N/m", "vertical_c2": "N/m^2",
+    "fnomin": "N", "nominal_vertical_stiffness": "N/m", "residual_vertical_stiffness": "N/m",
+    "vertical_damping": "N s/m", "translation_frequency_hz": "Hz", "translation_damping_ratio": "-",
+    "rotation_frequency_hz": "Hz", "rotation_damping_ratio": "-",
+}  # fmt: skip
+
+
+def run_rigs(tire: Any, *, fnomin: float, max_load: float, modal_harmonics: int = 6, **contact: Any) -> Reduction:
+    """The vertical, footprint and modal tests of ``tire`` (contact options ``contact`` as for
+    :func:`~ringtire.rig.vertical.load_sweep`) and their reduction at ``fnomin`` [N]."""
+    vertical = vertical_test(tire, max_load, **contact)
+    footprint = footprint_test(tire, max_load, fnomin=fnomin, vertical=vertical)
+    return reduce(vertical, footprint, modal_test(tire, modal_harmonics), fnomin=fnomin)

@@ -4,7 +4,8 @@ The tire on a fixed hub is pressed onto a flat plate (:func:`~ringtire.contact.s
 road) from first contact to a maximum load, at evenly spaced axle deflections. The ``vertical`` test reports
 the force F_z(δ), its secant F/δ and tangent dF/dδ stiffness and the least-squares fit F = c1 δ + c2 δ²
 (the Magic Formula's vertical form, Q_FZ1 and Q_FZ2); the ``footprint`` test reports the contact length
-2a(F_z) and the fit a/R0 = Q_RA2 ρ/R0 + Q_RA1 √(ρ/R0), ρ = F_z/C_z (the MF-Swift contact-patch form).
+2a(F_z) and the fit a/R0 = Q_RA2 ρ/R0 + Q_RA1 √(ρ/R0), ρ = F_z/C_z with C_z the tangent stiffness at the
+nominal load (the MF-Swift contact-patch form).
 """
 
 from __future__ import annotations
@@ -172,12 +173,18 @@ class FootprintTest:
         }
 
 
-def footprint_test(tire: Tire, max_load: float, *, vertical: VerticalTest | None = None, **kw: Any) -> FootprintTest:
-    """Contact length against load to ``max_load`` [N]; C_z of the fit is the vertical test's c1 (run here
-    unless given: the two tests share one sweep)."""
+def footprint_test(
+    tire: Tire, max_load: float, *, fnomin: float, vertical: VerticalTest | None = None, **kw: Any
+) -> FootprintTest:
+    """Contact length against load to ``max_load`` [N]. C_z of the fit is the vertical test's tangent stiffness
+    at the nominal load ``fnomin`` [N] (the .tir's VERTICAL_STIFFNESS, which MF-Swift's contact-length formula
+    uses); the vertical test is run here unless given (the two tests share one sweep)."""
     vertical = vertical if vertical is not None else vertical_test(tire, max_load, **kw)
     sweep = vertical.sweep
+    if not (0 < fnomin <= sweep.max_load):
+        raise ParameterError(f"fnomin = {fnomin!r} N: must be > 0 and <= the maximum load {sweep.max_load:g} N")
+    cz = vertical.stiffness_at(fnomin)
     r0 = tire.outer_radius
-    rho = sweep.force / (vertical.c1 * r0)
+    rho = sweep.force / (cz * r0)
     q_ra1, q_ra2 = quadratic_fit(np.sqrt(rho), sweep.contact_length / 2 / r0)  # a/R0 = q_ra1 √ρ' + q_ra2 ρ'
-    return FootprintTest(sweep=sweep, vertical_stiffness=vertical.c1, q_ra1=q_ra1, q_ra2=q_ra2)
+    return FootprintTest(sweep=sweep, vertical_stiffness=cz, q_ra1=q_ra1, q_ra2=q_ra2)

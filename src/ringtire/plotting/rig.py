@@ -1,0 +1,82 @@
+"""Plots of the rig tests (:mod:`ringtire.rig`): load-deflection with its fit and stiffnesses, contact length
+against load, the modal table with the belt modes marked, and the rigid ring against the flexible one."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .common import axes_or_new, finish, require_matplotlib
+from .modal import plot_frequency_table
+
+__all__ = ["plot_vertical_test", "plot_footprint_test", "plot_modal_test", "plot_rig", "plot_hub_transmissibility"]
+
+
+def plot_vertical_test(test: Any, *, axes: Any = None) -> Any:
+    """F_z against δ (rig points, the fit c1 δ + c2 δ²) and the secant and tangent stiffness: two panels."""
+    if axes is None:
+        _, axes = require_matplotlib().subplots(1, 2, figsize=(10, 4))
+    s = test.sweep
+    d = np.linspace(0.0, s.deflection[-1], 101)
+    ax = axes[0]
+    ax.plot(s.deflection * 1e3, s.force, "o", label="rig (ring model)")
+    ax.plot(d * 1e3, test.fitted(d), "-", label=f"fit: c1 = {test.c1:.4g} N/m, c2 = {test.c2:.4g} N/m²")
+    ax.set_xlabel("deflection δ [mm]")
+    ax.set_ylabel("vertical force F_z [N]")
+    finish(ax, "flat-plate load-deflection")
+    ax = axes[1]
+    ax.plot(s.force, test.secant / 1e3, "o-", label="secant F/δ")
+    ax.plot(s.force, test.tangent / 1e3, "s-", label="tangent dF/dδ")
+    ax.plot(s.force, (test.c1 + 2 * test.c2 * s.deflection) / 1e3, "--", label="fit's tangent")
+    ax.set_xlabel("vertical force F_z [N]")
+    ax.set_ylabel("stiffness [kN/m]")
+    finish(ax, "vertical stiffness")
+    return axes
+
+
+def plot_footprint_test(test: Any, *, ax: Any = None) -> Any:
+    """Contact length 2a against F_z: rig points and the Q_RA1, Q_RA2 fit."""
+    ax = axes_or_new(ax, figsize=(6, 4))
+    s = test.sweep
+    f = np.linspace(0.0, s.force[-1], 101)
+    ax.plot(s.force, s.contact_length * 1e3, "o", label="rig (ring model)")
+    ax.plot(f, 2 * test.half_length(f) * 1e3, "-", label=f"fit: Q_RA1 = {test.q_ra1:.4g}, Q_RA2 = {test.q_ra2:.4g}")
+    ax.set_xlabel("vertical force F_z [N]")
+    ax.set_ylabel("contact length 2a [mm]")
+    return finish(ax, "footprint length")
+
+
+def plot_modal_test(test: Any, *, ax: Any = None) -> Any:
+    """The natural-frequency table with the belt's rotation (n = 0) and translation (n = 1) marked."""
+    ax = plot_frequency_table(test.modes, ax=axes_or_new(ax, figsize=(6, 4.5)))
+    for mode, name in ((test.rotation, "belt rotation"), (test.translation, "belt translation")):
+        if mode.frequency_hz > 0:
+            ax.plot([mode.n], [mode.frequency_hz], "k*", ms=14, mfc="none",
+                    label=f"{name} {mode.frequency_hz:.1f} Hz, ζ = {mode.damping_ratio:.3f}")  # fmt: skip
+    return finish(ax, "modes on a fixed hub (unloaded)")
+
+
+def plot_rig(result: Any, **kw: Any) -> Any:
+    """The plot of a rig test's result (vertical, footprint or modal)."""
+    from ..rig import FootprintTest, ModalTest, VerticalTest
+
+    if isinstance(result, VerticalTest):
+        return plot_vertical_test(result, **kw)
+    if isinstance(result, FootprintTest):
+        return plot_footprint_test(result, **kw)
+    if isinstance(result, ModalTest):
+        return plot_modal_test(result, **kw)
+    raise TypeError(f"plot_rig: not a rig test result: {type(result).__name__}")
+
+
+def plot_hub_transmissibility(
+    frequency: Any, flexible: Any, rigid: Any, *, ax: Any = None, title: str | None = None
+) -> Any:
+    """|axle force / belt force| against frequency of the flexible ring and of its rigid-ring reduction."""
+    ax = axes_or_new(ax, figsize=(6, 4))
+    ax.semilogy(frequency, np.abs(flexible), "-", label="flexible ring")
+    ax.semilogy(frequency, np.abs(rigid), "--", label="rigid ring (reduced)")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("|F_hub / F| [-]")
+    return finish(ax, title or "hub transmissibility, unloaded, fixed hub")
