@@ -86,5 +86,5 @@ def test_bad_input(rigid_tire, table1_tire):
         vertical_test(table1_tire, 1000.0)
     with pytest.raises(ParameterError, match="max_load"):
         vertical_test(rigid_tire, -1.0)
-    with pytest.raises(ParameterError, match="rim"):
+    with pytest.raises(ParameterError, match="max_load = 100000 N: the tire cannot carry it"):
         vertical_test(rigid_tire, 1e5, harmonics=16, rim_radius=0.285)

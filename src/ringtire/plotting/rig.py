@@ -54,7 +54,8 @@ def plot_modal_test(test: Any, *, ax: Any = None) -> Any:
         if mode.frequency_hz > 0:
             ax.plot([mode.n], [mode.frequency_hz], "k*", ms=14, mfc="none",
                     label=f"{name} {mode.frequency_hz:.1f} Hz, ζ = {mode.damping_ratio:.3f}")  # fmt: skip
-    return finish(ax, "modes on a fixed hub (unloaded)")
+    ax.figure.set_size_inches(8.5, 4.5)
+    return finish(ax, "modes on a fixed hub (unloaded)", loc="center left", bbox_to_anchor=(1.0, 0.5))
 
 
 def plot_rig(result: Any, **kw: Any) -> Any:

@@ -10,6 +10,8 @@ nominal load (the MF-Swift contact-patch form).
 
 from __future__ import annotations
 
+import dataclasses
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..contact import solve_contact, stiffness_curve
-from ..exceptions import ParameterError
+from ..exceptions import ModelValidityWarning, ParameterError
 from ..params import Tire
 
 __all__ = ["LoadSweep", "load_sweep", "VerticalTest", "vertical_test", "FootprintTest", "footprint_test"]
@@ -63,9 +65,18 @@ def load_sweep(tire: Tire, max_load: float, *, points: int = SWEEP_POINTS, **con
     if not (isinstance(points, int) and points >= 3):
         raise ParameterError(f"points = {points!r}: a load sweep needs an integer >= 3 (the fits have 2 coefficients)")
     options = {k: v for k, v in contact.items() if k not in ("deflection", "load")}
-    top = solve_contact(tire, None, load=float(max_load), **options)
+    with warnings.catch_warnings():  # the root search's trial deflections may warn many times over
+        warnings.simplefilter("ignore", ModelValidityWarning)
+        try:
+            top = solve_contact(tire, None, load=float(max_load), **options)
+        except ParameterError as err:
+            raise ParameterError(
+                f"max_load = {max_load:g} N: the tire cannot carry it before it reaches the rim or its axle ({err})"
+            ) from None
     deflections = top.deflection * np.arange(1, points + 1) / points
-    contacts = stiffness_curve(tire, None, deflections[:-1], **options)
+    contacts = stiffness_curve(tire, None, deflections, **options)  # the warnings of the points themselves
+    top = dataclasses.replace(contacts[-1], iterations=top.iterations, timings=top.timings)
+    contacts = contacts[:-1]
     return LoadSweep(tire=tire, max_load=float(max_load), deflection=deflections, contacts=(*contacts, top))
 
 
