@@ -37,6 +37,10 @@ from .params import spec, validate
 
 __all__ = ["RigidRing", "RigidRingHistory"]
 
+#: Newton iterations of a time step on the residual spring, and their tolerance relative to the deflection
+#: (the residual force is smooth and convex: 2-4 iterations reach it).
+MAX_NEWTON, NEWTON_TOL = 30, 1e-13
+
 
 @dataclass(frozen=True, kw_only=True)
 class RigidRing:
@@ -122,41 +126,48 @@ class RigidRing:
         spring = self.belt_stiffness + 1j * om * self.belt_damping
         return spring / (spring - om**2 * self.belt_mass)
 
-    def simulate(self, t: ArrayLike, road_height: ArrayLike, *, deflection: float) -> RigidRingHistory:
-        """The constant-axle-height test: road height w(t) [m] under the contact at times t [s] (uniform),
-        axle deflection δ0 [m]; the belt starts at rest in its static position on w(t0).
+    def simulate(
+        self, t: ArrayLike, road_height: ArrayLike, *, deflection: float, road_slope: ArrayLike | None = None
+    ) -> RigidRingHistory:
+        """The constant-axle-height test: effective road height w(t) [m] and slope β(t) [-] under the contact
+        at times t [s] (uniform), axle deflection δ0 [m]; the belt starts at rest in its static position on
+        w(t0). The contact force F_r acts normal to the effective road: F_r on z_b and −β F_r on x_b (the
+        small-slope form; the road pushes back where it rises ahead).
 
         Integration: the average-acceleration Newmark rule with a Newton iteration on the residual spring per
-        step (unconditionally stable; second order in dt).
+        step (unconditionally stable; second order in dt); x_b is linear and driven by −β F_r.
         """
         tt, w = np.asarray(t, dtype=float), np.asarray(road_height, dtype=float)
-        if tt.ndim != 1 or tt.size < 2 or w.shape != tt.shape or not np.all(np.diff(tt) > 0):
-            raise ParameterError("t, road_height: need equal-length 1-D arrays, t increasing, at least 2 samples")
+        beta = np.zeros_like(tt) if road_slope is None else np.asarray(road_slope, dtype=float)
+        if tt.ndim != 1 or tt.size < 2 or w.shape != tt.shape or beta.shape != tt.shape or not np.all(np.diff(tt) > 0):
+            raise ParameterError("t, road_height, road_slope: need equal-length 1-D arrays, t increasing, >= 2 samples")
         dt = float(tt[1] - tt[0])
         m, k, c = self.belt_mass, self.belt_damping, self.belt_stiffness
-        z = np.empty_like(tt)
-        v = np.zeros_like(tt)
+        lead = 4 * m / dt**2 + 2 * k / dt + c  # the Newmark step's effective stiffness without the residual spring
+        z, vz = np.empty_like(tt), np.zeros_like(tt)
+        x, vx = np.empty_like(tt), np.zeros_like(tt)
         f0 = self.static_force(deflection + w[0])
-        z[0] = f0 / c
-        acc = 0.0
-        for i in range(1, tt.size):  # a scalar ODE: a Python loop over steps is ~10 µs per step
-            z_p = z[i - 1] + dt * v[i - 1] + dt * dt / 4 * acc
-            v_p = v[i - 1] + dt / 2 * acc
+        z[0], x[0] = f0 / c, -beta[0] * f0 / c
+        az = ax = 0.0
+        for i in range(1, tt.size):  # a scalar ODE: a Python loop over steps is ~20 µs per step
+            z_p, vz_p = z[i - 1] + dt * vz[i - 1] + dt * dt / 4 * az, vz[i - 1] + dt / 2 * az
             zi = z[i - 1]
-            for _ in range(30):
-                a_i = (zi - z_p) * 4 / dt**2
-                vi = v_p + dt / 2 * a_i
+            for _ in range(MAX_NEWTON):
                 rho = deflection + w[i] - zi
-                fr = float(self.residual_force(rho))
-                kr = self._residual_slope(rho)
-                res = m * a_i + k * vi + c * zi - fr
-                dz = -res / (4 * m / dt**2 + 2 * k / dt + c + kr)
+                a_i = (zi - z_p) * 4 / dt**2
+                res = m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - float(self.residual_force(rho))
+                dz = -res / (lead + self._residual_slope(rho))
                 zi += dz
-                if abs(dz) <= 1e-13 * max(abs(zi), deflection):
+                if abs(dz) <= NEWTON_TOL * max(abs(zi), deflection):
                     break
-            acc = (zi - z_p) * 4 / dt**2
-            z[i], v[i] = zi, v_p + dt / 2 * acc
-        return RigidRingHistory(t=tt, belt_z=z, force_z=c * z + k * v)
+            az = (zi - z_p) * 4 / dt**2
+            z[i], vz[i] = zi, vz_p + dt / 2 * az
+            fx = -beta[i] * float(self.residual_force(deflection + w[i] - zi))
+            x_p, vx_p = x[i - 1] + dt * vx[i - 1] + dt * dt / 4 * ax, vx[i - 1] + dt / 2 * ax
+            xi = (fx + m * 4 / dt**2 * x_p - k * (vx_p - 2 / dt * x_p)) / lead
+            ax = (xi - x_p) * 4 / dt**2
+            x[i], vx[i] = xi, vx_p + dt / 2 * ax
+        return RigidRingHistory(t=tt, belt_z=z, belt_x=x, force_z=c * z + k * vz, force_x=c * x + k * vx)
 
     def _residual_slope(self, rho: float, h: float = 1e-9) -> float:
         if rho <= 0:
@@ -169,8 +180,11 @@ class RigidRing:
 
 @dataclass(frozen=True, eq=False)
 class RigidRingHistory:
-    """A rigid-ring run: times ``t`` [s], belt height ``belt_z`` [m] relative to the rim, axle ``force_z`` [N]."""
+    """A rigid-ring run: times ``t`` [s], the belt's ``belt_z`` (up) and ``belt_x`` (forward) [m] relative to
+    the rim, and the axle force ``force_z``, ``force_x`` [N] (the belt's springs and dampers on the rim)."""
 
     t: NDArray[np.float64]
     belt_z: NDArray[np.float64]
+    belt_x: NDArray[np.float64]
     force_z: NDArray[np.float64]
+    force_x: NDArray[np.float64]
