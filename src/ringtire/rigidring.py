@@ -38,8 +38,8 @@ from .params import spec, validate
 __all__ = ["RigidRing", "RigidRingHistory"]
 
 #: Newton iterations of a time step on the residual spring, and their tolerance relative to the deflection
-#: (the residual force is smooth and convex: 2-4 iterations reach it).
-MAX_NEWTON, NEWTON_TOL = 30, 1e-13
+#: (the residual force is smooth: 2-3 iterations reach it; 1e-11 δ is far below any force's resolution).
+MAX_NEWTON, NEWTON_TOL = 30, 1e-11
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -139,6 +139,7 @@ class RigidRing:
         """
         tt, w = np.asarray(t, dtype=float), np.asarray(road_height, dtype=float)
         beta = np.zeros_like(tt) if road_slope is None else np.asarray(road_slope, dtype=float)
+        self.residual_force(0.0)  # refuses a curve stiffer than the belt
         if tt.ndim != 1 or tt.size < 2 or w.shape != tt.shape or beta.shape != tt.shape or not np.all(np.diff(tt) > 0):
             raise ParameterError("t, road_height, road_slope: need equal-length 1-D arrays, t increasing, >= 2 samples")
         dt = float(tt[1] - tt[0])
@@ -151,28 +152,35 @@ class RigidRing:
         az = ax = 0.0
         for i in range(1, tt.size):  # a scalar ODE: a Python loop over steps is ~20 µs per step
             z_p, vz_p = z[i - 1] + dt * vz[i - 1] + dt * dt / 4 * az, vz[i - 1] + dt / 2 * az
-            zi = z[i - 1]
+            zi, wi = z[i - 1], w[i]
             for _ in range(MAX_NEWTON):
-                rho = deflection + w[i] - zi
+                fr, kr = self.residual_scalar(deflection + wi - zi)
                 a_i = (zi - z_p) * 4 / dt**2
-                res = m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - float(self.residual_force(rho))
-                dz = -res / (lead + self._residual_slope(rho))
+                res = m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - fr
+                dz = -res / (lead + kr)
                 zi += dz
                 if abs(dz) <= NEWTON_TOL * max(abs(zi), deflection):
                     break
             az = (zi - z_p) * 4 / dt**2
             z[i], vz[i] = zi, vz_p + dt / 2 * az
-            fx = -beta[i] * float(self.residual_force(deflection + w[i] - zi))
+            fx = -beta[i] * self.residual_scalar(deflection + wi - zi)[0]
             x_p, vx_p = x[i - 1] + dt * vx[i - 1] + dt * dt / 4 * ax, vx[i - 1] + dt / 2 * ax
             xi = (fx + m * 4 / dt**2 * x_p - k * (vx_p - 2 / dt * x_p)) / lead
             ax = (xi - x_p) * 4 / dt**2
             x[i], vx[i] = xi, vx_p + dt / 2 * ax
         return RigidRingHistory(t=tt, belt_z=z, belt_x=x, force_z=c * z + k * vz, force_x=c * x + k * vx)
 
-    def _residual_slope(self, rho: float, h: float = 1e-9) -> float:
+    def residual_scalar(self, rho: float) -> tuple[float, float]:
+        """(F_r, dF_r/dρ_r) at one residual deflection ρ [m], in plain floats (the time-stepping's hot path):
+        the root of :meth:`residual_force` and its implicit derivative −(∂G/∂ρ)/(∂G/∂F)."""
         if rho <= 0:
-            return 0.0
-        return float(self.residual_force(rho + h) - self.residual_force(max(rho - h, 0.0))) / (rho + h - max(rho - h, 0.0))
+            return 0.0, 0.0
+        c1, c2, cb = self.vertical_c1, self.vertical_c2, self.belt_stiffness
+        a = c2 / (cb * cb)
+        b = c1 / cb + 2 * c2 * rho / cb - 1.0
+        c = c1 * rho + c2 * rho * rho
+        f = c / -b if a == 0 else 2 * c / (-b + math.sqrt(max(b * b - 4 * a * c, 0.0)))
+        return f, -(2 * c2 * f / cb + c1 + 2 * c2 * rho) / (2 * a * f + b)
 
     def to_dict(self) -> dict[str, Any]:
         return {f.name: getattr(self, f.name) for f in fields(self)}

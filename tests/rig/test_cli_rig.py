@@ -82,3 +82,12 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch, args, m
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error:") and message in err[0]
     assert not (tmp_path / "x.tir").exists()
+
+
+def test_rig_cleat_runs_both_models(tmp_path, capsys):
+    js = tmp_path / "c.json"
+    args = ["rig", "cleat", str(CAR), "--speeds", "30", "--harmonics", "32", "--points", "6", "--json", str(js)]
+    assert main(args) == 0
+    run = json.loads(js.read_text())["runs"][0]
+    assert run["speed_km_h"] == pytest.approx(30.0) and len(run["rigid"]["force_z"]) == len(run["force_z"])
+    assert run["peaks"]["force_z_max"] > 4000.0 and "rigid ring" in capsys.readouterr().out

@@ -27,7 +27,7 @@ from .core import (
 __all__ = ["RIG_TESTS"]
 
 #: The rig tests of ``ringtire rig`` and what each needs of the case.
-RIG_TESTS = ("vertical", "footprint", "modal")
+RIG_TESTS = ("vertical", "footprint", "modal", "envelope", "cleat")
 #: Maximum load by default, in nominal loads (the range of a vehicle's wheel load over bumps).
 MAX_LOAD_FACTOR = 2.0
 LOAD = Range(0, 1e7, open_low=True)
@@ -51,10 +51,95 @@ def _loads(case: Case, args: argparse.Namespace) -> tuple[float, float]:
     return float(fnomin), float(max_load)
 
 
+def _speeds(text: str) -> list[float]:
+    """``"20,40,60"`` [km/h] → [20.0, 40.0, 60.0] (an argparse type)."""
+    try:
+        values = [float(t) for t in text.split(",") if t.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated speeds (km/h), got {text!r}") from None
+    if not values or not all(0 < v < 1000 for v in values):
+        raise argparse.ArgumentTypeError(f"expected speeds > 0 and < 1000 km/h, got {text!r}")
+    return values
+
+
+def _cleat_road(case: Case) -> Any:
+    """The case's [road] if it is a cleat, else the envelope test's rectangular cleat."""
+    from ..rig.envelope import default_obstacles
+    from ..roads import Cleat
+
+    return case.road if isinstance(case.road, Cleat) else default_obstacles(case.tire)[1]
+
+
 def _contact(case: Case, args: argparse.Namespace) -> dict[str, Any]:
     """The contact options of the sweep: the case's [contact] (checked for a tread) with --harmonics."""
     options = case.contact_options(load=1.0, harmonics=args.harmonics)  # the load is the sweep's, not this one
     return {k: v for k, v in options.solver_kwargs().items() if k in ("harmonics", "grid_points", "rim_radius", "method")}
+
+
+def _modal(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
+    from .. import rig
+
+    result = rig.modal_test(case.tire, args.modes)
+    rot, tr = result.rotation, result.translation
+    return result, [
+        f"belt rotation (n = 0): {rot.frequency_hz:.4g} Hz, damping ratio {rot.damping_ratio:.4g}",
+        f"belt translation (n = 1): {tr.frequency_hz:.4g} Hz, damping ratio {tr.damping_ratio:.4g}",
+        f"belt mass {result.belt_mass:.4g} kg, spin inertia {result.belt_inertia:.4g} kg m^2",
+    ]
+
+
+def _flat_plate(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
+    from .. import rig
+
+    fnomin, max_load = _loads(case, args)
+    vertical = rig.vertical_test(case.tire, max_load, points=args.points, **_contact(case, args))
+    if args.test == "vertical":
+        return vertical, [
+            f"F = c1 d + c2 d^2: c1 = {vertical.c1:.6g} N/m, c2 = {vertical.c2:.6g} N/m^2 "
+            f"(RMS {vertical.fit_rms:.2%} of the maximum load)",
+            f"tangent stiffness at {fnomin:g} N: {vertical.stiffness_at(fnomin):.6g} N/m; deflection at "
+            f"{max_load:g} N: {vertical.sweep.deflection[-1] * 1e3:.4g} mm",
+        ]
+    result = rig.footprint_test(case.tire, max_load, fnomin=fnomin, vertical=vertical)
+    length = result.sweep.contact_length
+    return result, [
+        f"a/R0 = Q_RA2 F/(C_z R0) + Q_RA1 sqrt(F/(C_z R0)): Q_RA1 = {result.q_ra1:.5g}, Q_RA2 = "
+        f"{result.q_ra2:.5g} (C_z = {result.vertical_stiffness:.6g} N/m; RMS {result.fit_rms:.2%})",
+        f"contact length {length[0] * 1e3:.4g} .. {length[-1] * 1e3:.4g} mm",
+    ]
+
+
+def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
+    """The envelope test, or the cleat test with the rigid ring reduced from the other tests."""
+    from .. import rig
+    from ..rig.cleat import DEFAULT_SPEEDS_KMH
+    from ..rig.reduce import ENVELOPE_LOADS
+
+    fnomin, max_load = _loads(case, args)
+    contact = _contact(case, args)
+    if args.test == "envelope":
+        vertical = rig.vertical_test(case.tire, max_load, points=args.points, **contact)
+        footprint = rig.footprint_test(case.tire, max_load, fnomin=fnomin, vertical=vertical)
+        loads = [f * fnomin for f in ENVELOPE_LOADS if f * fnomin <= max_load]
+        env = rig.envelope_test(case.tire, loads, footprint=footprint, c1=vertical.c1, c2=vertical.c2, **contact)
+        pae, pbe, ce, pls = env.parameters
+        return env, [
+            f"ELLIPS_LENGTH = {pae:.4g}, ELLIPS_HEIGHT = {pbe:.4g}, ELLIPS_ORDER = {ce:.4g}, ELLIPS_SHIFT = {pls:.4g}",
+            *(f"{getattr(p.obstacle, 'label', p.obstacle)} at {p.load:g} N: F_z RMS {env.rms(p):.2%} of its peak"
+              for p in env.passes),
+        ]  # fmt: skip
+    red, env = rig.run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
+    speeds = [v / 3.6 for v in (args.speeds or DEFAULT_SPEEDS_KMH)]
+    result = rig.cleat_test(case.tire, _cleat_road(case), load=fnomin, speeds=speeds, harmonics=contact["harmonics"],
+                            grid_points=contact.get("grid_points"), hoop_tension=case.hoop_tension, rigid=red.model,
+                            envelope=env, half_length=float(red.footprint.half_length(fnomin)))  # fmt: skip
+    lines = []
+    for run in result.runs:
+        p = run.peaks()
+        lines.append(f"{run.speed * 3.6:g} km/h: peak F_z {p['force_z_max']:.5g} N (rigid ring {p['rigid_force_z_max']:.5g}),"
+                     f" F_x {p['force_x_min']:.4g} .. {p['force_x_max']:.4g} N (rigid ring {p['rigid_force_x_min']:.4g} .. "
+                     f"{p['rigid_force_x_max']:.4g}); {run.seconds:.3g} s (rigid ring {run.rigid_seconds:.2g} s)")  # fmt: skip
+    return result, lines
 
 
 @command(
@@ -65,6 +150,7 @@ def _contact(case: Case, args: argparse.Namespace) -> dict[str, Any]:
     *outputs(json="the test's results (SI, with units)", plot="the test's figure"),
     *_LOAD_OPTIONS,
     arg("--modes", type=int, default=6, metavar="N", check=Range(low=1, high=100), help="modal: wave numbers 0..N"),
+    arg("--speeds", type=_speeds, default=None, metavar="V1,V2,...", help="cleat: road speeds [km/h] (20,40,60)"),
 )
 def cmd_rig(args: argparse.Namespace) -> int:
     """Run one rig test; print its summary; write the requested outputs."""
@@ -72,34 +158,14 @@ def cmd_rig(args: argparse.Namespace) -> int:
 
     require_plotting(args)
     case = read_case(args.case)
+    if args.test in ("modal", "cleat"):
+        require_density(case, f"the {args.test} test needs the ring's mass")
     if args.test == "modal":
-        require_density(case, "the modal test needs the belt's mass")
-        result: Any = rig.modal_test(case.tire, args.modes)
-        lines = [
-            f"belt rotation (n = 0): {result.rotation.frequency_hz:.4g} Hz, damping ratio {result.rotation.damping_ratio:.4g}",
-            f"belt translation (n = 1): {result.translation.frequency_hz:.4g} Hz, damping ratio "
-            f"{result.translation.damping_ratio:.4g}",
-            f"belt mass {result.belt_mass:.4g} kg, spin inertia {result.belt_inertia:.4g} kg m^2",
-        ]
+        result, lines = _modal(case, args)
+    elif args.test in ("vertical", "footprint"):
+        result, lines = _flat_plate(case, args)
     else:
-        fnomin, max_load = _loads(case, args)
-        contact = _contact(case, args)
-        vertical = rig.vertical_test(case.tire, max_load, points=args.points, **contact)
-        if args.test == "vertical":
-            result = vertical
-            lines = [
-                f"F = c1 d + c2 d^2: c1 = {vertical.c1:.6g} N/m, c2 = {vertical.c2:.6g} N/m^2 "
-                f"(RMS {vertical.fit_rms:.2%} of the maximum load)",
-                f"tangent stiffness at {fnomin:g} N: {vertical.stiffness_at(fnomin):.6g} N/m; deflection at "
-                f"{max_load:g} N: {vertical.sweep.deflection[-1] * 1e3:.4g} mm",
-            ]
-        else:
-            result = rig.footprint_test(case.tire, max_load, fnomin=fnomin, vertical=vertical)
-            lines = [
-                f"a/R0 = Q_RA2 F/(C_z R0) + Q_RA1 sqrt(F/(C_z R0)): Q_RA1 = {result.q_ra1:.5g}, Q_RA2 = "
-                f"{result.q_ra2:.5g} (C_z = {result.vertical_stiffness:.6g} N/m; RMS {result.fit_rms:.2%})",
-                f"contact length {result.sweep.contact_length[0] * 1e3:.4g} .. {result.sweep.contact_length[-1] * 1e3:.4g} mm",
-            ]
+        result, lines = _rolling(case, args)
     section(f"ringtire {__version__} rig {args.test}: {case.source}", lines)
 
     def document() -> dict[str, Any]:
@@ -136,8 +202,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     require_density(case, "the rigid ring's belt mass and modes need it")
     fnomin, max_load = _loads(case, args)
     contact = _contact(case, args)
-    red = run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
-    entries = tir_entries(red, rim_radius=contact.get("rim_radius"))
+    red, envelope = run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
+    entries = tir_entries(red, envelope, rim_radius=contact.get("rim_radius"))
     provenance = f"ringtire {__version__}"
     if base is None:
         text = render_tir(entries, provenance=provenance, comments=[
@@ -155,6 +221,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         f"[{sec}] {keys}: {why}" for sec, group in NOT_COMPUTED.items() for keys, why in group.items()
     ])  # fmt: skip
     if args.json:
-        out(f"wrote {write_json({**red.to_dict(), 'case': case.source, 'units': UNITS}, args.json)}")
+        doc = {**red.to_dict(), **envelope.to_dict(), "case": case.source, "units": UNITS}
+        out(f"wrote {write_json(doc, args.json)}")
     out(f"wrote {args.out}")
     return EXIT_OK

@@ -57,7 +57,15 @@ from .rolling import (
     plot_roll,
     plot_speed_sweep,
 )
-from .rig import plot_footprint_test, plot_hub_transmissibility, plot_modal_test, plot_rig, plot_vertical_test
+from .rig import (
+    plot_cleat_test,
+    plot_envelope_test,
+    plot_footprint_test,
+    plot_hub_transmissibility,
+    plot_modal_test,
+    plot_rig,
+    plot_vertical_test,
+)
 from .static import (
     DEFAULT_SCALE_FRACTION,
     auto_scale,
@@ -114,6 +122,8 @@ __all__ = [
     "plot_vertical_test",
     "plot_footprint_test",
     "plot_modal_test",
+    "plot_envelope_test",
+    "plot_cleat_test",
     "plot_rig",
     "plot_hub_transmissibility",
     "save_figure",

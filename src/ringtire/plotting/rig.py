@@ -10,7 +10,15 @@ import numpy as np
 from .common import axes_or_new, finish, require_matplotlib
 from .modal import plot_frequency_table
 
-__all__ = ["plot_vertical_test", "plot_footprint_test", "plot_modal_test", "plot_rig", "plot_hub_transmissibility"]
+__all__ = [
+    "plot_vertical_test",
+    "plot_footprint_test",
+    "plot_modal_test",
+    "plot_envelope_test",
+    "plot_cleat_test",
+    "plot_rig",
+    "plot_hub_transmissibility",
+]
 
 
 def plot_vertical_test(test: Any, *, axes: Any = None) -> Any:
@@ -59,8 +67,8 @@ def plot_modal_test(test: Any, *, ax: Any = None) -> Any:
 
 
 def plot_rig(result: Any, **kw: Any) -> Any:
-    """The plot of a rig test's result (vertical, footprint or modal)."""
-    from ..rig import FootprintTest, ModalTest, VerticalTest
+    """The plot of a rig test's result (vertical, footprint, modal, envelope or cleat)."""
+    from ..rig import CleatTest, EnvelopeTest, FootprintTest, ModalTest, VerticalTest
 
     if isinstance(result, VerticalTest):
         return plot_vertical_test(result, **kw)
@@ -68,6 +76,10 @@ def plot_rig(result: Any, **kw: Any) -> Any:
         return plot_footprint_test(result, **kw)
     if isinstance(result, ModalTest):
         return plot_modal_test(result, **kw)
+    if isinstance(result, EnvelopeTest):
+        return plot_envelope_test(result, **kw)
+    if isinstance(result, CleatTest):
+        return plot_cleat_test(result, **kw)
     raise TypeError(f"plot_rig: not a rig test result: {type(result).__name__}")
 
 
@@ -81,3 +93,51 @@ def plot_hub_transmissibility(
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("|F_hub / F| [-]")
     return finish(ax, title or "hub transmissibility, unloaded, fixed hub")
+
+
+def plot_envelope_test(test: Any, *, axes: Any = None) -> Any:
+    """F_z against obstacle position per pass: the ring's (solid) and the two-cam rigid ring's (dashed)."""
+    obstacles = sorted({getattr(p.obstacle, "label", str(p.obstacle)) for p in test.passes})
+    if axes is None:
+        _, axes = require_matplotlib().subplots(1, len(obstacles), figsize=(5 * len(obstacles), 4), squeeze=False)
+    axes = np.atleast_1d(np.asarray(axes)).ravel()
+    for i, p in enumerate(test.passes):
+        ax = axes[obstacles.index(getattr(p.obstacle, "label", str(p.obstacle)))]
+        line = ax.plot(p.position * 1e3, p.force_z, "-", label=f"ring, {p.load:g} N")[0]
+        ax.plot(p.position * 1e3, test.model(p)[:, 1], "--", color=line.get_color(),
+                label=f"two-cam ({test.rms(p):.1%} RMS)")  # fmt: skip
+    for ax, name in zip(axes, obstacles):
+        ax.set_xlabel("obstacle position x [mm] (hub at 0)")
+        ax.set_ylabel("vertical force F_z [N]")
+        finish(ax, f"quasi-static pass: {name}", fontsize=7)
+    return axes
+
+
+def plot_cleat_test(test: Any, *, axes: Any = None) -> Any:
+    """Axle F_z and F_x against obstacle position per speed (ring solid, rigid ring dashed), and the F_z
+    spectra: three panels."""
+    from ..rig.cleat import spectrum
+
+    if axes is None:
+        _, axes = require_matplotlib().subplots(1, 3, figsize=(15, 4))
+    for run in test.runs:
+        label = f"{run.speed * 3.6:g} km/h"
+        line = axes[0].plot(run.position * 1e3, run.force_z, "-", label=label)[0]
+        axes[1].plot(run.position * 1e3, run.force_x, "-", color=line.get_color(), label=label)
+        freq, fz = spectrum(run.t, run.force_z)
+        axes[2].plot(freq, fz, "-", color=line.get_color(), label=label)
+        if run.rigid_force_z is not None:
+            axes[0].plot(run.position * 1e3, run.rigid_force_z, "--", color=line.get_color(), label=f"{label} rigid ring")
+            axes[1].plot(run.position * 1e3, run.rigid_force_x, "--", color=line.get_color())
+            axes[2].plot(freq, spectrum(run.t, run.rigid_force_z)[1], "--", color=line.get_color())
+    for ax, name in zip(axes[:2], ("F_z", "F_x")):
+        ax.set_xlabel("obstacle position x [mm] (hub frame)")
+        ax.set_ylabel(f"axle {name} [N]")
+        ax.invert_xaxis()  # the obstacle comes from ahead (x > 0) and leaves behind
+    axes[2].set_xlabel("frequency [Hz]")
+    axes[2].set_ylabel("|F_z(f) − F_z(0)| [N s]")
+    axes[2].set_xlim(0, 300)
+    finish(axes[0], f"cleat at {test.load:g} N, constant axle height", fontsize=7)
+    finish(axes[1], "axle F_x (ring solid, rigid ring dashed)", legend=False)
+    finish(axes[2], "F_z spectrum", fontsize=7)
+    return axes

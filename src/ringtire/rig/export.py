@@ -14,6 +14,7 @@ References
 from __future__ import annotations
 
 from ..io.tir import TirEntry
+from .envelope import EnvelopeTest
 from .reduce import Reduction
 
 __all__ = ["tir_entries", "NOT_COMPUTED"]
@@ -42,14 +43,14 @@ NOT_COMPUTED = {
     },
     "CONTACT_PATCH": {
         "Q_RB1 Q_RB2": "the contact width: the ring model is in-plane (its width is fixed)",
-        "ELLIPS_SHIFT ELLIPS_LENGTH ELLIPS_HEIGHT ELLIPS_ORDER ELLIPS_MAX_STEP ELLIPS_NWIDTH ELLIPS_NLENGTH ENV_C1 "
-        "ENV_C2": "the enveloping model: the envelope rig test is not implemented yet",
+        "ELLIPS_MAX_STEP ELLIPS_NWIDTH ELLIPS_NLENGTH ENV_C1 ENV_C2": "the enveloping model's numerics and "
+        "lateral cams (an in-plane ring fits only the two-cam shape and spacing)",
     },
     "MF coefficients": {"[*_COEFFICIENTS] [SCALING_COEFFICIENTS]": "slip forces and moments: frictionless contact"},
 }
 
 
-def tir_entries(red: Reduction, *, rim_radius: float | None = None) -> list[TirEntry]:
+def tir_entries(red: Reduction, envelope: EnvelopeTest | None = None, *, rim_radius: float | None = None) -> list[TirEntry]:
     """The .tir keys of a reduction, in the order of the published files, SI units."""
     m, r0, fz0 = red.model, red.model.unloaded_radius, red.fnomin
     tire = red.vertical.sweep.tire
@@ -83,4 +84,12 @@ def tir_entries(red: Reduction, *, rim_radius: float | None = None) -> list[TirE
                  "square root term in contact length: a/R0 = Q_RA2 F/(C_z R0) + Q_RA1 sqrt(F/(C_z R0))"),
         TirEntry("CONTACT_PATCH", "Q_RA2", red.footprint.q_ra2, "-", "linear term in contact length"),
     ]  # fmt: skip
+    if envelope is not None:
+        pae, pbe, ce, pls = envelope.parameters
+        entries += [
+            TirEntry("CONTACT_PATCH", "ELLIPS_SHIFT", pls, "-", "scaling of distance between front and rear ellipsoid: l_s/a"),
+            TirEntry("CONTACT_PATCH", "ELLIPS_LENGTH", pae, "-", "semimajor axis of ellipsoid: a_e/R0"),
+            TirEntry("CONTACT_PATCH", "ELLIPS_HEIGHT", pbe, "-", "semiminor axis of ellipsoid: b_e/R0"),
+            TirEntry("CONTACT_PATCH", "ELLIPS_ORDER", ce, "-", "order of ellipsoid c_e"),
+        ]
     return entries

@@ -23,6 +23,7 @@ from typing import Any
 
 from ..exceptions import ParameterError
 from ..rigidring import RigidRing
+from .envelope import EnvelopeTest, envelope_test
 from .modal import ModalTest, modal_test
 from .vertical import FootprintTest, VerticalTest, footprint_test, vertical_test
 
@@ -120,13 +121,26 @@ UNITS = {
     "rotation_stiffness": "N m/rad", "rotation_damping": "N m s/rad", "vertical_c1": "N/m", "vertical_c2": "N/m^2",
     "fnomin": "N", "nominal_vertical_stiffness": "N/m", "residual_vertical_stiffness": "N/m",
     "vertical_damping": "N s/m", "translation_frequency_hz": "Hz", "translation_damping_ratio": "-",
-    "rotation_frequency_hz": "Hz", "rotation_damping_ratio": "-",
+    "rotation_frequency_hz": "Hz", "rotation_damping_ratio": "-", "ellips_length": "-", "ellips_height": "-",
+    "ellips_order": "-", "ellips_shift": "-", "load": "N", "position": "m", "force_x": "N", "model_force_x": "N",
+    "model_force_z": "N", "speed_km_h": "km/h", "t": "s", "spectrum": "N s (per force), Hz (frequency_hz)",
+    "peaks": "N", "seconds": "s",
 }  # fmt: skip
 
 
-def run_rigs(tire: Any, *, fnomin: float, max_load: float, modal_harmonics: int = 6, **contact: Any) -> Reduction:
-    """The vertical, footprint and modal tests of ``tire`` (contact options ``contact`` as for
-    :func:`~ringtire.rig.vertical.load_sweep`) and their reduction at ``fnomin`` [N]."""
-    vertical = vertical_test(tire, max_load, **contact)
+#: Loads of the envelope test, in nominal loads.
+ENVELOPE_LOADS = (0.5, 1.0, 1.5)
+
+
+def run_rigs(
+    tire: Any, *, fnomin: float, max_load: float, modal_harmonics: int = 6, points: int = 12, **contact: Any
+) -> tuple[Reduction, EnvelopeTest]:
+    """The vertical, footprint, modal and envelope tests of ``tire`` (contact options ``contact`` as for
+    :func:`~ringtire.rig.vertical.load_sweep`), the reduction at ``fnomin`` [N] and the envelope fit (at
+    :data:`ENVELOPE_LOADS` × fnomin, those within ``max_load``)."""
+    vertical = vertical_test(tire, max_load, points=points, **contact)
     footprint = footprint_test(tire, max_load, fnomin=fnomin, vertical=vertical)
-    return reduce(vertical, footprint, modal_test(tire, modal_harmonics), fnomin=fnomin)
+    red = reduce(vertical, footprint, modal_test(tire, modal_harmonics), fnomin=fnomin)
+    loads = [f * fnomin for f in ENVELOPE_LOADS if f * fnomin <= max_load]
+    envelope = envelope_test(tire, loads, footprint=footprint, c1=vertical.c1, c2=vertical.c2, **contact)
+    return red, envelope
