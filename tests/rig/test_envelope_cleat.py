@@ -48,7 +48,9 @@ def test_rigid_ring_time_stepping_is_the_damped_oscillator():
     z0, z1 = cr * 0.01 / (9e5 + cr), cr * 0.012 / (9e5 + cr)
     wd = omega * np.sqrt(1 - zeta**2)
     tau = np.maximum(t - 0.5 * (t[1] - t[0]), 0.0)
-    exact = z1 - (z1 - z0) * np.exp(-zeta * omega * tau) * (np.cos(wd * tau) + zeta / np.sqrt(1 - zeta**2) * np.sin(wd * tau))
+    exact = z1 - (z1 - z0) * np.exp(-zeta * omega * tau) * (
+        np.cos(wd * tau) + zeta / np.sqrt(1 - zeta**2) * np.sin(wd * tau)
+    )
     np.testing.assert_allclose(hist.belt_z, exact, rtol=0, atol=1e-3 * (z1 - z0))
     assert hist.force_z[0] == pytest.approx(2e5 * 0.01, rel=1e-12)  # starts static on the total curve
     assert np.all(hist.force_x == 0)

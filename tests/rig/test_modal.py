@@ -30,7 +30,9 @@ def test_belt_modes_are_those_of_solvers_modal(rigid_tire):
     bare = dataclasses.replace(rigid_tire, foundation=dataclasses.replace(rigid_tire.foundation, c_r=0.0, c_theta=0.0))
     free = modal_test(bare, 1)
     assert free.translation.damping_ratio == pytest.approx(0.0, abs=1e-10)  # eig round-off
-    assert free.translation.frequency_hz == pytest.approx(undamped.lowest("translation")[1], rel=1e-6)  # two eigensolvers
+    assert free.translation.frequency_hz == pytest.approx(
+        undamped.lowest("translation")[1], rel=1e-6
+    )  # two eigensolvers
 
 
 def test_belt_modes_match_the_rigid_body_closed_forms(rigid_tire):
@@ -56,7 +58,8 @@ def car():
     """The 205/55 R16 example's reduction at 4 kN (linear foundation, inflated)."""
     case = read_case("examples/cases/car_205_55R16.toml")
     vertical = vertical_test(case.tire, 8000.0, harmonics=64)
-    return case, reduce(vertical, footprint_test(case.tire, 8000.0, fnomin=4000.0, vertical=vertical), modal_test(case.tire), fnomin=4000.0)
+    footprint = footprint_test(case.tire, 8000.0, fnomin=4000.0, vertical=vertical)
+    return case, reduce(vertical, footprint, modal_test(case.tire), fnomin=4000.0)
 
 
 def test_rigid_ring_reproduces_the_vertical_curve(car):

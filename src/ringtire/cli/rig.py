@@ -10,8 +10,8 @@ from ..exceptions import ParameterError
 from ..io.config import Case, read_case
 from ..version import __version__
 from .core import (
-    HARMONICS,
     EXIT_OK,
+    HARMONICS,
     Range,
     arg,
     command,
@@ -73,7 +73,9 @@ def _cleat_road(case: Case) -> Any:
 def _contact(case: Case, args: argparse.Namespace) -> dict[str, Any]:
     """The contact options of the sweep: the case's [contact] (checked for a tread) with --harmonics."""
     options = case.contact_options(load=1.0, harmonics=args.harmonics)  # the load is the sweep's, not this one
-    return {k: v for k, v in options.solver_kwargs().items() if k in ("harmonics", "grid_points", "rim_radius", "method")}
+    return {
+        k: v for k, v in options.solver_kwargs().items() if k in ("harmonics", "grid_points", "rim_radius", "method")
+    }
 
 
 def _modal(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:

@@ -101,12 +101,12 @@ def plot_envelope_test(test: Any, *, axes: Any = None) -> Any:
     if axes is None:
         _, axes = require_matplotlib().subplots(1, len(obstacles), figsize=(5 * len(obstacles), 4), squeeze=False)
     axes = np.atleast_1d(np.asarray(axes)).ravel()
-    for i, p in enumerate(test.passes):
+    for p in test.passes:
         ax = axes[obstacles.index(getattr(p.obstacle, "label", str(p.obstacle)))]
         line = ax.plot(p.position * 1e3, p.force_z, "-", label=f"ring, {p.load:g} N")[0]
         ax.plot(p.position * 1e3, test.model(p)[:, 1], "--", color=line.get_color(),
                 label=f"two-cam ({test.rms(p):.1%} RMS)")  # fmt: skip
-    for ax, name in zip(axes, obstacles):
+    for ax, name in zip(axes, obstacles, strict=False):
         ax.set_xlabel("obstacle position x [mm] (hub at 0)")
         ax.set_ylabel("vertical force F_z [N]")
         finish(ax, f"quasi-static pass: {name}", fontsize=7)
@@ -127,10 +127,12 @@ def plot_cleat_test(test: Any, *, axes: Any = None) -> Any:
         freq, fz = spectrum(run.t, run.force_z)
         axes[2].plot(freq, fz, "-", color=line.get_color(), label=label)
         if run.rigid_force_z is not None:
-            axes[0].plot(run.position * 1e3, run.rigid_force_z, "--", color=line.get_color(), label=f"{label} rigid ring")
+            axes[0].plot(
+                run.position * 1e3, run.rigid_force_z, "--", color=line.get_color(), label=f"{label} rigid ring"
+            )
             axes[1].plot(run.position * 1e3, run.rigid_force_x, "--", color=line.get_color())
             axes[2].plot(freq, spectrum(run.t, run.rigid_force_z)[1], "--", color=line.get_color())
-    for ax, name in zip(axes[:2], ("F_z", "F_x")):
+    for ax, name in zip(axes[:2], ("F_z", "F_x"), strict=True):
         ax.set_xlabel("obstacle position x [mm] (hub frame)")
         ax.set_ylabel(f"axle {name} [N]")
         ax.invert_xaxis()  # the obstacle comes from ahead (x > 0) and leaves behind

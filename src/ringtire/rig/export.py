@@ -50,7 +50,9 @@ NOT_COMPUTED = {
 }
 
 
-def tir_entries(red: Reduction, envelope: EnvelopeTest | None = None, *, rim_radius: float | None = None) -> list[TirEntry]:
+def tir_entries(
+    red: Reduction, envelope: EnvelopeTest | None = None, *, rim_radius: float | None = None
+) -> list[TirEntry]:
     """The .tir keys of a reduction, in the order of the published files, SI units."""
     m, r0, fz0 = red.model, red.model.unloaded_radius, red.fnomin
     tire = red.vertical.sweep.tire
@@ -87,7 +89,9 @@ def tir_entries(red: Reduction, envelope: EnvelopeTest | None = None, *, rim_rad
     if envelope is not None:
         pae, pbe, ce, pls = envelope.parameters
         entries += [
-            TirEntry("CONTACT_PATCH", "ELLIPS_SHIFT", pls, "-", "scaling of distance between front and rear ellipsoid: l_s/a"),
+            TirEntry(
+                "CONTACT_PATCH", "ELLIPS_SHIFT", pls, "-", "scaling of distance between front and rear ellipsoid: l_s/a"
+            ),
             TirEntry("CONTACT_PATCH", "ELLIPS_LENGTH", pae, "-", "semimajor axis of ellipsoid: a_e/R0"),
             TirEntry("CONTACT_PATCH", "ELLIPS_HEIGHT", pbe, "-", "semiminor axis of ellipsoid: b_e/R0"),
             TirEntry("CONTACT_PATCH", "ELLIPS_ORDER", ce, "-", "order of ellipsoid c_e"),

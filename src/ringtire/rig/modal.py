@@ -89,7 +89,9 @@ def belt_mode(tire: Tire, n: int) -> BeltMode:
     mass = mass_matrix(tire.ring)
     rigid = RIGID_SHAPES[n](tire.ring.radius)
     rr = np.vdot(rigid, mass @ rigid).real
-    overlap = np.abs(rigid.conj() @ mass @ shapes) ** 2 / (rr * np.einsum("ik,ij,jk->k", shapes.conj(), mass, shapes).real)
+    overlap = np.abs(rigid.conj() @ mass @ shapes) ** 2 / (
+        rr * np.einsum("ik,ij,jk->k", shapes.conj(), mass, shapes).real
+    )
     j = int(np.argmax(overlap))
     omega = float(np.abs(lam[j]))
     return BeltMode(n=n, frequency_hz=omega / (2 * np.pi), damping_ratio=float(-lam[j].real / omega),

@@ -126,7 +126,9 @@ class VerticalTest:
     @property
     def fit_rms(self) -> float:
         """RMS of the fit's residual over the sweep, relative to the maximum load [-]."""
-        return float(np.sqrt(np.mean((self.fitted(self.sweep.deflection) - self.sweep.force) ** 2)) / self.sweep.max_load)
+        return float(
+            np.sqrt(np.mean((self.fitted(self.sweep.deflection) - self.sweep.force) ** 2)) / self.sweep.max_load
+        )
 
     def to_dict(self) -> dict[str, Any]:
         s = self.sweep
