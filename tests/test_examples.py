@@ -221,3 +221,16 @@ def test_fig_5_27_29_campbell(tmp_path):
     assert low[2] < low[1] < low[0]
     assert numbers["excitable_max_n"][0] == 0 < numbers["excitable_max_n"][2]
     assert (tmp_path / "fig_5_27_29_campbell.png").stat().st_size > 0
+
+
+@pytest.mark.slow  # ~20 s: the rig tests of two tires at N = 32
+def test_rig_to_tir(tmp_path):
+    """Both tires from case file to .tir: the rigid ring carries FNOMIN at the ring's deflection (the quadratic
+    fit's residual, 0.2 % / 2 %), and the written belt frequencies are the ring's modes (docs/your-own-tire.md:
+    the car tire's ~40 and ~73 Hz)."""
+    numbers = load_example("rig_to_tir").main(n_max=32, out=tmp_path)
+    car, npt = numbers["car_205_55R16"], numbers["npt_shear_band"]
+    assert car["static_force_ratio"] == pytest.approx(1.0, rel=0.01)
+    assert npt["static_force_ratio"] == pytest.approx(1.0, rel=0.03)
+    assert car["FREQ_LONG"] == pytest.approx(73.0, rel=0.01) and car["FREQ_WINDUP"] == pytest.approx(41.9, rel=0.01)
+    assert (tmp_path / "npt_shear_band.tir").stat().st_size > 0
