@@ -6,6 +6,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from ringtire.cli import main
@@ -91,3 +92,16 @@ def test_rig_cleat_runs_both_models(tmp_path, capsys):
     run = json.loads(js.read_text())["runs"][0]
     assert run["speed_km_h"] == pytest.approx(30.0) and len(run["rigid"]["force_z"]) == len(run["force_z"])
     assert run["peaks"]["force_z_max"] > 4000.0 and "rigid ring" in capsys.readouterr().out
+
+
+def test_rig_tydex_file_reads_back(tmp_path):
+    from ringtire.io.tydex import read_tydex
+
+    tdx, js = tmp_path / "v.tdx", tmp_path / "v.json"
+    args = ["rig", "vertical", str(CAR), "--harmonics", "32", "--points", "4", "--tydex", str(tdx), "--json", str(js)]
+    assert main(args) == 0
+    constants, channels = read_tydex(tdx)
+    doc = json.loads(js.read_text())
+    assert channels["FZ"].tolist() == doc["force_z"] and channels["DEFLECT"].tolist() == doc["deflection"]
+    np.testing.assert_allclose(channels["RL"], constants["UNLOADED"] - channels["DEFLECT"], rtol=1e-15)
+    assert main(["rig", "modal", str(CAR), "--tydex", str(tdx)]) == 2

@@ -153,12 +153,17 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     *_LOAD_OPTIONS,
     arg("--modes", type=int, default=6, metavar="N", check=Range(low=1, high=100), help="modal: wave numbers 0..N"),
     arg("--speeds", type=_speeds, default=None, metavar="V1,V2,...", help="cleat: road speeds [km/h] (20,40,60)"),
+    arg("--tydex", type=output_file, metavar="OUT.tdx", help="vertical, footprint, cleat: also a TYDEX-style file"),
 )
 def cmd_rig(args: argparse.Namespace) -> int:
     """Run one rig test; print its summary; write the requested outputs."""
     from .. import rig
 
     require_plotting(args)
+    if args.tydex is not None and args.test in ("modal", "envelope"):
+        raise ParameterError(f"--tydex: the {args.test} test has no TYDEX channels (vertical, footprint, cleat do)")
+    if args.tydex is not None and not args.tydex.parent.is_dir():
+        raise ParameterError(f"--tydex {args.tydex}: the folder {args.tydex.parent} does not exist (create it first)")
     case = read_case(args.case)
     if args.test in ("modal", "cleat"):
         require_density(case, f"the {args.test} test needs the ring's mass")
@@ -173,6 +178,10 @@ def cmd_rig(args: argparse.Namespace) -> int:
     def document() -> dict[str, Any]:
         return {"test": args.test, **result.to_dict(), "units": rig.UNITS}
 
+    if args.tydex is not None:
+        from ..rig.tydex import write_rig_tydex
+
+        out(f"wrote {write_rig_tydex(result, args.tydex, source=case.source)}")
     return emit(args, case.source, document, lambda p: p.plot_rig(result))
 
 
