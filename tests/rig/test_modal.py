@@ -101,3 +101,25 @@ def test_reduction_refuses_what_it_cannot_reduce(car, table1_tire):
         reduce(red.vertical, red.footprint, free, fnomin=4000.0)
     with pytest.raises(ParameterError, match="density"):
         modal_test(dataclasses.replace(table1_tire, ring=dataclasses.replace(table1_tire.ring, density=None)))
+
+
+def test_loaded_belt_modes_match_the_rigid_body_closed_form(rigid_tire):
+    """On the plate the tread springs K_t hold the patch [θ_r, θ_f]: a rigid belt's vertical stiffness gains
+    K_t ∫ cos²θ dθ, its fore/aft one K_t ∫ sin²θ dθ over the patch; the rotation none (radial springs). The
+    patch's springs also couple n = 1 with the bending modes n >= 2, softening the mode by O((K_t Γ_12)²/(K_2
+    k_1)): 0.4 % with the 10 MPa tread, so a 1 MPa tread here (1e-4 expected)."""
+    from ringtire.params import Tread
+    from ringtire.rig.loaded import loaded_modes
+
+    rigid_tire = dataclasses.replace(rigid_tire, tread=Tread(thickness=0.01, modulus=1.0e6))
+    lm = loaded_modes(rigid_tire, 1000.0, harmonics=16)
+    fnd, kt = rigid_tire.foundation, rigid_tire.tread_stiffness
+    a, b = lm.patch
+    cos2 = 0.5 * (b - a) + 0.25 * (np.sin(2 * b) - np.sin(2 * a))
+    sin2 = (b - a) - cos2
+    test = modal_test(rigid_tire, 1)
+    base = np.pi * (fnd.k_r + fnd.k_theta)
+    assert lm.vertical.omega == pytest.approx(np.sqrt((base + kt * cos2) / test.belt_mass), rel=RIGID_RTOL)
+    assert lm.fore_aft.omega == pytest.approx(np.sqrt((base + kt * sin2) / test.belt_mass), rel=RIGID_RTOL)
+    assert lm.rotation.frequency_hz == pytest.approx(test.rotation.frequency_hz, rel=1e-6)  # two eigensolvers
+    assert min(lm.vertical.rigidity, lm.fore_aft.rigidity) > 0.99

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -79,15 +80,30 @@ def _contact(case: Case, args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _modal(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
+    """The unloaded modes; with a tread and a load (FNOMIN) also the loaded tire's belt modes."""
     from .. import rig
 
     result = rig.modal_test(case.tire, args.modes)
     rot, tr = result.rotation, result.translation
-    return result, [
+    lines = [
         f"belt rotation (n = 0): {rot.frequency_hz:.4g} Hz, damping ratio {rot.damping_ratio:.4g}",
         f"belt translation (n = 1): {tr.frequency_hz:.4g} Hz, damping ratio {tr.damping_ratio:.4g}",
         f"belt mass {result.belt_mass:.4g} kg, spin inertia {result.belt_inertia:.4g} kg m^2",
     ]
+    has_load = args.load is not None or (case.contact is not None and case.contact.load is not None)
+    if case.tire.tread is not None and has_load:
+        from ..rig.loaded import loaded_modes
+
+        fnomin, _ = _loads(case, args)
+        contact = _contact(case, args)
+        loaded = loaded_modes(case.tire, fnomin, **contact)
+        result = dataclasses.replace(result, loaded=loaded)
+        lines.append(
+            f"loaded to {fnomin:g} N on a plate: vertical {loaded.vertical.frequency_hz:.4g} Hz (ζ "
+            f"{loaded.vertical.damping_ratio:.3g}), fore/aft {loaded.fore_aft.frequency_hz:.4g} Hz (ζ "
+            f"{loaded.fore_aft.damping_ratio:.3g}), rotation {loaded.rotation.frequency_hz:.4g} Hz"
+        )
+    return result, lines
 
 
 def _flat_plate(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:

@@ -100,16 +100,19 @@ def belt_mode(tire: Tire, n: int) -> BeltMode:
 
 @dataclass(frozen=True, eq=False)
 class ModalTest:
-    """The modal test's modes table, the belt's rotation (n = 0) and translation (n = 1) modes, m_b and I_b."""
+    """The modal test's modes table, the belt's rotation (n = 0) and translation (n = 1) modes, m_b and I_b;
+    ``loaded``: the loaded tire's belt modes (:func:`ringtire.rig.loaded.loaded_modes`) when run."""
 
     modes: Modes
     rotation: BeltMode
     translation: BeltMode
     belt_mass: float
     belt_inertia: float
+    loaded: Any = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
+            **({"loaded": self.loaded.to_dict()} if self.loaded is not None else {}),
             "modes": self.modes.table(),
             "belt_rotation": self.rotation.to_dict(),
             "belt_translation": self.translation.to_dict(),

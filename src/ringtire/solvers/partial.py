@@ -34,6 +34,7 @@ from .modal import CRITICAL_SPEED_RTOL, CriticalSpeed
 
 __all__ = [
     "arc_gram",
+    "w_indices",
     "global_matrices",
     "PartialCampbell",
     "partial_campbell",
@@ -56,6 +57,11 @@ def _w_index(n_max: int) -> tuple[NDArray[np.intp], NDArray[np.int_], NDArray[np
         harm += [n, n]
         kind += [0, 1]
     return np.array(idx), np.array(harm), np.array(kind)
+
+
+def w_indices(n_max: int) -> NDArray[np.intp]:
+    """Global indices of the w coefficients (w0, then w_c, w_s per n) in the real vector of :func:`global_matrices`."""
+    return _w_index(n_max)[0]
 
 
 def arc_gram(n_max: int, a: float, b: float) -> NDArray[np.float64]:
