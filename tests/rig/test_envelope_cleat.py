@@ -75,7 +75,7 @@ def car_rigs():
 
 
 def test_envelope_reproduces_the_quasi_static_passes(car_rigs):
-    """The issue's bound: the fitted two-cam model within 5 % RMS of the peak of each pass (measured 1.3-3.3 %)."""
+    """The target: the fitted two-cam model within 5 % RMS of the peak of each pass (measured 1.3-3.3 %)."""
     _, _, env = car_rigs
     assert len(env.passes) == 4
     assert max(env.rms(p) for p in env.passes) < 0.05
@@ -84,7 +84,7 @@ def test_envelope_reproduces_the_quasi_static_passes(car_rigs):
 
 
 def test_cleat_rigid_ring_against_the_flexible_ring(car_rigs):
-    """At 20 km/h the rigid ring's peak F_z is within the issue's 10 % of the ring's (measured +4 %); both start
+    """At 20 km/h the rigid ring's peak F_z is within the 10 % target of the ring's (measured +4 %); both start
     static at the load carried (to the vertical fit's 0.2 %)."""
     case, red, env = car_rigs
     test = cleat_test(case.tire, CLEAT, load=4000.0, speeds=[20 / 3.6], harmonics=32, hoop_tension=case.hoop_tension,

@@ -64,7 +64,7 @@ def car():
 
 def test_rigid_ring_reproduces_the_vertical_curve(car):
     """The belt spring in series with the residual spring gives the flexible ring's force within 1 % from a
-    quarter of the maximum load up (the issue's bound; the quadratic fit's residual, measured 0.2 %)."""
+    quarter of the maximum load up (the target; the quadratic fit's residual, measured 0.2 %)."""
     _, red = car
     sweep = red.vertical.sweep
     big = sweep.force > 0.25 * sweep.max_load

@@ -43,7 +43,7 @@ def build_parser() -> Parser:
         description=(
             "Ring-on-elastic-foundation tire model (Wang 2015) from TOML case files: statics, dynamics, "
             "natural frequencies, road contact, quasi-static and rolling passes over obstacles, Campbell "
-            "diagrams, and a demo of the built-in cases."
+            "diagrams, virtual rig tests with a rigid-ring .tir export, and a demo of the built-in cases."
         ),
         epilog="Run 'ringtire COMMAND --help' for the options of a command.",
     )
