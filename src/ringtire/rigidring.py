@@ -145,29 +145,31 @@ class RigidRing:
         dt = float(tt[1] - tt[0])
         m, k, c = self.belt_mass, self.belt_damping, self.belt_stiffness
         lead = 4 * m / dt**2 + 2 * k / dt + c  # the Newmark step's effective stiffness without the residual spring
-        z, vz = np.empty_like(tt), np.zeros_like(tt)
-        x, vx = np.empty_like(tt), np.zeros_like(tt)
-        f0 = self.static_force(deflection + w[0])
-        z[0], x[0] = f0 / c, -beta[0] * f0 / c
+        n_steps = tt.size
+        z, vz, x, vx = [0.0] * n_steps, [0.0] * n_steps, [0.0] * n_steps, [0.0] * n_steps  # plain floats: fast
+        wl, bl = w.tolist(), beta.tolist()
+        f0 = self.static_force(deflection + wl[0])
+        z[0], x[0] = f0 / c, -bl[0] * f0 / c
         az = ax = 0.0
-        for i in range(1, tt.size):  # a scalar ODE: a Python loop over steps is ~20 µs per step
+        c4 = 4 / dt**2
+        for i in range(1, n_steps):  # a scalar ODE: a Python loop over steps, ~10 µs per step
             z_p, vz_p = z[i - 1] + dt * vz[i - 1] + dt * dt / 4 * az, vz[i - 1] + dt / 2 * az
-            zi, wi = z[i - 1], w[i]
+            zi, wi = z[i - 1], wl[i]
             for _ in range(MAX_NEWTON):
                 fr, kr = self.residual_scalar(deflection + wi - zi)
-                a_i = (zi - z_p) * 4 / dt**2
-                res = m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - fr
-                dz = -res / (lead + kr)
+                a_i = (zi - z_p) * c4
+                dz = -(m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - fr) / (lead + kr)
                 zi += dz
                 if abs(dz) <= NEWTON_TOL * max(abs(zi), deflection):
                     break
-            az = (zi - z_p) * 4 / dt**2
+            az = (zi - z_p) * c4
             z[i], vz[i] = zi, vz_p + dt / 2 * az
-            fx = -beta[i] * self.residual_scalar(deflection + wi - zi)[0]
+            fx = -bl[i] * self.residual_scalar(deflection + wi - zi)[0]
             x_p, vx_p = x[i - 1] + dt * vx[i - 1] + dt * dt / 4 * ax, vx[i - 1] + dt / 2 * ax
-            xi = (fx + m * 4 / dt**2 * x_p - k * (vx_p - 2 / dt * x_p)) / lead
-            ax = (xi - x_p) * 4 / dt**2
+            xi = (fx + m * c4 * x_p - k * (vx_p - 2 / dt * x_p)) / lead
+            ax = (xi - x_p) * c4
             x[i], vx[i] = xi, vx_p + dt / 2 * ax
+        z, vz, x, vx = (np.array(a) for a in (z, vz, x, vx))
         return RigidRingHistory(t=tt, belt_z=z, belt_x=x, force_z=c * z + k * vz, force_x=c * x + k * vx)
 
     def residual_scalar(self, rho: float) -> tuple[float, float]:
