@@ -14,7 +14,8 @@ counter-clockwise (:mod:`ringtire.plotting.common`).
 Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~ringtire.plotting.dynamic`
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
-rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.rig` (rig tests), :mod:`~ringtire.plotting.common` (what they
+rolling), :mod:`~ringtire.plotting.study` (design studies),
+:mod:`~ringtire.plotting.rig` (rig tests), :mod:`~ringtire.plotting.common` (what they
 share). Everything public is importable from ``ringtire.plotting``.
 
 References
@@ -48,15 +49,6 @@ from .dynamic import (
     plot_time_history,
 )
 from .modal import modes_figure, plot_frequency_response, plot_frequency_table, plot_modes
-from .rolling import (
-    CAMPBELL_FIGURE_MAX_HZ,
-    campbell_figure,
-    plot_campbell,
-    plot_partial_campbell,
-    plot_resistance,
-    plot_roll,
-    plot_speed_sweep,
-)
 from .rig import (
     plot_cleat_test,
     plot_envelope_test,
@@ -65,6 +57,15 @@ from .rig import (
     plot_modal_test,
     plot_rig,
     plot_vertical_test,
+)
+from .rolling import (
+    CAMPBELL_FIGURE_MAX_HZ,
+    campbell_figure,
+    plot_campbell,
+    plot_partial_campbell,
+    plot_resistance,
+    plot_roll,
+    plot_speed_sweep,
 )
 from .static import (
     DEFAULT_SCALE_FRACTION,
