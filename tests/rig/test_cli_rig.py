@@ -86,9 +86,11 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch, args, m
 
 
 def test_rig_cleat_runs_both_models(tmp_path, capsys):
-    js = tmp_path / "c.json"
-    args = ["rig", "cleat", str(CAR), "--speeds", "30", "--harmonics", "32", "--points", "6", "--json", str(js)]
-    assert main(args) == 0
+    pytest.importorskip("matplotlib")
+    js, png = tmp_path / "c.json", tmp_path / "c.png"
+    args = ["rig", "cleat", str(CAR), "--speeds", "30", "--harmonics", "32", "--points", "6", "--json", str(js),
+            "--plot", str(png)]  # fmt: skip
+    assert main(args) == 0 and png.stat().st_size > 0
     run = json.loads(js.read_text())["runs"][0]
     assert run["speed_km_h"] == pytest.approx(30.0) and len(run["rigid"]["force_z"]) == len(run["force_z"])
     assert run["peaks"]["force_z_max"] > 4000.0 and "rigid ring" in capsys.readouterr().out

@@ -79,6 +79,11 @@ def test_envelope_reproduces_the_quasi_static_passes(car_rigs):
     _, _, env = car_rigs
     assert len(env.passes) == 4
     assert max(env.rms(p) for p in env.passes) < 0.05
+    pytest.importorskip("matplotlib")
+    from ringtire import plotting
+
+    axes = plotting.plot_rig(env)
+    assert len(axes) == 2 and len(axes[0].lines) == 4  # two loads, ring and model, per obstacle
     with pytest.raises(ParameterError, match="loads"):
         envelope_test(car_rigs[0].tire, [], footprint=car_rigs[1].footprint, c1=1.0, c2=0.0)
 
