@@ -134,7 +134,7 @@ def _plot_formats() -> tuple[str, ...]:
 def output_file(text: str) -> Path:
     """An output file name (an argparse type): not empty, not a folder name such as ``.`` or ``out/``."""
     path = Path(text)
-    if not text.strip() or text.endswith(("/", "\\")) or path.name in ("", ".", ".."):
+    if not text.strip() or text.endswith(("/", "\\")) or path.name in ("", ".", "..") or "\x00" in text:
         raise argparse.ArgumentTypeError(f"expected a file name, got {text!r}")
     return path
 

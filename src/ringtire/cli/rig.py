@@ -207,7 +207,7 @@ def cmd_rig(args: argparse.Namespace) -> int:
     arg("format", choices=("tir",), help="the file format (tir: MF-Tyre/MF-Swift 6.2 property file)"),
     arg("case", type=Path, help="case file: [ring] with density, [foundation], [tread], [contact]"),
     arg("--out", type=output_file, required=True, metavar="TIRE.tir", help="the .tir file to write"),
-    arg("--base", type=Path, metavar="BASE.tir", help="update a copy of this .tir: only the computed keys change"),
+    arg("--base", type=output_file, metavar="BASE.tir", help="update a copy of this .tir: only the computed keys change"),
     arg("--json", type=output_file, metavar="OUT.json", help="write the reduction (rigid-ring parameters, SI)"),
     *_LOAD_OPTIONS,
 )
