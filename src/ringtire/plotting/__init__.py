@@ -15,7 +15,8 @@ Modules: :mod:`~ringtire.plotting.static` (static results and loads), :mod:`~rin
 (time histories), :mod:`~ringtire.plotting.modal` (frequency responses and modes),
 :mod:`~ringtire.plotting.contact` (road contact), :mod:`~ringtire.plotting.rolling` (Campbell diagrams,
 rolling), :mod:`~ringtire.plotting.study` (design studies), :mod:`~ringtire.plotting.fit` (fits to data),
-:mod:`~ringtire.plotting.common` (what they share). Everything public is importable from ``ringtire.plotting``.
+:mod:`~ringtire.plotting.rig` (rig tests), :mod:`~ringtire.plotting.common` (what they share). Everything
+public is importable from ``ringtire.plotting``.
 
 References
 ----------
@@ -49,6 +50,15 @@ from .dynamic import (
 )
 from .fit import fit_figure, plot_fit_data
 from .modal import modes_figure, plot_frequency_response, plot_frequency_table, plot_modes
+from .rig import (
+    plot_cleat_test,
+    plot_envelope_test,
+    plot_footprint_test,
+    plot_hub_transmissibility,
+    plot_modal_test,
+    plot_rig,
+    plot_vertical_test,
+)
 from .rolling import (
     CAMPBELL_FIGURE_MAX_HZ,
     campbell_figure,
@@ -113,6 +123,13 @@ __all__ = [
     "study_figure",
     "fit_figure",
     "plot_fit_data",
+    "plot_vertical_test",
+    "plot_footprint_test",
+    "plot_modal_test",
+    "plot_envelope_test",
+    "plot_cleat_test",
+    "plot_rig",
+    "plot_hub_transmissibility",
     "save_figure",
     "require_matplotlib",
     "auto_scale",
