@@ -1,0 +1,1 @@
+"""The design explorer (``ringtire explore``): a framework-free model of the app and its Panel page."""

@@ -1,0 +1,208 @@
+"""One user's exploration, without a page: the design, its views, the pinned reference and the background work.
+
+:class:`Session` is what the page calls: :meth:`Session.change` sets an input (validated by the case
+reader and solved; a refused value keeps the last good design and result and returns the message to show
+next to the input), :meth:`Session.pin` keeps the current design as the reference drawn in grey,
+:meth:`Session.case_file` / :meth:`Session.results_json` are the downloads and :meth:`Session.upload` reads
+a case file. The fast views are computed in the call; the slow ones (:func:`~ringtire.explore.views.rolling_view`)
+by a :class:`LatestOnly` runner in a background thread, a newer change cancelling the older computation.
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+import warnings
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..exceptions import ConvergenceError, ModelValidityWarning, ParameterError
+from ..io.case_writing import case_to_dict
+from ..io.documents import jsonable
+from ..io.results import contact_result_to_json
+from .design import Design, parse_upload
+from .views import NUMBERS, Cancelled, ContactView, RollingView, contact_view, rolling_view
+
+__all__ = ["Session", "LatestOnly", "Snapshot", "REFUSED"]
+
+#: What a change may raise and be a refused value rather than a broken page: the library's own errors and
+#: the numerical ones (as a design study counts a failed design).
+REFUSED = (ParameterError, ConvergenceError, ValueError, ArithmeticError)
+
+
+class LatestOnly:
+    """Runs one job at a time in a background thread; submitting a job cancels the one before it.
+
+    A job is ``fn(cancelled)``, with ``cancelled()`` true once a newer job has been submitted: the job checks
+    it between its steps and raises :class:`~ringtire.explore.views.Cancelled` to stop. ``on_done(result)``
+    is called (in the worker thread) only for the newest job; ``on_error(exc)`` likewise for its failures.
+    """
+
+    def __init__(self) -> None:
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="ringtire-explore")
+        self._lock = threading.Lock()
+        self._generation = 0
+        self.cancelled_jobs = 0  # jobs that stopped at a check because a newer one came
+
+    def submit(
+        self, fn: Callable[[Callable[[], bool]], Any], on_done: Callable[[Any], None],
+        on_error: Callable[[BaseException], None] | None = None,
+    ) -> Future:  # fmt: skip
+        with self._lock:
+            self._generation += 1
+            mine = self._generation
+
+        def stale() -> bool:
+            return self._generation != mine
+
+        def run() -> None:
+            if stale():  # replaced before it started
+                self.cancelled_jobs += 1
+                return
+            try:
+                result = fn(stale)
+            except Cancelled:
+                self.cancelled_jobs += 1
+                return
+            except Exception as err:  # reported to the newest job's owner, never lost in the thread
+                if not stale() and on_error is not None:
+                    on_error(err)
+                return
+            if not stale():
+                on_done(result)
+
+        return self._pool.submit(run)
+
+    @property
+    def generation(self) -> int:
+        return self._generation
+
+    def shutdown(self) -> None:
+        with self._lock:
+            self._generation += 1  # whatever runs is stale now
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _warned(fn: Callable[[Any], Any], arg: Any) -> tuple[Any, tuple[str, ...]]:
+    """``fn(arg)`` and the model's warnings it gave (each once, as one line)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ModelValidityWarning)
+        out = fn(arg)
+    lines = [" ".join(str(w.message).split()) for w in caught if issubclass(w.category, ModelValidityWarning)]
+    return out, tuple(dict.fromkeys(lines))
+
+
+@dataclass(frozen=True, eq=False)
+class Snapshot:
+    """A design and its views, as pinned for comparison."""
+
+    tables: dict[str, Any]
+    contact: ContactView
+    rolling: RollingView | None
+
+
+class Session:
+    """A user's exploration (see the module docstring). ``case_path``: the case file to start from (None: the
+    demo tire); when it does not load, the demo tire is shown and :attr:`notice` says why."""
+
+    def __init__(self, case_path: str | Path | None = None) -> None:
+        self.design, self.notice = Design.from_file(case_path)
+        #: The model's warnings on the present design (e.g. a deflection beyond the small-displacement range).
+        self.warnings: tuple[str, ...] = ()
+        self.contact: ContactView
+        self.contact, self.warnings = _warned(contact_view, self.design.case)
+        self.rolling: RollingView | None = None
+        self.rolling_error: str | None = None
+        self.reference: Snapshot | None = None
+        self.runner = LatestOnly()
+
+    # ------------------------------------------------------------------ changes
+    def change(self, key: str, value: Any) -> str | None:
+        """Set input ``key`` to ``value``: None when the design took it (the fast views are recomputed and
+        the slow ones are stale until :meth:`start_rolling` runs), else the message to show at the input."""
+        try:
+            case = self.design.candidate(key, value)
+            view, self.warnings = _warned(contact_view, case)
+        except REFUSED as err:
+            self.design.refuse(key, str(err))
+            return self.design.errors[key]
+        self.design.accept(key, case)
+        self.contact = view
+        self.rolling = None
+        self.rolling_error = None
+        return None
+
+    def upload(self, content: bytes, name: str) -> str | None:
+        """Replace the design by an uploaded case file: None, or the message why it was refused."""
+        try:
+            case = parse_upload(content, name)
+            probe = Design(case)
+            view, self.warnings = _warned(contact_view, probe.case)
+        except REFUSED as err:
+            return " ".join(str(err).split())
+        self.design.replace(probe.case)
+        self.contact = view
+        self.rolling = None
+        self.rolling_error = None
+        return None
+
+    def start_rolling(self, on_done: Callable[[RollingView | None], None]) -> Future:
+        """Compute the slow views of the present design in the background (cancelling any older run); then
+        :attr:`rolling` (or :attr:`rolling_error`) is set and ``on_done(view or None)`` is called, only
+        for the newest run."""
+        case, delta = self.design.case, self.contact.point[0]
+
+        def done(view: RollingView) -> None:
+            self.rolling, self.rolling_error = view, None
+            on_done(view)
+
+        def failed(err: BaseException) -> None:
+            self.rolling, self.rolling_error = None, " ".join(str(err).split())
+            on_done(None)
+
+        return self.runner.submit(lambda cancelled: rolling_view(case, delta, cancelled), done, failed)
+
+    # ------------------------------------------------------------------ compare
+    def pin(self) -> Snapshot:
+        """Keep the present design and its views as the reference."""
+        self.reference = Snapshot(self.design.tables(), self.contact, self.rolling)
+        return self.reference
+
+    def unpin(self) -> None:
+        self.reference = None
+
+    # ------------------------------------------------------------------ numbers and downloads
+    def numbers(self) -> dict[str, float]:
+        """The key numbers of the present design (SI; the slow ones once computed)."""
+        out = dict(self.contact.numbers)
+        if self.rolling is not None:
+            out.update(self.rolling.numbers)
+        return {k: out[k] for k in NUMBERS if k in out}
+
+    def case_file(self) -> str:
+        """The present design as the text of a case file."""
+        return self.design.to_toml()
+
+    def results_json(self) -> str:
+        """The present design's results as a JSON document: the key numbers with their units, the contact
+        (as ``ringtire contact --json`` writes it), the Campbell diagram when computed, and the design."""
+        doc: dict[str, Any] = {
+            "numbers": self.numbers(),
+            "units": {k: NUMBERS[k][0] for k in self.numbers()},
+            "contact": contact_result_to_json(self.contact.contact),
+            "force_deflection": {"deflection": self.contact.curve[0], "force_z": self.contact.curve[1]},
+            "case": case_to_dict(self.design.case),
+        }
+        if self.rolling is not None:
+            doc["campbell"] = {
+                "speed_m_s": self.rolling.speeds,
+                "forward_hz": self.rolling.forward,
+                "backward_hz": self.rolling.backward,
+            }
+        return json.dumps(jsonable(doc), indent=1, allow_nan=False)
+
+    def close(self) -> None:
+        self.runner.shutdown()
