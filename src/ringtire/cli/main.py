@@ -14,7 +14,7 @@ from .core import COMMANDS, EXIT_FAILED, EXIT_USAGE, check_arguments, check_case
 
 # The command groups register their commands on import, in the order of ``ringtire --help``.
 # isort: off
-from . import ring, road, rolling, study, demo  # noqa: F401
+from . import ring, road, rolling, study, demo, explore  # noqa: F401
 # isort: on
 
 __all__ = ["main", "build_parser", "Parser"]

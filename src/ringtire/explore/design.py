@@ -149,6 +149,8 @@ class Design:
         if path is None:
             return cls(), None
         try:
+            if Path(path).exists() and not Path(path).is_file():
+                raise ParameterError("not a regular file (a case file must be a TOML file)")
             return cls(parse_case(_completed(read_case(path)), str(path), base=Path(path).parent)), None
         except (ParameterError, OSError) as err:
             return cls(), f"{path}: could not be loaded, the demo tire is shown instead: {err}"
