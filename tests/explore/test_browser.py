@@ -1,0 +1,213 @@
+"""The explorer in a real headless browser: Debian's Chromium driven by Playwright (no browser download).
+
+One server (``ringtire explore --no-browser`` in a subprocess) for the module, a fresh page (a fresh
+session on the demo tire) per test. The numbers the page shows are compared with direct library calls.
+Screenshots of two designs are kept in ``tests/artifacts/`` (git-ignored); the redraw time of a change is
+measured in the browser, from the slider's release to the new number on the page, and printed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from ringtire.contact import solve_contact
+from ringtire.explore.design import Design
+from ringtire.io.config import read_case
+
+pytestmark = pytest.mark.slow
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts"
+#: The page shows 6 significant digits: a number agrees with the library's to half a unit of the 6th.
+SHOWN = 5e-6
+#: The longest wait for the page or a redraw [s] (a loaded 2-core machine; the measured times are printed).
+WAIT_MS = 20_000
+
+sync_api = pytest.importorskip("playwright.sync_api")
+pytest.importorskip("panel")
+if not CHROMIUM.exists():
+    if os.environ.get("CI"):
+        raise RuntimeError(f"{CHROMIUM} is missing: .ci/run installs Debian's chromium")
+    pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)", allow_module_level=True)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    port = _free_port()
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[2] / "src"))
+    log = tmp_path_factory.mktemp("explore") / "server.log"
+    started = time.perf_counter()
+    with open(log, "w") as sink:  # a file, not a pipe: the server's request log must never block it
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "ringtire", "explore", "--no-browser", "--port", str(port)],
+            stdout=sink, stderr=subprocess.STDOUT, text=True, env=env,
+        )  # fmt: skip
+    url = f"http://127.0.0.1:{port}/"
+    for _ in range(600):
+        if log.read_text().strip() or proc.poll() is not None:
+            break
+        time.sleep(0.05)
+    first = log.read_text().splitlines()[0]
+    assert first.strip() == f"ringtire explore: {url} (Ctrl-C stops the server)", first
+    for _ in range(600):  # listening (a GET would open a session of its own)
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=1).close()
+            break
+        except OSError:
+            time.sleep(0.05)
+    yield url, started
+    proc.terminate()
+    proc.wait(10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_api.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=str(CHROMIUM), args=["--no-sandbox"])
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def page(browser, server):
+    url, _ = server
+    ctx = browser.new_context(viewport={"width": 1500, "height": 1150}, accept_downloads=True)
+    pg = ctx.new_page()
+    pg.goto(url)
+    pg.wait_for_selector("#rt-num-vertical_stiffness", timeout=WAIT_MS)
+    pg.wait_for_selector(".rt-foundation-k-r-slider .noUi-handle", timeout=WAIT_MS)
+    pg.wait_for_load_state("networkidle")
+    yield pg
+    ctx.close()
+
+
+def _number(page, name: str) -> float:
+    return float(page.locator(f"#rt-num-{name}").inner_text())
+
+
+def _wait_change(page, name: str, old: str) -> float:
+    """Wait until number ``name`` no longer reads ``old``; the time it took [ms]."""
+    return _until(page, lambda: page.locator(f"#rt-num-{name}").inner_text() not in (old, "—", "computing…"))
+
+
+def _until(page, condition) -> float:
+    """Poll ``condition()`` (Playwright's locators see into Panel's shadow roots, document.querySelector does
+    not) every 10 ms until it holds; the time it took [ms]."""
+    t = time.perf_counter()
+    while not condition():
+        if time.perf_counter() - t > WAIT_MS / 1e3:
+            raise AssertionError(f"not within {WAIT_MS} ms")
+        page.wait_for_timeout(10)
+    return 1e3 * (time.perf_counter() - t)
+
+
+def _type(page, key_class: str, text: str) -> None:
+    box = page.locator(f".{key_class} input").first
+    box.fill(text)
+    box.press("Enter")
+
+
+def test_page_loads_with_the_demo_tire(browser, server):
+    url, started = server
+    ctx = browser.new_context()
+    pg = ctx.new_page()
+    t = time.perf_counter()
+    pg.goto(url)
+    pg.wait_for_selector("#rt-num-vertical_stiffness", timeout=WAIT_MS)
+    print(f"\npage ready {time.perf_counter() - t:.2f} s after the request, "
+          f"{time.perf_counter() - started:.2f} s after the command (server start included)")  # fmt: skip
+    demo = Design().case
+    res = solve_contact(demo.tire, demo.road, **demo.contact_kwargs())
+    assert _number(pg, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
+    assert "demo tire" in pg.locator(".rt-source").first.inner_text()
+    ctx.close()
+
+
+def test_k_r_slider_gives_the_stiffness_of_a_direct_solve(page):
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    handle = page.locator(".rt-foundation-k-r-slider .noUi-handle").first
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 25, y, steps=5)  # a drag to the right: a stiffer foundation
+    t = time.perf_counter()
+    page.mouse.up()  # the release sets the value
+    ms = _wait_change(page, "vertical_stiffness", old)
+    k_r = float(page.locator(".rt-foundation-k-r input").first.input_value())
+    assert k_r > 1e5
+    demo = Design().case
+    tire = dataclasses.replace(demo.tire, foundation=dataclasses.replace(demo.tire.foundation, k_r=k_r))
+    res = solve_contact(tire, demo.road, **demo.contact_kwargs())
+    _until(page, lambda: abs(_number(page, "vertical_stiffness") / (res.force[1] / res.deflection) - 1) < SHOWN)
+    total = 1e3 * (time.perf_counter() - t)
+    assert _number(page, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
+    server_ms = float(page.locator(".rt-redraw-ms").first.inner_text())
+    print(f"\nredraw after a k_r slider move: the new number {ms:.0f} ms after the release (k_r = {k_r:g} N/m/rad, "
+          f"its stiffness checked {total:.0f} ms after it); server-side change + views {server_ms:.0f} ms")  # fmt: skip
+
+
+def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
+    kept = page.locator("#rt-num-vertical_stiffness").inner_text()
+    t = time.perf_counter()
+    _type(page, "rt-ring-thickness", "-5 mm")
+    error = page.locator(".rt-ring-thickness-error").first
+    _until(page, lambda: "must be > 0" in error.inner_text())
+    print(f"\nerror shown {1e3 * (time.perf_counter() - t):.0f} ms after Enter")
+    assert re.search(r"Ring\.thickness = -0\.005 m: must be > 0", error.inner_text())
+    assert page.locator("#rt-num-vertical_stiffness").inner_text() == kept
+    _type(page, "rt-ring-thickness", "22 mm")  # a good value clears it
+    _wait_change(page, "vertical_stiffness", kept)
+    assert "must be" not in error.inner_text()
+
+
+def test_downloaded_case_file_reads_back_to_the_same_tire(page, tmp_path):
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    _type(page, "rt-foundation-k-r", "1.5e5")
+    _wait_change(page, "vertical_stiffness", old)
+    with page.expect_download(timeout=WAIT_MS) as info:
+        page.locator(".rt-download-case button, .rt-download-case a").first.click()
+    path = tmp_path / "design.toml"
+    info.value.save_as(path)
+    back = read_case(path)
+    expected = Design()
+    expected.accept("foundation.k_r", expected.candidate("foundation.k_r", 1.5e5))
+    assert back.tire == expected.case.tire and back.road == expected.case.road
+    assert back.contact == expected.case.contact
+
+
+def test_screenshots_of_two_designs(page, tmp_path):
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.wait_for_selector("#rt-num-critical_speed", timeout=WAIT_MS)
+    first = ARTIFACTS / "explore_demo.png"
+    page.locator(".rt-pin button").first.click()  # the demo tire as the grey reference
+    page.wait_for_timeout(300)
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    page.screenshot(path=str(first), full_page=True)
+    _type(page, "rt-foundation-k-r", "2.5e5")
+    _wait_change(page, "vertical_stiffness", old)
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    page.locator(".rt-road-type select").first.select_option("flat")
+    _wait_change(page, "vertical_stiffness", old)
+    _until(page, lambda: page.locator("#rt-num-critical_speed").inner_text() not in ("—", "computing…"))
+    second = ARTIFACTS / "explore_stiff_flat.png"
+    page.screenshot(path=str(second), full_page=True)
+    for f in (first, second):
+        assert f.stat().st_size > 20_000  # a drawn page, not a blank one
+        shutil.copy(f, tmp_path / f.name)
