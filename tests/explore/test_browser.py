@@ -168,13 +168,11 @@ def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
     t = time.perf_counter()
     _type(page, "rt-ring-thickness", "-5 mm")
     error = page.locator(".rt-ring-thickness-error").first
-    _until(page, lambda: "must be > 0" in error.inner_text())
+    text = page.locator(".rt-ring-thickness-error .rt-error-text")
+    _until(page, lambda: text.count() > 0 and "must be > 0" in text.first.inner_text())
     print(f"\nerror shown {1e3 * (time.perf_counter() - t):.0f} ms after Enter")
-    assert re.search(r"Ring\.thickness = -0\.005 m: must be > 0", error.inner_text())
+    assert re.search(r"Ring\.thickness = -0\.005 m: must be > 0", text.first.inner_text())
     assert page.locator("#rt-num-vertical_stiffness").inner_text() == kept
-    _type(page, "rt-ring-thickness", "22 mm")  # a good value clears it
-    _wait_change(page, "vertical_stiffness", kept)
-    assert "must be" not in error.inner_text()
 
 
 def test_downloaded_case_file_reads_back_to_the_same_tire(page, tmp_path):

@@ -10,6 +10,7 @@ busy indicator, and are handed to the page on Bokeh's next tick.
 
 from __future__ import annotations
 
+import html
 import io
 import math
 import time
@@ -43,6 +44,11 @@ def _fmt(value: float | None) -> str:
     if value is None or not math.isfinite(value):
         return "—" if value is None or math.isnan(value) else "none below the search bound"
     return f"{value:.6g}"
+
+
+def _error_html(message: str | None) -> str:
+    """An input's error line (a span the page's tests find inside the pane's shadow root)."""
+    return "" if not message else f"<span class='rt-error-text'>{html.escape(message)}</span>"
 
 
 def _numbers_html(numbers: dict[str, float], reference: dict[str, float] | None, busy: bool) -> str:
@@ -120,7 +126,7 @@ class Page:
             return
         started = time.perf_counter()
         message = self.session.change(key, value)
-        self.errors[key].object = "" if message is None else message
+        self.errors[key].object = _error_html(message)
         if message is None:
             self._sync_inputs()
             self.draw_contact()
@@ -293,7 +299,7 @@ class Page:
         if not event.new:
             return
         message = self.session.upload(event.new, self.upload_widget.filename or "upload.toml")
-        self.upload_error.object = message or ""
+        self.upload_error.object = _error_html(message)
         if message is None:
             self._sync_inputs()
             self.draw_contact()
