@@ -129,10 +129,21 @@ class Page:
         self.errors[key].object = _error_html(message)
         if message is None:
             self._sync_inputs()
-            self.draw_contact()
-            self.start_rolling()
+            self._on_doc(self._redraw)
         self.notice.object = self._notice_html()
         self.status.object = f"<span class='rt-redraw-ms'>{1e3 * (time.perf_counter() - started):.0f}</span> ms"
+
+    def _redraw(self) -> None:
+        self.draw_contact()
+        self.start_rolling()
+
+    def _on_doc(self, fn: Any) -> None:
+        """Run ``fn`` holding the document's lock: a watcher may run outside it (Panel dispatches some
+        asynchronously), and the figures' sources are plain Bokeh models that must change under it."""
+        if self.doc is not None and self.doc.session_context is not None:
+            self.doc.add_next_tick_callback(fn)
+        else:
+            fn()
 
     def _sync_inputs(self) -> None:
         """Show every input's present value (a mode switch changes two; a unit string becomes SI)."""
@@ -302,8 +313,7 @@ class Page:
         self.upload_error.object = _error_html(message)
         if message is None:
             self._sync_inputs()
-            self.draw_contact()
-            self.start_rolling()
+            self._on_doc(self._redraw)
         self.notice.object = self._notice_html()
 
     def layout(self) -> pn.viewable.Viewable:
