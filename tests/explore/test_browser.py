@@ -117,6 +117,28 @@ def _until(page, condition) -> float:
     return 1e3 * (time.perf_counter() - t)
 
 
+#: In the page: the time from the next mouse release or key press to the moment number ``id`` shows a new text,
+#: by requestAnimationFrame (each frame, ~16 ms), the elements found through Panel's shadow roots.
+_REDRAW_TIMER = """id => {
+  const find = (root) => {
+    const hit = root.getElementById ? root.getElementById(id) : root.querySelector('#' + id);
+    if (hit) return hit;
+    for (const el of root.querySelectorAll('*')) { if (el.shadowRoot) { const f = find(el.shadowRoot); if (f) return f; } }
+    return null;
+  };
+  window.__redraw = new Promise(resolve => {
+    const start = (e) => {
+      const t0 = performance.now(), old = find(document).innerText;
+      document.removeEventListener('mouseup', start, true); document.removeEventListener('keydown', start, true);
+      const tick = () => { const el = find(document); if (el && el.innerText !== old) resolve(performance.now() - t0);
+                           else requestAnimationFrame(tick); };
+      requestAnimationFrame(tick);
+    };
+    document.addEventListener('mouseup', start, true); document.addEventListener('keydown', start, true);
+  });
+}"""
+
+
 def _type(page, key_class: str, text: str) -> None:
     box = page.locator(f".{key_class} input").first
     box.fill(text)
@@ -147,9 +169,11 @@ def test_k_r_slider_gives_the_stiffness_of_a_direct_solve(page):
     page.mouse.move(x, y)
     page.mouse.down()
     page.mouse.move(x + 25, y, steps=5)  # a drag to the right: a stiffer foundation
+    page.evaluate(_REDRAW_TIMER, "rt-num-vertical_stiffness")
     t = time.perf_counter()
     page.mouse.up()  # the release sets the value
-    ms = _wait_change(page, "vertical_stiffness", old)
+    _wait_change(page, "vertical_stiffness", old)
+    ms = page.evaluate("() => window.__redraw")
     k_r = float(page.locator(".rt-foundation-k-r input").first.input_value())
     assert k_r > 1e5
     demo = Design().case
@@ -159,7 +183,7 @@ def test_k_r_slider_gives_the_stiffness_of_a_direct_solve(page):
     total = 1e3 * (time.perf_counter() - t)
     assert _number(page, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
     server_ms = float(page.locator(".rt-redraw-ms").first.inner_text())
-    print(f"\nredraw after a k_r slider move: the new number {ms:.0f} ms after the release (k_r = {k_r:g} N/m/rad, "
+    print(f"\nredraw after a k_r slider move: the new number {ms:.0f} ms after the release (in the browser) (k_r = {k_r:g} N/m/rad, "
           f"its stiffness checked {total:.0f} ms after it); server-side change + views {server_ms:.0f} ms")  # fmt: skip
 
 
@@ -173,6 +197,11 @@ def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
     print(f"\nerror shown {1e3 * (time.perf_counter() - t):.0f} ms after Enter")
     assert re.search(r"Ring\.thickness = -0\.005 m: must be > 0", text.first.inner_text())
     assert page.locator("#rt-num-vertical_stiffness").inner_text() == kept
+    page.evaluate(_REDRAW_TIMER, "rt-num-vertical_stiffness")
+    _type(page, "rt-ring-thickness", "22 mm")  # a good value clears the error
+    _wait_change(page, "vertical_stiffness", kept)
+    print(f"redraw after a typed value: {page.evaluate('() => window.__redraw'):.0f} ms from Enter (in the browser)")
+    _until(page, lambda: text.count() == 0)
 
 
 def test_downloaded_case_file_reads_back_to_the_same_tire(page, tmp_path):

@@ -29,6 +29,8 @@ from .views import NUMBERS, ContactView, RollingView
 __all__ = ["build_page", "serve", "css_class"]
 
 GREY = "#9a9a9a"
+#: Delay between a redraw and the start of the slow views' background run [ms].
+SLOW_DELAY_MS = 150
 COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2")
 #: Display units of the key numbers: name -> (factor from SI, unit shown).
 SHOWN = {"contact_length": (1e3, "mm"), "deflection": (1e3, "mm"), "peak_pressure": (1e-3, "kPa"),
@@ -134,8 +136,15 @@ class Page:
         self.status.object = f"<span class='rt-redraw-ms'>{1e3 * (time.perf_counter() - started):.0f}</span> ms"
 
     def _redraw(self) -> None:
+        """Redraw the contact views now and start the slow ones a moment later: the background run holds
+        Python's lock for much of its time, and the redraw must first be on its way to the browser (a slider
+        dragged on starts each run anew anyway, cancelling the last)."""
         self.draw_contact()
-        self.start_rolling()
+        self._mark_busy()
+        if self.doc is not None and self.doc.session_context is not None:
+            self.doc.add_timeout_callback(self.start_rolling, SLOW_DELAY_MS)
+        else:
+            self.start_rolling()
 
     def _on_doc(self, fn: Any) -> None:
         """Run ``fn`` holding the document's lock: a watcher may run outside it (Panel dispatches some
@@ -258,11 +267,14 @@ class Page:
         ) + "".join(f"<p>{n}</p>" for n in (self.session.rolling.notes if self.session.rolling else ()))
 
     # ---------------------------------------------------------------- slow views
-    def start_rolling(self) -> None:
+    def _mark_busy(self) -> None:
         self.spinner.value = True
         self.src["forward"].data = {"xs": [], "ys": [], "color": []}
         self.src["backward"].data = {"xs": [], "ys": [], "color": []}
         self.critical.visible = False
+
+    def start_rolling(self) -> None:
+        self._mark_busy()
 
         def done(view: RollingView | None) -> None:  # in the worker thread: hand over to Bokeh's loop
             if self.doc is not None:
