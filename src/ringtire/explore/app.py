@@ -81,9 +81,9 @@ class Page:
         self.errors: dict[str, pn.pane.HTML] = {}
         self.sliders: dict[str, pn.widgets.FloatSlider] = {}
         self.notice = pn.pane.HTML(self._notice_html(), css_classes=["rt-notice"], sizing_mode="stretch_width")
-        self.status = pn.pane.HTML("", css_classes=["rt-status"])
+        self.status = pn.pane.HTML("", css_classes=["rt-status"], width=90, height=24)  # fixed sizes: no re-layout
         self.spinner = pn.indicators.LoadingSpinner(value=False, size=24, name="rolling views")
-        self.numbers = pn.pane.HTML("", css_classes=["rt-numbers-pane"], width=460)
+        self.numbers = pn.pane.HTML("", css_classes=["rt-numbers-pane"], width=460, height=420)
         self._make_figures()
         self.controls = pn.Column(*[self._input(spec) for spec in INPUTS], width=300, scroll=True, height=900)
         self.draw_contact()
@@ -128,12 +128,19 @@ class Page:
             return
         started = time.perf_counter()
         message = self.session.change(key, value)
-        self.errors[key].object = _error_html(message)
-        if message is None:
-            self._sync_inputs()
-            self._on_doc(self._redraw)
-        self.notice.object = self._notice_html()
-        self.status.object = f"<span class='rt-redraw-ms'>{1e3 * (time.perf_counter() - started):.0f}</span> ms"
+        self._on_doc(lambda: self._show_change(key, message, started))
+
+    def _show_change(self, key: str, message: str | None, started: float) -> None:
+        """Every widget and source the change touches, sent to the browser as one patch (``pn.io.hold``)."""
+        with pn.io.hold(self.doc):
+            if key in self.errors:
+                self.errors[key].object = _error_html(message)
+            if message is None:
+                self._sync_inputs()
+                self._redraw()
+            self.notice.object = self._notice_html()
+            ms = 1e3 * (time.perf_counter() - started)
+            self.status.object = f"<span class='rt-redraw-ms'>{ms:.0f}</span> ms"
 
     def _redraw(self) -> None:
         """Redraw the contact views now and start the slow ones a moment later: the background run holds
@@ -162,15 +169,18 @@ class Page:
             for spec in INPUTS:
                 value = design.value(spec.key)
                 widget = self.widgets[spec.key]
+                changes: list[tuple[Any, str, Any]] = []
                 if spec.choices is None:
-                    widget.value = self._text(value)
-                    self.sliders[spec.key].value = self._clip(spec, value)
-                    widget.disabled = self._disabled(spec.key)
-                    self.sliders[spec.key].disabled = widget.disabled
+                    off, slider = self._disabled(spec.key), self.sliders[spec.key]
+                    changes += [(widget, "value", self._text(value)), (widget, "disabled", off),
+                                (slider, "value", self._clip(spec, value)), (slider, "disabled", off)]  # fmt: skip
                 else:
-                    widget.value = value
+                    changes.append((widget, "value", value))
                 if spec.key not in design.errors:
-                    self.errors[spec.key].object = ""
+                    changes.append((self.errors[spec.key], "object", ""))
+                for target, name, new in changes:  # only what changed: each change is a message to the browser
+                    if getattr(target, name) != new:
+                        setattr(target, name, new)
         finally:
             self._syncing = False
 
@@ -324,8 +334,7 @@ class Page:
         message = self.session.upload(event.new, self.upload_widget.filename or "upload.toml")
         self.upload_error.object = _error_html(message)
         if message is None:
-            self._sync_inputs()
-            self._on_doc(self._redraw)
+            self._on_doc(lambda: self._show_change("upload", None, time.perf_counter()))
         self.notice.object = self._notice_html()
 
     def layout(self) -> pn.viewable.Viewable:
