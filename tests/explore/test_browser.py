@@ -9,6 +9,7 @@ measured in the browser, from the slider's release to the new number on the page
 from __future__ import annotations
 
 import dataclasses
+import json
 import os
 import re
 import shutil
@@ -204,7 +205,7 @@ def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
     _until(page, lambda: text.count() == 0)
 
 
-def test_downloaded_case_file_reads_back_to_the_same_tire(page, tmp_path):
+def test_case_file_and_results_download_and_upload(page, tmp_path):
     old = page.locator("#rt-num-vertical_stiffness").inner_text()
     _type(page, "rt-foundation-k-r", "1.5e5")
     _wait_change(page, "vertical_stiffness", old)
@@ -217,6 +218,23 @@ def test_downloaded_case_file_reads_back_to_the_same_tire(page, tmp_path):
     expected.accept("foundation.k_r", expected.candidate("foundation.k_r", 1.5e5))
     assert back.tire == expected.case.tire and back.road == expected.case.road
     assert back.contact == expected.case.contact
+    with page.expect_download(timeout=WAIT_MS) as info:
+        page.locator(".rt-download-results button, .rt-download-results a").first.click()
+    doc = json.loads(Path(info.value.path()).read_text())
+    res = solve_contact(back.tire, back.road, **back.contact_kwargs())
+    assert doc["numbers"]["vertical_stiffness"] == pytest.approx(res.force[1] / res.deflection, rel=1e-12)
+    assert doc["units"]["vertical_stiffness"] == "N/m"
+    # ... and a case file uploaded (on the same page: a fresh page costs seconds) becomes the design.
+    other = Design()
+    other.accept("ring.radius", other.candidate("ring.radius", 0.35))
+    path = tmp_path / "other.toml"
+    path.write_text(other.to_toml(), encoding="utf-8")
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    page.locator(".rt-upload input[type=file]").first.set_input_files(str(path))
+    _wait_change(page, "vertical_stiffness", old)
+    res = solve_contact(other.case.tire, other.case.road, **other.case.contact_kwargs())
+    assert _number(page, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
+    assert float(page.locator(".rt-ring-radius input").first.input_value()) == 0.35
 
 
 def test_screenshots_of_two_designs(page, tmp_path):
