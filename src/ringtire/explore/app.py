@@ -370,6 +370,7 @@ def build_page(case_path: str | Path | None = None) -> pn.viewable.Viewable:
 def serve(case_path: str | Path | None, *, host: str, port: int, show: bool) -> None:
     """Serve the page until interrupted (Ctrl-C)."""
     pn.extension(notifications=False)
+    Session(case_path).close()  # loads the compiled kernels and computes the first views before the first page
     pn.serve(
         {"/": lambda: build_page(case_path)}, address=host, port=port, show=show, title="ringtire explore",
         websocket_origin=[f"{host}:{port}", f"localhost:{port}", f"127.0.0.1:{port}"], print_url=False,

@@ -95,6 +95,21 @@ def _warned(fn: Callable[[Any], Any], arg: Any) -> tuple[Any, tuple[str, ...]]:
     return out, tuple(dict.fromkeys(lines))
 
 
+#: The first views of the last few starting designs, by their case-file text: every new page of a server starts
+#: from the same case, and the views are immutable (shared between sessions, never changed).
+_FIRST_VIEWS: dict[str, tuple[ContactView, tuple[str, ...]]] = {}
+_FIRST_VIEWS_KEPT = 4
+
+
+def _first_views(design: Design) -> tuple[ContactView, tuple[str, ...]]:
+    key = design.to_toml()
+    if key not in _FIRST_VIEWS:
+        if len(_FIRST_VIEWS) >= _FIRST_VIEWS_KEPT:
+            _FIRST_VIEWS.pop(next(iter(_FIRST_VIEWS)))
+        _FIRST_VIEWS[key] = _warned(contact_view, design.case)
+    return _FIRST_VIEWS[key]
+
+
 @dataclass(frozen=True, eq=False)
 class Snapshot:
     """A design and its views, as pinned for comparison."""
@@ -113,7 +128,7 @@ class Session:
         #: The model's warnings on the present design (e.g. a deflection beyond the small-displacement range).
         self.warnings: tuple[str, ...] = ()
         self.contact: ContactView
-        self.contact, self.warnings = _warned(contact_view, self.design.case)
+        self.contact, self.warnings = _first_views(self.design)
         self.rolling: RollingView | None = None
         self.rolling_error: str | None = None
         self.reference: Snapshot | None = None
