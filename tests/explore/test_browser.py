@@ -192,7 +192,7 @@ def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
     kept = page.locator("#rt-num-vertical_stiffness").inner_text()
     t = time.perf_counter()
     _type(page, "rt-ring-thickness", "-5 mm")
-    error = page.locator(".rt-ring-thickness-error").first
+    page.locator(".rt-ring-thickness-error").first.wait_for()
     text = page.locator(".rt-ring-thickness-error .rt-error-text")
     _until(page, lambda: text.count() > 0 and "must be > 0" in text.first.inner_text())
     print(f"\nerror shown {1e3 * (time.perf_counter() - t):.0f} ms after Enter")

@@ -129,7 +129,12 @@ def test_toml_writer_round_trips_the_example_cases(tmp_path):
         out.write_text(case_to_toml(case), encoding="utf-8")
         back = read_case_again(out)
         assert (back.tire, back.loads, back.road, back.contact, back.time, back.solver) == (
-            case.tire, case.loads, case.road, case.contact, case.time, case.solver
+            case.tire,
+            case.loads,
+            case.road,
+            case.contact,
+            case.time,
+            case.solver,
         ), f.name
 
 

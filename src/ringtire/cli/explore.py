@@ -35,7 +35,9 @@ def check_port(host: str, port: int) -> None:
             probe.bind(address)
         except OSError as err:
             if err.errno == errno.EADDRINUSE:
-                raise ParameterError(f"--port {port}: port {port} is in use on {host}; choose another with --port") from None
+                raise ParameterError(
+                    f"--port {port}: port {port} is in use on {host}; choose another with --port"
+                ) from None
             raise ParameterError(f"--host {host} --port {port}: cannot listen there ({err.strerror})") from None
 
 
@@ -43,9 +45,17 @@ def check_port(host: str, port: int) -> None:
     "explore",
     "a design explorer in the browser: sliders for the ring, foundation, tread and operating point; the deformed "
     "ring, contact pressure, force-deflection curve, Campbell diagram and key numbers (needs ringtire[app])",
-    arg("case_file", nargs="?", type=Path, default=None, metavar="CASE.toml",
-        help="case file to start from (default: the demo tire; one that does not load shows the demo tire and why)"),
-    arg("--port", type=int, default=DEFAULT_PORT, check=Range(low=1, high=65535), help=f"port (default {DEFAULT_PORT})"),
+    arg(
+        "case_file",
+        nargs="?",
+        type=Path,
+        default=None,
+        metavar="CASE.toml",
+        help="case file to start from (default: the demo tire; one that does not load shows the demo tire and why)",
+    ),
+    arg(
+        "--port", type=int, default=DEFAULT_PORT, check=Range(low=1, high=65535), help=f"port (default {DEFAULT_PORT})"
+    ),
     arg("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, this machine only)"),
     arg("--no-browser", action="store_true", help="do not open a browser; only print the address"),
 )
@@ -55,7 +65,7 @@ def cmd_explore(args: argparse.Namespace) -> int:
     try:
         from ..explore.app import serve
     except ImportError as err:
-        raise ImportError(f"ringtire explore needs Panel: pip install \"ringtire[app]\" ({err})") from None
+        raise ImportError(f'ringtire explore needs Panel: pip install "ringtire[app]" ({err})') from None
     shown = f"[{args.host}]" if ":" in args.host else args.host
     out(f"ringtire explore: http://{shown}:{args.port}/ (Ctrl-C stops the server)")
     sys.stdout.flush()

@@ -272,9 +272,11 @@ class Page:
         if ref is not None:
             ref_numbers = dict(ref.contact.numbers, **(ref.rolling.numbers if ref.rolling else {}))
         busy = self.spinner.value
-        self.numbers.object = _numbers_html(self.session.numbers(), ref_numbers, busy) + (
-            f"<p class='rt-rolling-note'>{self.session.rolling_error}</p>" if self.session.rolling_error else ""
-        ) + "".join(f"<p>{n}</p>" for n in (self.session.rolling.notes if self.session.rolling else ()))
+        self.numbers.object = (
+            _numbers_html(self.session.numbers(), ref_numbers, busy)
+            + (f"<p class='rt-rolling-note'>{self.session.rolling_error}</p>" if self.session.rolling_error else "")
+            + "".join(f"<p>{n}</p>" for n in (self.session.rolling.notes if self.session.rolling else ()))
+        )
 
     # ---------------------------------------------------------------- slow views
     def _mark_busy(self) -> None:
