@@ -79,8 +79,8 @@ def test_random_designs_solve_or_refuse_with_a_reason(contact):
 #: on a machine loaded by other work (was 40 failed, 2.7 %, before the static solver ran its dense fallbacks on
 #: one BLAS thread). The target of the issue (99.9 %, none over 1 s) is not met yet.
 MANY_GAP = pytest.mark.xfail(
-    reason="random designs: 0.2 % of static designs still fail (stiff foundations at the round-off floor) and some "
-    "take over 1 s; the 99.9 % target is open",
+    reason="random designs: the 99.9 % target is open (on larger samples 0.2 % of static designs, stiff foundations "
+    "at the round-off floor, and 0.5 % of contact designs still fail; some take over 1 s)",
     strict=False,
 )
 
