@@ -18,7 +18,7 @@ from ..exceptions import ParameterError
 from .case import Case
 from .case_writing import case_to_dict
 
-__all__ = ["case_to_toml", "toml_value"]
+__all__ = ["case_to_toml", "tables_to_toml", "toml_value"]
 
 _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
 
@@ -84,8 +84,14 @@ def case_to_toml(case: Case, theta: Any = None) -> str:
     ``theta`` [rad]: where loads without a table form are sampled (see
     :func:`~ringtire.io.case_writing.load_to_dict`).
     """
-    lines = ["# ringtire case file (SI units), written by ringtire", ""]
-    for name, value in case_to_dict(case, theta).items():
+    return tables_to_toml(case_to_dict(case, theta), "ringtire case file (SI units), written by ringtire")
+
+
+def tables_to_toml(tables: Mapping[str, Any], header: str = "") -> str:
+    """The text of a case file with the sections ``tables`` (a mapping with the TOML structure, as
+    :func:`~ringtire.io.case_writing.case_to_dict` gives or a case file holds); ``header`` as comment lines."""
+    lines = [f"# {line}" for line in header.splitlines()] + ([""] if header else [])
+    for name, value in tables.items():
         if isinstance(value, Mapping):
             if name == "materials":  # [materials.NAME]: one table per material, no [materials] of its own
                 for material, table in value.items():
