@@ -143,3 +143,14 @@ def test_absurd_harmonics_are_refused():
 
     with pytest.raises(ParameterError, match=r"StaticOptions\.harmonics = 10+: must be <= 100000"):
         StaticOptions(harmonics=10**30)
+
+
+def test_checked_options_are_cached_by_type_as_well_as_value():
+    """The solvers validate options once per distinct set; 1 and True are equal keys but only 1 is valid."""
+    from ringtire.solvers.options import StaticOptions, checked
+
+    assert checked(StaticOptions, harmonics=1) is checked(StaticOptions, harmonics=1)
+    with pytest.raises(ParameterError, match=r"StaticOptions\.harmonics = True"):
+        checked(StaticOptions, harmonics=True)
+    with pytest.raises(ParameterError, match=r"StaticOptions\.harmonics = \[1\]"):
+        checked(StaticOptions, harmonics=[1])  # unhashable: validated directly, same message

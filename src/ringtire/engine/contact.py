@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import cho_factor, cho_solve, lu_factor, lu_solve
+from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 
 from ..exceptions import ConvergenceError, EquilibriumError
 from . import energy
@@ -65,7 +65,7 @@ def solve_sets(
     entry = cache.get(key)
     if entry is None:
         a_ii = op.block(act, act)
-        a_ii[np.diag_indices_from(a_ii)] += 1.0 / pb.k_t
+        a_ii.flat[:: act.size + 1] += 1.0 / pb.k_t
         fac = y = h_ic = None
         if cidx.size:
             # Eq. C: (I − Ĥ_CC) f_C + Ĥ_CI P_I = law(w_lin)_C + β; Eq. I: −H_IC f_C + (H_II + I/K_t) P_I = w_lin,I − g0_I.
@@ -98,20 +98,25 @@ def solve_sets(
 
 def _factor_block(a: NDArray[np.float64], symmetric: bool) -> tuple[str, Any]:
     """Factorisation of the contact set's matrix: Cholesky when symmetric (undamped), LU otherwise."""
-    try:
-        if symmetric:
-            return ("cholesky", cho_factor(a, lower=True, check_finite=False))
-        return ("lu", lu_factor(a, check_finite=False))
-    except np.linalg.LinAlgError:
+    if symmetric:
+        c, info = dpotrf(a, lower=True, clean=False)
+        fac = ("cholesky", c)
+    else:
+        lu, piv, info = dgetrf(a)
+        fac = ("lu", (lu, piv))
+        info = info or int(not np.all(np.diag(lu) != 0))
+    if info != 0:
         raise EquilibriumError(
             f"contact: the {a.shape[0]} contact points' matrix (H_II + I/K_t + coupling) is not positive definite: "
             "the reduced foundation and the contact set do not hold the ring"
-        ) from None
+        )
+    return fac
 
 
 def _solve_factored(fac: tuple[str, Any], b: NDArray[np.float64]) -> NDArray[np.float64]:
     kind, data = fac
-    return cho_solve(data, b) if kind == "cholesky" else lu_solve(data, b, check_finite=False)
+    x, _ = dpotrs(data, b, lower=True) if kind == "cholesky" else dgetrs(*data, b)
+    return x
 
 
 def contact_state(pb: ContactProblem, f: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..exceptions import ConvergenceError, EquilibriumError
+from ..model.harmonics import grid_trig
 from . import energy
 from .operator import GridOperator
 
@@ -190,7 +191,7 @@ def check_support(foundation: object, theta: NDArray[np.float64], reduced: NDArr
     active = ~reduced
     wq = 2 * np.pi / theta.size
     weight = np.where(active, 1.0, foundation.law.retained)  # type: ignore[attr-defined]  # a reduced spring keeps this
-    s, c = np.sin(theta), np.cos(theta)
+    s, c = grid_trig(theta.size)
     # The translation stiffness k_r wq Σ weight [[s², −sc], [−sc, c²]]; its smaller eigenvalue in closed form.
     a, b, d = float(weight @ (s * s)), float(weight @ (s * c)), float(weight @ (c * c))
     lowest = k_r * wq * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))

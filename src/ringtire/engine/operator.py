@@ -23,8 +23,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lu_factor, lu_solve
-from scipy.linalg.lapack import dpotrf, dpotrs
+from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 
 from ..model.ring import UR, compliance
 from .laws import FoundationLaw
@@ -96,7 +95,12 @@ class GridOperator:
         self.symmetric = self.gamma == 0 and not np.any(np.imag(self.transfer))
         # First columns of the circulants H and Ĥ = (α + γ∂θ)H: H[i, j] = h[(i − j) mod m].
         self.kernel = np.fft.irfft(self.transfer, self.m)
-        self.slope_kernel = np.fft.irfft(self.slope_transfer, self.m)
+        if self.gamma == 0:
+            self.slope_kernel = self.alpha * self.kernel
+        else:
+            self.slope_kernel = np.fft.irfft(self.slope_transfer, self.m)
+        # Each kernel twice over: h[i − j + m] needs no modulo (6× faster than the modulo for a block).
+        self._doubled = {False: np.concatenate([self.kernel] * 2), True: np.concatenate([self.slope_kernel] * 2)}
 
     def reduced(self, w: NDArray[np.float64]) -> NDArray[np.bool_]:
         """The reduced (collapsed or slack) set of the springs at displacement ``w``."""
@@ -118,8 +122,7 @@ class GridOperator:
 
     def block(self, rows: NDArray[np.intp], cols: NDArray[np.intp], *, slope: bool = False) -> NDArray[np.float64]:
         """H (or Ĥ = (α + γ∂θ)H) restricted to grid rows × cols."""
-        kern = self.slope_kernel if slope else self.kernel
-        return kern[(rows[:, None] - cols[None, :]) % self.m]
+        return np.take(self._doubled[slope], (rows + self.m)[:, None] - cols[None, :])
 
     def factor(self, chi: NDArray[np.bool_], idx: NDArray[np.intp]) -> tuple[str, object] | None:
         """Factorisation of I − Ĥ_CC on the set ``idx`` (Cholesky when symmetric, else LU), cached by set.
@@ -130,17 +133,18 @@ class GridOperator:
         fac = self.factors.get(key)
         if fac is not None:
             return fac
-        a = -self.block(idx, idx, slope=True)
-        a[np.diag_indices_from(a)] += 1.0
+        a = self.block(idx, idx, slope=True)
+        np.negative(a, out=a)
+        a.flat[:: a.shape[0] + 1] += 1.0
         if self.symmetric:
             c, info = dpotrf(a, lower=True, overwrite_a=True, clean=False)
             if info != 0:
                 return None
             return self.factors.put(key, ("cholesky", c))
-        lu = lu_factor(a, overwrite_a=True, check_finite=False)
-        if not np.all(np.abs(np.diag(lu[0])) > 1e-13 * np.abs(lu[0]).max()):
+        lu, piv, info = dgetrf(a, overwrite_a=True)
+        if info < 0 or not np.all(np.abs(np.diag(lu)) > 1e-13 * np.abs(lu).max()):
             return None
-        return self.factors.put(key, ("lu", lu))
+        return self.factors.put(key, ("lu", (lu, piv)))
 
     def basis(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """H = F Λ Fᵀ: orthonormal real Fourier columns F (m, k) of the harmonics H carries and their Λ (k,).
@@ -171,7 +175,8 @@ class GridOperator:
         if kind == "cholesky":
             x, _ = dpotrs(data, rhs, lower=True)
             return x
-        return lu_solve(data, rhs, check_finite=False)
+        x, _ = dgetrs(*data, rhs)
+        return x
 
 
 @lru_cache(maxsize=64)

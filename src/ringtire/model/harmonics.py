@@ -25,9 +25,10 @@ from scipy.fft import next_fast_len
 
 from ..exceptions import ParameterError
 
-__all__ = ["grid", "decompose", "synthesize", "evaluate", "default_grid_size", "spectral_scales"]
+__all__ = ["grid", "grid_trig", "decompose", "synthesize", "evaluate", "default_grid_size", "spectral_scales"]
 
 
+@lru_cache(maxsize=256)
 def default_grid_size(n_max: int) -> int:
     """Grid points for cut-off harmonic ``n_max``: at least 8 (n_max + 1) and 64 (docs/model.md §4).
 
@@ -40,8 +41,17 @@ def default_grid_size(n_max: int) -> int:
 
 
 def grid(m: int) -> NDArray[np.float64]:
-    """Uniform grid θ_j = −π + 2πj/m on [−π, π)."""
+    """Uniform grid θ_j = −π + 2πj/m on [−π, π) (a new array)."""
     return -np.pi + 2 * np.pi * np.arange(m) / m
+
+
+@lru_cache(maxsize=64)
+def grid_trig(m: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(sin θ_j, cos θ_j) on :func:`grid` (m), read-only and cached: the resultants of grid forces need them."""
+    th = grid(m)
+    s, c = np.sin(th), np.cos(th)
+    s.flags.writeable = c.flags.writeable = False
+    return s, c
 
 
 def _phase(n_max: int) -> NDArray[np.float64]:

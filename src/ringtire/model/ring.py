@@ -52,6 +52,7 @@ __all__ = [
     "mass_matrix",
     "damping_matrix",
     "constraint_basis",
+    "constrained",
     "reduced_inverse",
 ]
 
@@ -171,16 +172,26 @@ def rigid_modes(tire: Tire) -> dict[int, NDArray[np.complex128]]:
     """Unit null vectors of K(n) for the rigid modes the foundation leaves free (docs/model.md §4).
 
     ``{0: rotation (0, R, 1)}`` when K_θ = 0, and ``{1: translation (1, i, 0)}`` when K_r = K_θ = 0
-    (the complex form of (w_c, v_s) ∝ (1, −1) and (w_s, v_c) ∝ (1, 1)).
+    (the complex form of (w_c, v_s) ∝ (1, −1) and (w_s, v_c) ∝ (1, 1)). A new dict of read-only vectors.
     """
-    fnd = tire.foundation
-    out: dict[int, NDArray[np.complex128]] = {}
-    if fnd.k_theta == 0:
-        v = np.array([0.0, tire.ring.radius, 1.0], dtype=complex)
-        out[0] = v / np.linalg.norm(v)
-        if fnd.k_r == 0:
-            out[1] = np.array([1.0, 1j, 0.0]) / np.sqrt(2)
-    return out
+    return dict(_rigid_modes(tire.ring.radius, tire.foundation.k_r == 0, tire.foundation.k_theta == 0))
+
+
+@lru_cache(maxsize=256)
+def _rigid_modes(radius: float, free_r: bool, free_theta: bool) -> tuple[tuple[int, NDArray[np.complex128]], ...]:
+    out = []
+    if free_theta:
+        out.append((0, np.array([0.0, radius, 1.0], dtype=complex) / np.hypot(radius, 1.0)))
+        if free_r:
+            out.append((1, np.array([1.0, 1j, 0.0]) / np.sqrt(2)))
+    for _, v in out:
+        v.flags.writeable = False
+    return tuple(out)
+
+
+def constrained(ring: Ring) -> bool:
+    """Whether the beam variant constrains (w, v, β): shear-rigid or inextensible (:func:`constraint_basis`)."""
+    return ring.beam == "euler-bernoulli" or not ring.extensible
 
 
 def constraint_basis(ring: Ring, n: ArrayLike) -> NDArray[np.complex128]:
@@ -196,7 +207,7 @@ def constraint_basis(ring: Ring, n: ArrayLike) -> NDArray[np.complex128]:
     R = ring.radius
     shear_rigid = ring.beam == "euler-bernoulli"
     one, zero = np.ones_like(nn, dtype=complex), np.zeros_like(nn, dtype=complex)
-    if ring.extensible and not shear_rigid:
+    if not constrained(ring):
         return np.broadcast_to(np.eye(3, dtype=complex), (nn.size, 3, 3)).copy()
     if ring.extensible:  # z = (W, V)
         cols = [[one, zero, -1j * nn / R], [zero, one, one / R]]
@@ -208,19 +219,23 @@ def constraint_basis(ring: Ring, n: ArrayLike) -> NDArray[np.complex128]:
 
 
 def reduced_inverse(
-    a: NDArray[np.complex128], basis: NDArray[np.complex128], modes: dict[int, NDArray[np.complex128]] | None = None
+    a: NDArray[np.complex128],
+    basis: NDArray[np.complex128] | None,
+    modes: dict[int, NDArray[np.complex128]] | None = None,
 ) -> NDArray[np.complex128]:
     """T (Tᴴ A T)⁻¹ Tᴴ per harmonic, (len, 3, 3); the Moore-Penrose inverse on the blocks with a rigid mode.
 
-    ``modes`` maps a row index of ``a`` to a null vector u of A in (w, v, β) (it must lie in the span of T).
+    ``basis`` None is T = I (the unconstrained ring). ``modes`` maps a row index of ``a`` to a null vector u
+    of A in (w, v, β) (it must lie in the span of T).
     """
-    square = basis.shape[-1] == a.shape[-1]  # T invertible (the unconstrained ring, T = I): T (TᴴAT)⁻¹ Tᴴ = A⁻¹
-    th = np.conj(np.swapaxes(basis, 1, 2))
+    # T invertible (the unconstrained ring, T = I): T (TᴴAT)⁻¹ Tᴴ = A⁻¹
+    square = basis is None or basis.shape[-1] == a.shape[-1]
+    th = None if square else np.conj(np.swapaxes(basis, 1, 2))
     red = a.copy() if square else th @ a @ basis
     zs = {}
     for i, mode in (modes or {}).items():
         z = mode.copy() if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
-        z = z / np.linalg.norm(z)
+        z = z / np.sqrt(np.vdot(z, z).real)
         # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
         s = np.abs(red[i]).max() or np.abs(red).max()
         # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
@@ -254,7 +269,7 @@ def compliance(tire: Tire, n_max: int, rotation: Any = None) -> NDArray[np.compl
         k = rotation.displacement_matrices(tire, n)  # the rotating ring's module knows its matrices
         hermitian = np.allclose(k, np.conj(np.swapaxes(k, 1, 2)), rtol=0, atol=1e-14 * np.abs(k).max())
         modes = rigid_modes(tire) if hermitian else {}
-    c = reduced_inverse(k, constraint_basis(tire.ring, n), modes)
+    c = reduced_inverse(k, constraint_basis(tire.ring, n) if constrained(tire.ring) else None, modes)
     c.flags.writeable = False
     return c
 

@@ -10,6 +10,7 @@ The defaults live here and nowhere else.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -19,7 +20,7 @@ from ..exceptions import ParameterError
 from ..model import harmonics as fourier
 from ..params import spec, validate
 
-__all__ = ["StaticOptions", "ContactOptions", "CONTACT_METHODS", "harmonics_grid_size", "is_integer"]
+__all__ = ["StaticOptions", "ContactOptions", "CONTACT_METHODS", "harmonics_grid_size", "is_integer", "checked"]
 
 #: Largest cut-off harmonic: 8 (N + 1) grid points and the per-harmonic matrices stay within memory, and no
 #: contact patch or load needs more (a 1 mm feature on a 0.3 m ring needs ~2000).
@@ -168,3 +169,20 @@ class ContactOptions:
     def solver_kwargs(self) -> dict[str, Any]:
         """The numerical options alone (no deflection or load)."""
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("deflection", "load")}
+
+
+@lru_cache(maxsize=256)
+def _checked(cls: type, items: tuple[tuple[str, type, Any], ...]) -> Any:
+    return cls(**{name: value for name, _, value in items})
+
+
+def checked(cls: type, **options: Any) -> Any:
+    """``cls(**options)``, validated once per distinct set of options (a sweep repeats the same ones).
+
+    Unhashable values (which are always invalid) go straight to the class, which names them in its error.
+    """
+    try:
+        # The type is part of the key: 1, 1.0 and True are equal (and hash alike) but not equally valid.
+        return _checked(cls, tuple((name, type(value), value) for name, value in sorted(options.items())))
+    except TypeError:  # unhashable: construct it, so that its own check raises
+        return cls(**options)

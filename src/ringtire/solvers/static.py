@@ -43,7 +43,7 @@ from ..loads import fourier_sum
 from ..model import harmonics as fourier
 from ..model.ring import UR, compliance, rigid_modes
 from ..params import Tire
-from .options import StaticOptions, harmonics_grid_size
+from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
 
 __all__ = ["solve_static", "static_harmonics", "check_solution", "check_resolvable", "harmonics_grid_size", "METHODS"]
@@ -146,7 +146,9 @@ def solve_static(
     t_start = time.perf_counter()
     if not isinstance(tire, Tire):
         raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
-    opts = StaticOptions(harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter)
+    opts = checked(
+        StaticOptions, harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter
+    )
     n_max, m = opts.harmonics, opts.grid_size
     loads = _as_tuple(loads)
     fnd = tire.foundation

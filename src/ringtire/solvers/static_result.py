@@ -232,10 +232,10 @@ class StaticResult:
         the ring's own dampers is included (:meth:`ring_damping_force`).
         """
         f = self.spring_force() + self.ring_damping_force()
-        th = self.theta
-        wq = 2 * np.pi / th.size
-        fx = wq * np.sum(f[:, 0] * np.sin(th) + f[:, 1] * np.cos(th))
-        fz = wq * np.sum(-f[:, 0] * np.cos(th) + f[:, 1] * np.sin(th))
+        s, c = harmonics.grid_trig(self.theta.size)
+        wq = 2 * np.pi / s.size
+        fx = wq * (f[:, 0] @ s + f[:, 1] @ c)
+        fz = wq * (f[:, 1] @ s - f[:, 0] @ c)
         return float(fx), float(fz)
 
     @property
