@@ -118,8 +118,8 @@ def solve_foundation(
     f = np.zeros_like(w_lin) if f0 is None else np.ascontiguousarray(f0, dtype=float)
     hist = np.zeros(limit + 1)
     side = float(op.law.side)
-    hopeless = _compensation_hopeless(op, rtol, limit)
-    if method == "compensation" and hopeless is not None and max_iter is None and energy.applies(op, beta):
+    hopeless = _compensation_hopeless(op, rtol, limit) if method == "compensation" else None
+    if hopeless is not None and max_iter is None and energy.applies(op, beta):
         return _descend(op, w_lin, float(beta_arr[0]), hopeless)  # its iterations could not reach rtol
     if method == "compensation":
         status, f, chi, other, n = kernels.compensation(
