@@ -22,6 +22,8 @@ References
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -191,9 +193,8 @@ def check_support(foundation: object, theta: NDArray[np.float64], reduced: NDArr
     active = ~reduced
     wq = 2 * np.pi / theta.size
     weight = np.where(active, 1.0, foundation.law.retained)  # type: ignore[attr-defined]  # a reduced spring keeps this
-    s, c = grid_trig(theta.size)
     # The translation stiffness k_r wq Σ weight [[s², −sc], [−sc, c²]]; its smaller eigenvalue in closed form.
-    a, b, d = float(weight @ (s * s)), float(weight @ (s * c)), float(weight @ (c * c))
+    a, b, d = (_translation_rows(theta.size) @ weight).tolist()
     lowest = k_r * wq * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))
     if lowest < SUPPORT_TOL * k_r * np.pi:
         raise EquilibriumError(
@@ -201,6 +202,15 @@ def check_support(foundation: object, theta: NDArray[np.float64], reduced: NDArr
             f"are active ({foundation.kind} foundation, k_theta = 0) and they do not restrain a rigid translation, "  # type: ignore[attr-defined]
             "so there is no unique equilibrium"
         )
+
+
+@lru_cache(maxsize=64)
+def _translation_rows(m: int) -> NDArray[np.float64]:
+    """(sin², sin cos, cos²) of the grid θ_j (3, m): a spring's share of the translation stiffness."""
+    s, c = grid_trig(m)
+    rows = np.stack([s * s, s * c, c * c])
+    rows.flags.writeable = False
+    return rows
 
 
 def _failure(
