@@ -234,8 +234,8 @@ class StaticResult:
         f = self.spring_force() + self.ring_damping_force()
         s, c = harmonics.grid_trig(self.theta.size)
         wq = 2 * np.pi / s.size
-        fx = wq * (f[:, 0] @ s + f[:, 1] @ c)
-        fz = wq * (f[:, 1] @ s - f[:, 0] @ c)
+        fx = wq * np.sum(f[:, 0] * s + f[:, 1] * c)
+        fz = wq * np.sum(-f[:, 0] * c + f[:, 1] * s)
         return float(fx), float(fz)
 
     @property
