@@ -57,7 +57,7 @@ from ..model import harmonics as fourier
 from ..model.ring import UR, compliance
 from ..params import Tire
 from ..roads.geometry import road_distance
-from ..solvers.options import CONTACT_METHODS, ContactOptions, harmonics_grid_size
+from ..solvers.options import CONTACT_METHODS, ContactOptions, checked, harmonics_grid_size
 from ..solvers.results import ContactResult, StaticResult, edge_lever
 from ..solvers.static import check_resolvable, check_solution
 from .load import deflection_for_load
@@ -163,7 +163,8 @@ def solve_contact(
     """
     t_start = time.perf_counter()
     check_tire(tire)
-    ContactOptions(
+    checked(
+        ContactOptions,
         deflection=deflection, load=load, method=method, harmonics=harmonics, grid_points=grid_points,
         rim_radius=rim_radius, foundation_method=foundation_method, rtol=rtol, max_iter=max_iter,
     )  # fmt: skip
@@ -190,11 +191,9 @@ def solve_contact(
     rho = road_distance(road, theta, tire.outer_radius - delta)
     check_resolvable(tire)
     pb, c, q_ext = _contact_problem(tire, rho - tire.outer_radius, n_max, m, tuple(loads), rotation, delta)
-    f, p, chi, act, window_mask, history = _solve_in_window(
+    f, p, chi, act, window_mask, history, w, g = _solve_in_window(
         pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method
     )
-    w = contact_state(pb, f, p)
-    g = pb.g0 - w + p / pb.k_t
     depth = float(-pb.g0.min())
     worst = float(np.min(np.where(window_mask, g, np.inf)))
     if pb.unilateral:
@@ -266,7 +265,7 @@ def _solve_in_window(
 ) -> tuple[Any, ...]:  # fmt: skip
     """The contact sets on the window of rays near the road, the window grown where the contact leaves it.
 
-    Returns f, P, the reduced and contact sets, the window mask and the history.
+    Returns f, P, the reduced and contact sets, the window mask, the history, and w and the gap g on the grid.
     """
     m = pb.m
     depth = float(-pb.g0.min())
@@ -286,10 +285,11 @@ def _solve_in_window(
         else:
             f, p, chi, act, hist = feedback(pb, window, chi, rtol, max_iter or 200_000, foundation_method)
         history += hist
-        g = pb.g0 - contact_state(pb, f, p) + p / pb.k_t
+        w = contact_state(pb, f, p)
+        g = pb.g0 - w + p / pb.k_t
         outside = np.isfinite(g) & ~window_mask & (g < 0)
         if not outside.any():
-            return f, p, chi, act, window_mask, history
+            return f, p, chi, act, window_mask, history, w, g
         window_mask = window_mask | outside | np.roll(outside, 1) | np.roll(outside, -1)
     raise ConvergenceError("contact: the contact window kept growing", history)
 
