@@ -241,7 +241,11 @@ def reduced_inverse(
         # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
         red[i] = red[i] + s * np.outer(z, z.conj())
         zs[i] = (z, s)
-    inv = np.linalg.inv(red)
+    from .blocks import inverse_blocks  # compiled on first use; importing numba is kept out of `import ringtire`
+
+    ok, inv = inverse_blocks(np.ascontiguousarray(red, dtype=np.complex128))
+    if not ok:
+        raise np.linalg.LinAlgError("Singular matrix")
     for i, (z, s) in zs.items():
         inv[i] -= np.outer(z, z.conj()) / s
     return inv if square else basis @ inv @ th
