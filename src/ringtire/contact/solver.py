@@ -197,7 +197,7 @@ def solve_contact(
     depth = float(-pb.g0.min())
     worst = float(np.min(np.where(window_mask, g, np.inf)))
     if pb.unilateral:
-        check_support(tire.foundation, theta, chi)  # first: an unsupported ring's state means nothing
+        check_support(tire.foundation, chi)  # first: an unsupported ring's state means nothing
     _check_touches(tire, p, worst, delta)
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if worst < -tol:

@@ -41,6 +41,7 @@ __all__ = [
     "off_threshold",
     "CYCLE_TOL",
     "DIRECT_SOLVE_CONTRACTION",
+    "DEFAULT_LIMITS",
 ]
 
 METHODS = ("active-set", "compensation")
@@ -185,20 +186,24 @@ def _descend(
     return w_lin + op.apply(f), f, chi, history
 
 
-def check_support(foundation: object, theta: NDArray[np.float64], reduced: NDArray[np.bool_]) -> None:
-    """Raise if the active radial springs (plus K_θ) of ``foundation`` no longer restrain a rigid translation."""
+def check_support(foundation: object, reduced: NDArray[np.bool_]) -> None:
+    """Raise if the active radial springs (plus K_θ) of ``foundation`` no longer restrain a rigid translation.
+
+    ``reduced`` marks the reduced springs on the quadrature grid (:func:`ringtire.model.harmonics.grid`).
+    """
     k_r, k_theta = foundation.k_r, foundation.k_theta  # type: ignore[attr-defined]
     if k_theta > 0:
         return
     active = ~reduced
-    wq = 2 * np.pi / theta.size
+    m = reduced.size
+    wq = 2 * np.pi / m
     weight = np.where(active, 1.0, foundation.law.retained)  # type: ignore[attr-defined]  # a reduced spring keeps this
     # The translation stiffness k_r wq Σ weight [[s², −sc], [−sc, c²]]; its smaller eigenvalue in closed form.
-    a, b, d = (_translation_rows(theta.size) @ weight).tolist()
+    a, b, d = (_translation_rows(m) @ weight).tolist()
     lowest = k_r * wq * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))
     if lowest < SUPPORT_TOL * k_r * np.pi:
         raise EquilibriumError(
-            f"the supported region cannot hold the ring: {int(active.sum())} of {theta.size} radial springs "
+            f"the supported region cannot hold the ring: {int(active.sum())} of {m} radial springs "
             f"are active ({foundation.kind} foundation, k_theta = 0) and they do not restrain a rigid translation, "  # type: ignore[attr-defined]
             "so there is no unique equilibrium"
         )

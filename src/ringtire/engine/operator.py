@@ -28,7 +28,7 @@ from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 from ..model.ring import UR, compliance
 from .laws import FoundationLaw
 
-__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "SetCache", "static_operator"]
+__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "SetCache", "static_operator", "static_slopes"]
 
 #: Factorisations kept per operator and per kind of set (rolling runs and stiffness curves revisit sets).
 FACTOR_CACHE_SIZE = 64
@@ -83,22 +83,19 @@ class GridOperator:
 
     def __post_init__(self) -> None:
         # Complex always, real or not: the compiled routines then exist in one specialisation.
+        from . import kernels  # compiled on first use; importing numba is kept out of `import ringtire`
+
         self.transfer = np.ascontiguousarray(self.transfer, dtype=np.complex128)
         self.m = 2 * (self.transfer.size - 1)
+        # The kernels h, ĥ are the first columns of the circulants H and Ĥ = (α + γ∂θ)H: H[i, j] = h[(i − j) mod m].
+        self.slope_spectrum, self.kernel, self.slope_kernel, gain, contraction, symmetric = kernels.spectra(
+            self.transfer, float(self.alpha), float(self.gamma), self.m
+        )
+        self.gain, self.contraction, self.symmetric = float(gain), float(contraction), bool(symmetric)
         k = np.arange(self.transfer.size, dtype=float)
         k[-1] = 0.0  # no derivative of the Nyquist term
-        self.slope_spectrum = self.alpha + 1j * self.gamma * k
         self.derivative_spectrum = 1j * k
         self.slope_transfer = self.slope_spectrum * self.transfer
-        self.gain = float(np.abs(self.transfer).max())
-        self.contraction = float(np.abs(self.slope_transfer).max())
-        self.symmetric = self.gamma == 0 and not np.any(np.imag(self.transfer))
-        # First columns of the circulants H and Ĥ = (α + γ∂θ)H: H[i, j] = h[(i − j) mod m].
-        self.kernel = np.fft.irfft(self.transfer, self.m)
-        if self.gamma == 0:
-            self.slope_kernel = self.alpha * self.kernel
-        else:
-            self.slope_kernel = np.fft.irfft(self.slope_transfer, self.m)
         # Each kernel twice over: h[i − j + m] needs no modulo (6× faster than the modulo for a block).
         self._doubled = {False: np.concatenate([self.kernel] * 2), True: np.concatenate([self.slope_kernel] * 2)}
 
@@ -190,9 +187,14 @@ def static_operator(tire: Any, n_max: int, m: int, rotation: Any = None) -> Grid
     """
     transfer = np.zeros(m // 2 + 1, dtype=complex)
     transfer[: n_max + 1] = compliance(tire, n_max, rotation)[:, UR, UR]
-    fnd = tire.foundation
-    law = fnd.law
-    gamma = fnd.c_r * rotation.speed if rotation is not None else 0.0
+    alpha, gamma = static_slopes(tire, rotation)
     return GridOperator(
-        transfer=transfer, alpha=law.removed * fnd.k_r, law=law, u0=fnd.pre_deformation, gamma=law.removed * gamma
+        transfer=transfer, alpha=alpha, law=tire.foundation.law, u0=tire.foundation.pre_deformation, gamma=gamma
     )
+
+
+def static_slopes(tire: Any, rotation: Any = None) -> tuple[float, float]:
+    """The slopes (α, γ) of the static compensation force: removed · K_r, and removed · C_Er Ω when rolling."""
+    fnd = tire.foundation
+    removed = fnd.law.removed
+    return removed * fnd.k_r, removed * (fnd.c_r * rotation.speed if rotation is not None else 0.0)

@@ -35,8 +35,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..engine.foundation import METHODS, check_support, solve_foundation
-from ..engine.operator import static_operator
+from ..engine.foundation import DEFAULT_LIMITS, DIRECT_SOLVE_CONTRACTION, METHODS, check_support, solve_foundation
+from ..engine.operator import static_operator, static_slopes
 from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError
 from ..loads import fourier_sum
@@ -195,9 +195,15 @@ def static_harmonics(
         raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
     c = compliance(tire, n_max, rotation)
     _check_rigid_loads(tire, q)
-    x = np.einsum("nij,nj->ni", c, q)
     if not fnd.unilateral:
-        return x, np.zeros(m, dtype=bool), []
+        return np.einsum("nij,nj->ni", c, q), np.zeros(m, dtype=bool), []
+    if method == "active-set":
+        solved = _compiled_active_set(tire, c, q, m, rtol, max_iter, rotation)
+        if solved is not None:
+            return solved
+    # The general path: the compensation, and the hand-overs of a failed active set (restart, threshold
+    # safeguard, energy descent) with their errors.
+    x = np.einsum("nij,nj->ni", c, q)
     w_lin = fourier.synthesize(x[:, UR], m)
     op = static_operator(tire, n_max, m, rotation)
     beta = op.alpha * op.u0  # the reduced springs' pre-load K_r u0, removed-scaled
@@ -220,10 +226,36 @@ def static_harmonics(
             )
         except ConvergenceError:  # (EquilibriumError included)
             raise exc from None
-    check_support(fnd, fourier.grid(m), collapsed)
+    check_support(fnd, collapsed)
     # Response of (w, v, β) to the radial compensation force.
     x = x + c[:, :, UR] * fourier.decompose(f_cp, n_max)[:, None]
     return x, collapsed, history
+
+
+def _compiled_active_set(
+    tire: Tire, c: NDArray[np.complex128], q: NDArray[np.complex128], m: int, rtol: float, max_iter: int | None,
+    rotation: Any,
+) -> tuple[NDArray[np.complex128], NDArray[np.bool_], list[float]] | None:  # fmt: skip
+    """The active set in one compiled call (:func:`ringtire.engine.kernels.static_active_set`); None unless it
+    converged on a set that holds the ring, so that the general path then handles (and reports) the rest."""
+    from ..engine import kernels  # compiled on first use
+
+    fnd = tire.foundation
+    limit = int(max_iter or DEFAULT_LIMITS["active-set"])
+    alpha, gamma = static_slopes(tire, rotation)
+    syn, dec = fourier.spectral_scales(c.shape[0] - 1, m)
+    hist = np.zeros(limit + 1)
+    status, x, _, chi, _, n = kernels.static_active_set(
+        c, q, syn, dec, m, alpha, gamma, fnd.pre_deformation, float(fnd.law.side), rtol, limit,
+        DIRECT_SOLVE_CONTRACTION, hist,
+    )  # fmt: skip
+    if status != kernels.OK:
+        return None
+    try:
+        check_support(fnd, chi)
+    except EquilibriumError:
+        return None
+    return x, chi, hist[:n].tolist()
 
 
 def check_resolvable(tire: Tire) -> None:
@@ -289,12 +321,14 @@ def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
     tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if res.method == "compensation" else 0.0)
     f = res.spring_force()
     fnd = res.tire.foundation
+    d = u[:, UR] + fnd.pre_deformation
+    abs_d = np.abs(d)
     # The gross forces whose round-off the balance carries: the springs', the loads', and the force the law
     # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
     # spring force, but its compensation cancels K_r u0 at every point).
-    removed = fnd.k_r * np.abs(u[:, UR] + fnd.pre_deformation)
-    scale = 2 * np.pi / f.shape[0] * float(np.abs(f).sum() + np.abs(res.load_density()).sum() + removed.sum())
-    error = float(np.max(np.abs(np.subtract(res.hub_force, res.load_resultant))))
+    scale = 2 * np.pi / f.shape[0] * float(np.abs(f).sum() + np.abs(res.load_density()).sum() + fnd.k_r * abs_d.sum())
+    (hx, hz), (qx, qz) = res.hub_force, res.load_resultant
+    error = max(abs(hx - qx), abs(hz - qz))
     # Points the threshold safeguard held at d = 0 (a negative history entry) carry a partial force that the
     # result's spring law does not know: its hub force then balances only up to those points' forces.
     held = any(h < 0 for h in res.residual_history)
@@ -305,13 +339,12 @@ def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
             list(res.residual_history) or [error / max(scale, 1e-300)],
         )
     if fnd.unilateral:
-        d = u[:, UR] + fnd.pre_deformation
-        off = res.collapsed != fnd.law.reduced(d, max(float(np.abs(u[:, UR]).max()), abs(fnd.pre_deformation)))
-        size = max(float(np.abs(u[:, UR]).max()), abs(fnd.pre_deformation), 1e-300)
-        bad = off & (np.abs(d) > COMPLEMENTARITY_TOL * size)
+        size = max(float(np.abs(u[:, UR]).max()), abs(fnd.pre_deformation))
+        off = res.collapsed != fnd.law.reduced(d, size)
+        bad = off & (abs_d > COMPLEMENTARITY_TOL * max(size, 1e-300))
         if bad.any():
             raise ConvergenceError(
                 f"static: {int(bad.sum())} springs are off their law (state against the sign of w + u0 by up to "
-                f"{np.abs(d[bad]).max() / size:.1e} × max|w|, COMPLEMENTARITY_TOL {COMPLEMENTARITY_TOL:.0e})",
+                f"{np.abs(d[bad]).max() / max(size, 1e-300):.1e} × max|w|, COMPLEMENTARITY_TOL {COMPLEMENTARITY_TOL:.0e})",
                 list(res.residual_history) or [float(bad.sum())],
             )

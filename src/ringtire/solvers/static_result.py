@@ -151,7 +151,16 @@ class StaticResult:
 
     def grid_fields(self) -> NDArray[np.float64]:
         """(u_r, u_θ, β) on :attr:`theta`, (M, 3); computed once, read-only."""
-        return self._once("_fields", lambda: harmonics.synthesize(self.coeffs, self.theta.size))
+        return self._once("_fields", lambda: self._grid()[:, :3])
+
+    def _grid(self) -> NDArray[np.float64]:
+        """(u_r, u_θ, β, load_r, load_θ) on :attr:`theta` by one transform, (M, 5): the fields and the load."""
+        return self._once(
+            "_grid_all",
+            lambda: harmonics.synthesize(
+                np.concatenate([self.coeffs, self.load_coeffs[:, :2]], axis=1), self.theta.size
+            ),
+        )
 
     @property
     def u_r(self) -> NDArray[np.float64]:
@@ -204,7 +213,7 @@ class StaticResult:
 
     def load_density(self) -> NDArray[np.float64]:
         """Applied (radial, tangential) force density on :attr:`theta` as the truncated series, (M, 2) [N/rad]."""
-        return harmonics.synthesize(self.load_coeffs[:, :2], self.theta.size)
+        return self._once("_loads", lambda: self._grid()[:, 3:])
 
     def ring_damping_force(self) -> NDArray[np.float64]:
         """Reaction of the ring's own dampers C_Rr, C_Rθ on :attr:`theta`, (M, 2) [N/rad] (radial, tangential).
@@ -231,7 +240,9 @@ class StaticResult:
         discrete problem). It balances the applied load: :attr:`load_resultant`. Rolling, the reaction of
         the ring's own dampers is included (:meth:`ring_damping_force`).
         """
-        f = self.spring_force() + self.ring_damping_force()
+        f = self.spring_force()
+        if self.rotation is not None:
+            f = f + self.ring_damping_force()
         s, c = harmonics.grid_trig(self.theta.size)
         wq = 2 * np.pi / s.size
         fx = wq * np.sum(f[:, 0] * s + f[:, 1] * c)
