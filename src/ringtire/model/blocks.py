@@ -14,13 +14,27 @@ __all__ = ["inverse_blocks"]
 
 
 @njit(cache=True)
-def inverse_blocks(a):
+def inverse_blocks(a, mode_rows, mode_vecs):
     """Inverses of the blocks a (n, k, k) [complex] by Gauss-Jordan elimination with partial pivoting.
 
-    Returns (ok, inverses): ok is False when a block is exactly singular (a zero pivot); the inverses are then
-    incomplete. Partial pivoting on |re| + |im| (LAPACK's choice) keeps the forward error that of a pivoted LU.
+    Block ``mode_rows[j]`` has the null vector ``mode_vecs[j]`` (k,) (a rigid mode): for Hermitian A with
+    A u = 0, (A + s ẑ ẑᴴ)⁻¹ − ẑ ẑᴴ / s (ẑ = u/|u|, any s > 0: the block's largest entry, or the stack's when
+    the block is zero) is its Moore-Penrose inverse. Returns (ok, inverses): ok is False when a block is
+    exactly singular (a zero pivot); the inverses are then incomplete. Partial pivoting on |re| + |im|
+    (LAPACK's choice) keeps the forward error that of a pivoted LU.
     """
     n, k = a.shape[0], a.shape[1]
+    a = a.copy()
+    units = np.empty_like(mode_vecs)
+    scales = np.empty(mode_rows.size)
+    for j in range(mode_rows.size):
+        i = mode_rows[j]
+        units[j] = mode_vecs[j] / np.sqrt(np.sum(np.abs(mode_vecs[j]) ** 2))
+        s = np.abs(a[i]).max()
+        scales[j] = s if s > 0 else np.abs(a).max()
+        for r in range(k):
+            for c in range(k):
+                a[i, r, c] += scales[j] * units[j, r] * np.conj(units[j, c])
     out = np.empty_like(a)
     work = np.empty((k, 2 * k), dtype=np.complex128)
     for b in range(n):
@@ -51,4 +65,9 @@ def inverse_blocks(a):
         for i in range(k):
             for j in range(k):
                 out[b, i, j] = work[i, k + j]
+    for j in range(mode_rows.size):
+        i = mode_rows[j]
+        for r in range(k):
+            for c in range(k):
+                out[i, r, c] -= units[j, r] * np.conj(units[j, c]) / scales[j]
     return True, out
