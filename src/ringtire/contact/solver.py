@@ -250,7 +250,7 @@ def _contact_problem(
         )
     c = compliance(tire, n_max, rotation)
     q_ext = fourier_sum(loads, n_max, edge_lever(tire))
-    w_lin = fourier.synthesize(np.einsum("nj,nj->n", c[:, UR, :], q_ext), m)
+    w_lin = fourier.synthesize(np.einsum("nj,nj->n", c[:, UR, :], q_ext), m) if loads else np.zeros(m)
     fnd = tire.foundation
     op = static_operator(tire, n_max, m, rotation)
     pb = ContactProblem(
@@ -335,11 +335,10 @@ def _ring_solution(
 ) -> StaticResult:  # fmt: skip
     """The ring's static solution under the loads and the contact pressure (a radial load −P at the outer edge)."""
     n_max = q_ext.shape[0] - 1
-    q_cp = np.zeros((n_max + 1, 3), dtype=complex)
-    q_cp[:, UR] = fourier.decompose(f - p, n_max)
-    x = np.einsum("nij,nj->ni", c, q_ext) + c[:, :, UR] * q_cp[:, UR][:, None]
+    f_cp, p_n = fourier.decompose(np.stack([f - p, p], axis=1), n_max).T  # one transform for both
+    x = np.einsum("nij,nj->ni", c, q_ext) + c[:, :, UR] * f_cp[:, None]
     q_contact = q_ext.copy()
-    q_contact[:, UR] -= fourier.decompose(p, n_max)
+    q_contact[:, UR] -= p_n
     return StaticResult(
         tire=tire,
         loads=loads,
