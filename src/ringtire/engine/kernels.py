@@ -41,8 +41,6 @@ __all__ = [
     "sweeps",
     "to_grid",
     "from_grid",
-    "spectra",
-    "static_active_set",
 ]
 
 OK = 0
@@ -96,23 +94,6 @@ def to_grid(c, syn_scale, m):
 def from_grid(f, dec_scale):
     """Harmonics (N+1,) of grid samples f (:func:`ringtire.model.harmonics.decompose`)."""
     return np.fft.rfft(f)[: dec_scale.size] * dec_scale
-
-
-@njit(cache=True)
-def spectra(transfer, alpha, gamma, m):
-    """The grid operator's spectra from its transfer function (:class:`ringtire.engine.operator.GridOperator`).
-
-    Returns (slope_spectrum α + iγk, kernel h, slope kernel ĥ (the first columns of H and Ĥ = (α + γ∂θ)H),
-    gain ‖H‖, contraction ‖Ĥ‖, symmetric); the Nyquist term has no derivative.
-    """
-    k = np.arange(transfer.size).astype(np.float64)
-    k[-1] = 0.0
-    slope_spectrum = alpha + 1j * gamma * k
-    slope_transfer = slope_spectrum * transfer
-    kernel = np.fft.irfft(transfer, m)
-    slope_kernel = alpha * kernel if gamma == 0.0 else np.fft.irfft(slope_transfer, m)
-    symmetric = gamma == 0.0 and not np.any(transfer.imag != 0.0)
-    return slope_spectrum, kernel, slope_kernel, np.abs(transfer).max(), np.abs(slope_transfer).max(), symmetric
 
 
 @njit(cache=True, inline="always")
@@ -334,40 +315,6 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
         n_seen += 1
         chi = new
     return NO_CONVERGENCE, f, chi, chi, limit
-
-
-@njit(cache=True)
-def static_active_set(c, q, syn_scale, dec_scale, m, alpha, gamma, u0, side, rtol, limit, direct_above, history):
-    """A unilateral static solve in one call (docs/model.md §6.3): from the per-harmonic compliance c (N+1, 3, 3)
-    and generalised forces q (N+1, 3), x = c q, the operator's :func:`spectra` (transfer c_ww), w_lin on the
-    grid, :func:`active_set` from the set of w_lin, and x plus the response to the compensation force.
-
-    β = α u0; the sets are solved exactly when the contraction exceeds ``direct_above``. Returns
-    (status, x, f, chi, other, iterations) as :func:`active_set`, x the linear solution unless OK.
-    """
-    n1 = c.shape[0]
-    x = np.empty((n1, 3), dtype=np.complex128)
-    transfer = np.zeros(m // 2 + 1, dtype=np.complex128)
-    for n in range(n1):
-        transfer[n] = c[n, 0, 0]
-        for i in range(3):
-            acc = 0j
-            for j in range(3):
-                acc += c[n, i, j] * q[n, j]
-            x[n, i] = acc
-    slope_spectrum, _, slope_kernel, gain, rho, symmetric = spectra(transfer, alpha, gamma, m)
-    w_lin = to_grid(x[:, 0].copy(), syn_scale, m)
-    chi0 = reduced_set(side, w_lin + u0, max(np.abs(w_lin).max(), abs(u0)))
-    status, f, chi, other, its = active_set(
-        w_lin, np.full(m, alpha * u0), chi0, np.zeros(m), transfer, slope_spectrum, slope_kernel, m, alpha, gamma,
-        u0, side, rtol, limit, rho, gain, rho > direct_above, symmetric, history,
-    )  # fmt: skip
-    if status == OK:
-        fk = from_grid(f, dec_scale)
-        for n in range(n1):
-            for i in range(3):
-                x[n, i] += c[n, i, 0] * fk[n]
-    return status, x, f, chi, other, its
 
 
 @njit(cache=True)

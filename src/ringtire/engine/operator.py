@@ -28,7 +28,7 @@ from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 from ..model.ring import UR, compliance
 from .laws import FoundationLaw
 
-__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "SetCache", "static_operator", "static_slopes"]
+__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "SetCache", "static_operator", "static_slopes", "spectra"]
 
 #: Factorisations kept per operator and per kind of set (rolling runs and stiffness curves revisit sets).
 FACTOR_CACHE_SIZE = 64
@@ -83,19 +83,12 @@ class GridOperator:
 
     def __post_init__(self) -> None:
         # Complex always, real or not: the compiled routines then exist in one specialisation.
-        from . import kernels  # compiled on first use; importing numba is kept out of `import ringtire`
-
         self.transfer = np.ascontiguousarray(self.transfer, dtype=np.complex128)
         self.m = 2 * (self.transfer.size - 1)
-        # The kernels h, ĥ are the first columns of the circulants H and Ĥ = (α + γ∂θ)H: H[i, j] = h[(i − j) mod m].
-        self.slope_spectrum, self.kernel, self.slope_kernel, gain, contraction, symmetric = kernels.spectra(
-            self.transfer, float(self.alpha), float(self.gamma), self.m
-        )
-        self.gain, self.contraction, self.symmetric = float(gain), float(contraction), bool(symmetric)
-        k = np.arange(self.transfer.size, dtype=float)
-        k[-1] = 0.0  # no derivative of the Nyquist term
-        self.derivative_spectrum = 1j * k
-        self.slope_transfer = self.slope_spectrum * self.transfer
+        sp = spectra(self.transfer, self.alpha, self.gamma)
+        self.slope_spectrum, self.slope_transfer, self.kernel, self.slope_kernel = sp[:4]
+        self.gain, self.contraction, self.symmetric = sp[4:]
+        self.derivative_spectrum = 1j * _wave_numbers(self.transfer.size)
         # Each kernel twice over: h[i − j + m] needs no modulo (6× faster than the modulo for a block).
         self._doubled = {False: np.concatenate([self.kernel] * 2), True: np.concatenate([self.slope_kernel] * 2)}
 
@@ -174,6 +167,31 @@ class GridOperator:
             return x
         x, _ = dgetrs(*data, rhs)
         return x
+
+
+def spectra(transfer: NDArray[np.complex128], alpha: float, gamma: float) -> tuple[Any, ...]:
+    """The grid operator's spectra from its rfft-domain transfer function (length m/2 + 1).
+
+    Returns (slope spectrum α + iγk, slope transfer, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖,
+    symmetric): h and ĥ are the first columns of the circulants H and Ĥ = (α + γ∂θ)H, H[i, j] = h[(i − j) mod m].
+    """
+    m = 2 * (transfer.size - 1)
+    slope_spectrum = alpha + 1j * gamma * _wave_numbers(transfer.size)
+    slope_transfer = slope_spectrum * transfer
+    kernel = np.fft.irfft(transfer, m)
+    slope_kernel = alpha * kernel if gamma == 0 else np.fft.irfft(slope_transfer, m)
+    symmetric = gamma == 0 and not np.any(transfer.imag)
+    gain, contraction = float(np.abs(transfer).max()), float(np.abs(slope_transfer).max())
+    return slope_spectrum, slope_transfer, kernel, slope_kernel, gain, contraction, bool(symmetric)
+
+
+@lru_cache(maxsize=64)
+def _wave_numbers(size: int) -> NDArray[np.float64]:
+    """k = 0..m/2 with the Nyquist term's 0 (it has no derivative); read-only."""
+    k = np.arange(size, dtype=float)
+    k[-1] = 0.0
+    k.flags.writeable = False
+    return k
 
 
 @lru_cache(maxsize=64)

@@ -25,16 +25,28 @@ def inverse_blocks(a, mode_rows, mode_vecs):
     """
     n, k = a.shape[0], a.shape[1]
     a = a.copy()
-    units = np.empty_like(mode_vecs)
+    units = mode_vecs.copy()
     scales = np.empty(mode_rows.size)
+    # Plain loops and scalar arithmetic only: every numpy function used here costs seconds of first compile.
     for j in range(mode_rows.size):
         i = mode_rows[j]
-        units[j] = mode_vecs[j] / np.sqrt(np.sum(np.abs(mode_vecs[j]) ** 2))
-        s = np.abs(a[i]).max()
-        scales[j] = s if s > 0 else np.abs(a).max()
+        norm = 0.0
+        for r in range(k):
+            norm += units[j, r].real ** 2 + units[j, r].imag ** 2
+        largest = 0.0
+        for r in range(k):
+            units[j, r] /= norm**0.5
+            for c in range(k):
+                largest = max(largest, abs(a[i, r, c]))
+        if largest == 0.0:
+            for b in range(n):
+                for r in range(k):
+                    for c in range(k):
+                        largest = max(largest, abs(a[b, r, c]))
+        scales[j] = largest
         for r in range(k):
             for c in range(k):
-                a[i, r, c] += scales[j] * units[j, r] * np.conj(units[j, c])
+                a[i, r, c] += largest * units[j, r] * units[j, c].conjugate()
     out = np.empty_like(a)
     work = np.empty((k, 2 * k), dtype=np.complex128)
     for b in range(n):
@@ -69,5 +81,5 @@ def inverse_blocks(a, mode_rows, mode_vecs):
         i = mode_rows[j]
         for r in range(k):
             for c in range(k):
-                out[i, r, c] -= units[j, r] * np.conj(units[j, c]) / scales[j]
+                out[i, r, c] -= units[j, r] * units[j, c].conjugate() / scales[j]
     return True, out
