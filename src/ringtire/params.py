@@ -138,15 +138,6 @@ LAYUP_MATCH = 1e-12
 _ISOTROPIC_KEYS = ("E", "nu")
 
 
-def _kept_hash(obj: Any, key: Any) -> int:
-    """hash(key()), computed once per (immutable) object."""
-    cached = obj.__dict__.get("_hash")
-    if cached is None:
-        cached = hash(key())
-        object.__setattr__(obj, "_hash", cached)
-    return cached  # type: ignore[no-any-return]
-
-
 def _modulus(symbol: str) -> Any:
     return field(default=None, metadata=spec("Pa", gt=0, le=MAX_MODULUS, symbol=symbol, optional=True))
 
@@ -204,9 +195,10 @@ class Material:
         if broken is not None:
             given = f"nu = {self.nu!r}" if iso else f"nu12 = {self.nu12!r}, nu13 = {self.nu13!r}, nu23 = {self.nu23!r}"
             raise ParameterError(f"{who}: {given}: the stiffness is not positive definite: {broken}")
+        object.__setattr__(self, "_hash", hash((self.name, self._constants, self.E, self.nu, self.density)))
 
     def __hash__(self) -> int:  # the dataclass hash (of every field), kept: plies are hashed on every lookup
-        return _kept_hash(self, lambda: (self.name, self._constants, self.E, self.nu, self.density))
+        return self._hash  # type: ignore[attr-defined, no-any-return]
 
     @property
     def constants(self) -> tuple[float, ...]:
@@ -227,12 +219,16 @@ class Ply:
     angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §20"))
 
     def __hash__(self) -> int:  # the dataclass hash (of every field), kept: see Material
-        return _kept_hash(self, lambda: (self.material, self.thickness, self.angle))
+        return self._hash  # type: ignore[attr-defined, no-any-return]
 
     def __post_init__(self) -> None:
         if not isinstance(self.material, Material):
             raise ParameterError(f"Ply.material must be a Material, got {type(self.material).__name__}")
-        validate(self)
+        t, a = self.thickness, self.angle
+        # The common case (float thickness in its bounds, finite float angle) without the generic check.
+        if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -math.inf < a < math.inf):
+            validate(self)
+        object.__setattr__(self, "_hash", hash((self.material, t, a)))
 
 
 @lru_cache(maxsize=256)
@@ -252,7 +248,7 @@ def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
     if isinstance(plies, (str, bytes)) or not hasattr(plies, "__iter__"):
         raise ParameterError(f"Ring.plies = {plies!r}: must be a sequence of Ply")
     plies = tuple(plies)
-    if not plies or not all(isinstance(p, Ply) for p in plies):
+    if not plies or (set(map(type, plies)) != {Ply} and not all(isinstance(p, Ply) for p in plies)):
         raise ParameterError(f"Ring.plies: must be a non-empty sequence of Ply, got {plies!r}")
     if reduction not in REDUCTIONS:
         raise ParameterError(f"Ring.ply_reduction = {reduction!r}: must be one of {', '.join(map(repr, REDUCTIONS))}")

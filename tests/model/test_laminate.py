@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 
 from ringtire import Foundation, GaussianLoad, Ring, Tire, solve_static
+from ringtire.exceptions import ParameterError
 from ringtire.model.laminate import plane_compliance, shear_correction
 from ringtire.model.ring import mass_matrix, ring_section, section_constants, stiffness
 from ringtire.params import Material, Ply
@@ -302,3 +303,20 @@ def test_building_a_ten_ply_tire_is_cheap():
     for plies in layups:  # a new layup each time: nothing cached
         Tire(ring=Ring.from_plies(radius=0.3, width=0.1, plies=plies), foundation=fnd)
     assert (time.perf_counter() - start) / len(layups) < BUILD_LIMIT
+
+
+# ------------------------------------------------------------------------- ply checks (fast path)
+@pytest.mark.parametrize(
+    "thickness, angle, rule",
+    [(-1e-3, 0.0, "must be > 0"), (float("nan"), 0.0, "must be finite"), (1e-3, float("inf"), "must be finite"),
+     (1e-3, "10", "must be a real number"), (2e3, 0.0, "must be <= 1000")],
+)  # fmt: skip
+def test_a_bad_ply_names_its_field_value_and_rule(thickness, angle, rule):
+    with pytest.raises(ParameterError, match=rf"Ply\.(thickness|angle) = .*{rule}"):
+        Ply(material=Material(E=4.8e6, nu=0.45), thickness=thickness, angle=angle)
+
+
+def test_equal_plies_hash_equal_whatever_the_number_type():
+    rubber = Material(E=4.8e6, nu=0.45)
+    a, b = Ply(material=rubber, thickness=1e-3, angle=0), Ply(material=Material(E=4.8e6, nu=0.45), thickness=1e-3)
+    assert a == b and hash(a) == hash(b)

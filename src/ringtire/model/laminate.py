@@ -28,7 +28,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from itertools import accumulate, repeat
+from operator import mul, sub
 from typing import Any
 
 from ..schema import output
@@ -56,10 +57,13 @@ ORTHOTROPIC_KEYS = ("E1", "E2", "E3", "nu12", "nu13", "nu23", "G12", "G13", "G23
 #: (16 terms: τ^34 < 1e-17 of φ), where the closed form loses digits to cancellation (5e-12 at h/R = 1/15).
 _SERIES_LIMIT = 0.3
 _SERIES = tuple(1.0 / (2 * k + 1) for k in range(16, 0, -1))  # Horner order: τ^32/33, ..., τ²/3
+_SERIES_DIGITS = math.log(1e-17)  # the series stops at the first term below 1e-17 of its first (τ^{2m} < 1e-17)
 
 # Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
-# per-call cost (~1 µs) exceeds the work (the target: building a 10-ply ring adds under 0.1 ms), and a
-# homogeneous ring is the one-ply case of the same integrals (docs/model.md §20).
+# per-call cost (~1 µs per array operation, some 30 of them) exceeds the work (the target: building a
+# 10-ply ring adds under 0.1 ms); the loops run once per layup, in one pass where they can (a ply's powers
+# u³, u⁵ are shared with the next ply), and the φ series stops at the digits it needs. A homogeneous ring
+# is the one-ply case of the same integrals (docs/model.md §20).
 
 
 def isotropic_constants(E: float, nu: float) -> tuple[float, ...]:
@@ -88,7 +92,6 @@ def stiffness_rule(constants: tuple[float, ...]) -> str | None:
     return f"1 - nu12 nu21 - nu13 nu31 - nu23 nu32 - 2 nu12 nu23 nu31 = {det:.4g} must be > 0 {ratios}"
 
 
-@lru_cache(maxsize=1024)
 def plane_compliance(constants: tuple[float, ...], angle: float, reduction: str) -> tuple[float, float, float, float]:
     """Compliance of a ply in the ring's plane: (S_θθ, S_θr, S_rr, S_γ) [1/Pa].
 
@@ -126,26 +129,41 @@ def shear_correction(bounds: tuple[float, ...], modulus: tuple[float, ...], shea
     axis); equating its complementary energy ∫ S²/G dz / (EI_n)² to 1/(κ Σ G_k t_k) gives κ; 5/6 for one
     homogeneous ply. ``bounds`` (k+1) are the ply interfaces [m], ``modulus``, ``shear`` (k) E_θ,k, G_k [Pa].
     """
-    plies = list(zip(bounds[:-1], bounds[1:], modulus, shear, strict=True))
-    a = sum(E * (z1 - z0) for z0, z1, E, _ in plies)
-    zn = sum(E * (z1 * z1 - z0 * z0) for z0, z1, E, _ in plies) / (2 * a)
-    ei = sum(E * ((z1 - zn) ** 3 - (z0 - zn) ** 3) for z0, z1, E, _ in plies) / 3
-    flow0 = energy = ga = 0.0
-    for z0, z1, E, G in plies:
-        u0, u1 = z0 - zn, z1 - zn
-        c = flow0 - E * u0 * u0 / 2  # S = c + E u²/2 in the ply
-        energy += (c * c * (u1 - u0) + c * E * (u1**3 - u0**3) / 3 + E * E * (u1**5 - u0**5) / 20) / G
+    if not len(bounds) == len(modulus) + 1 == len(shear) + 1:
+        raise ValueError(f"shear_correction: {len(bounds)} bounds for {len(modulus)} moduli, {len(shear)} shear moduli")
+    t = list(map(sub, bounds[1:], bounds[:-1]))
+    a = sum(map(mul, modulus, t))
+    zn = sum([E * (z1 * z1 - z0 * z0) for z0, z1, E in zip(bounds[:-1], bounds[1:], modulus, strict=True)]) / (2 * a)
+    flow0 = energy = ei = 0.0
+    u0 = bounds[0] - zn
+    p3, p5 = u0**3, u0**5
+    for k in range(len(modulus)):  # S = c + E u²/2 in ply k (u = z − z_n), continuous at the interfaces
+        u1, E = bounds[k + 1] - zn, modulus[k]
+        q3, q5 = u1**3, u1**5
+        c = flow0 - E * u0 * u0 / 2
+        d3 = q3 - p3
+        ei += E * d3
+        energy += (c * c * (u1 - u0) + c * E * d3 / 3 + E * E * (q5 - p5) / 20) / shear[k]
         flow0 = c + E * u1 * u1 / 2
-        ga += G * (z1 - z0)
+        u0, p3, p5 = u1, q3, q5
+    ga = sum(map(mul, shear, t))
+    ei /= 3
     return ei * ei / (energy * ga)
 
 
 def _phi(tau: float) -> float:
-    """φ(τ) = atanh(τ)/τ − 1 = τ²/3 + τ⁴/5 + ..., accurate also for small τ."""
+    """φ(τ) = atanh(τ)/τ − 1 = τ²/3 + τ⁴/5 + ..., accurate also for small τ.
+
+    Below :data:`_SERIES_LIMIT` the series is summed with only the terms above 1e-17 of φ: the first
+    ``m`` with τ^{2m} < 1e-17, m ≤ 16 (three or four for a ply of a tire's band).
+    """
     if tau >= _SERIES_LIMIT:
         return math.atanh(tau) / tau - 1.0
-    x, acc = tau * tau, 0.0
-    for c in _SERIES:
+    x = tau * tau
+    if x == 0.0:
+        return 0.0
+    acc = 0.0
+    for c in _SERIES[-min(16, int(_SERIES_DIGITS / math.log(x)) + 1) :]:
         acc = (acc + c) * x
     return acc
 
@@ -207,6 +225,12 @@ class Layup:
         (k) mass densities [kg/m³], or None when a ply's material has none.
     modulus, shear
         (k) hoop modulus E_θ,k (σ_rr = 0) and transverse shear modulus G_k [Pa] of each ply.
+    averages
+        Thickness averages (E_θ [Pa], G [Pa], ρ [kg/m³] or None): what the Ring's fields hold.
+    shear_factor
+        The layup's shear correction κ (:func:`shear_correction`).
+
+    Everything is computed once, when the layup is made (a ring is built from it at once).
     """
 
     bounds: tuple[float, ...]
@@ -214,10 +238,22 @@ class Layup:
     density: tuple[float, ...] | None
     modulus: tuple[float, ...] = field(init=False)
     shear: tuple[float, ...] = field(init=False)
+    averages: tuple[float, float, float | None] = field(init=False)
+    shear_factor: float = field(init=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "modulus", tuple(1.0 / c[0] for c in self.compliance))
-        object.__setattr__(self, "shear", tuple(1.0 / c[3] for c in self.compliance))
+        bounds, density = self.bounds, self.density
+        modulus = tuple([1.0 / c[0] for c in self.compliance])
+        shear = tuple([1.0 / c[3] for c in self.compliance])
+        h = bounds[-1] - bounds[0]
+        t = list(map(sub, bounds[1:], bounds[:-1]))
+        e_t, g_t = sum(map(mul, modulus, t)), sum(map(mul, shear, t))
+        r_t = 0.0 if density is None else sum(map(mul, density, t))
+        set_ = object.__setattr__
+        set_(self, "modulus", modulus)
+        set_(self, "shear", shear)
+        set_(self, "averages", (e_t / h, g_t / h, None if density is None else r_t / h))
+        set_(self, "shear_factor", shear_correction(bounds, modulus, shear))
 
     @classmethod
     def from_plies(
@@ -230,32 +266,19 @@ class Layup:
     ) -> Layup:
         """From each ply's constants (9), angle [deg], thickness [m] and density [kg/m³] (or None for all)."""
         total = sum(thickness)
-        bounds, s = [-total / 2], -total / 2
-        for t in thickness:
-            s += t
-            bounds.append(s)
+        bounds = list(accumulate(thickness, initial=-total / 2))
         bounds[-1] = total / 2
-        compliance = tuple(plane_compliance(c, a, reduction) for c, a in zip(constants, angle, strict=True))
+        compliance = tuple(map(plane_compliance, constants, angle, repeat(reduction, len(angle))))
+        if len(compliance) != len(thickness) or len(constants) != len(angle):
+            raise ValueError(
+                f"Layup.from_plies: {len(constants)} constants, {len(angle)} angles, {len(thickness)} thicknesses"
+            )
         return cls(bounds=tuple(bounds), compliance=compliance, density=None if density is None else tuple(density))
 
     @property
     def thickness(self) -> float:
         """Total thickness h [m]."""
         return self.bounds[-1] - self.bounds[0]
-
-    @cached_property
-    def averages(self) -> tuple[float, float, float | None]:
-        """Thickness averages (E_θ [Pa], G [Pa], ρ [kg/m³] or None): what the Ring's fields hold."""
-        t = [z1 - z0 for z0, z1 in zip(self.bounds[:-1], self.bounds[1:], strict=True)]
-        h = self.thickness
-        rho = None if self.density is None else sum(r * x for r, x in zip(self.density, t, strict=True)) / h
-        E = sum(e * x for e, x in zip(self.modulus, t, strict=True)) / h
-        return E, sum(g * x for g, x in zip(self.shear, t, strict=True)) / h, rho
-
-    @cached_property
-    def shear_factor(self) -> float:
-        """The layup's shear correction κ (:func:`shear_correction`)."""
-        return shear_correction(self.bounds, self.modulus, self.shear)
 
     def constants(self, radius: float, width: float, section: str, shear_factor: float) -> tuple[float, ...]:
         """The section constants of the layup (:func:`section_integrals`)."""
