@@ -1,23 +1,34 @@
 """Benchmark of building a laminated tire (issue 11: a 10-ply layup adds under 0.1 ms to building a tire).
 
-Run:  python benchmarks/bench_layup.py [--repeat 2000]
+Run:  python benchmarks/bench_layup.py [--rounds 41] [--batch 200]
 
-Baseline: a homogeneous Ring + Tire. Layup: the same with ``Ring.from_plies`` of 10 plies (alternating
-cord at ±20° and rubber), three ways:
+What is timed, per call (a call builds a ``Tire`` with a ``Ring``):
 
-* ``warm``: the same plies again (a load or foundation sweep on one band: the layup is cached);
-* ``cold``: new ply thicknesses every call (a design sweep over the band: nothing cached);
-* ``cold + plies``: the 10 Ply objects built in the call too.
+* ``homogeneous`` (the baseline): ``Ring(radius, thickness, width, E_theta, G, density)`` and a Tire;
+* ``warm``: ``Ring.from_plies`` of the same 10 Ply objects again (a load or foundation sweep on one band:
+  the plies' Layup is cached by value);
+* ``cold``: 10 plies (alternating cord and rubber at ±20°) whose thicknesses and angles are new in every
+  call, the Ply objects built beforehand: nothing of the layup is cached (neither the Layup nor any
+  ply's plane compliance), the case of a design sweep over the band;
+* ``cold + plies``: as ``cold``, with the 10 Ply objects built inside the call, as a case file's plies are.
 
-The section constants are computed when a solver first asks (``section_constants``), timed separately.
+The section constants are computed when a solver first asks (``section_constants``, once per solve): timed
+separately, against the same call for the homogeneous ring.
+
+The machine may be shared: the variants are timed interleaved, in ``--rounds`` rounds of ``--batch``
+calls each (the mean per call of a batch), and each figure is the median over the rounds of the
+difference to the baseline's batch of the same round. Figures must hold on a machine up to 2x slower,
+so each verdict is against half the target: PASS when the added time is under 50 us (target 100 us).
 """
 
 from __future__ import annotations
 
 import argparse
 import itertools
-
-from _timing import median_time
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any
 
 import ringtire as rt
 from ringtire.model.ring import section_constants
@@ -27,21 +38,34 @@ CORD = Material(name="cord", E1=20.4e9, E2=30.2e6, E3=30.2e6, nu12=0.39, nu13=0.
                 G13=10.2e6, G23=9.92e6, density=1150.0)  # fmt: skip
 RUBBER = Material(name="rubber", E=4.8e6, nu=0.45, density=1100.0)
 FOUNDATION = rt.Foundation(k_r=1e5, k_theta=2.5e4)
-TARGET = 1e-4  # s
+#: The issue's target for the time a 10-ply layup adds to building a tire [s].
+TARGET = 1e-4
+#: The verdict's limit: the target on a machine 2x slower than this one [s].
+LIMIT = TARGET / 2
 
 
-def plies(t: float) -> list[Ply]:
-    return [Ply(material=CORD if i % 2 else RUBBER, thickness=t, angle=20.0 * (-1) ** i) for i in range(10)]
+def plies(i: int) -> list[Ply]:
+    """10 plies, their thicknesses and angles perturbed by ``i`` (a new layup for every i > 0)."""
+    f = 1 + 1e-9 * i
+    return [Ply(material=CORD if k % 2 else RUBBER, thickness=1e-3 * f, angle=20.0 * f * (-1) ** k) for k in range(10)]
+
+
+def batch_time(fn: Callable[[], Any], batch: int) -> float:
+    """Mean wall time [s] per call of ``batch`` calls of ``fn``."""
+    t0 = time.perf_counter()
+    for _ in range(batch):
+        fn()
+    return (time.perf_counter() - t0) / batch
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=2000)
+    parser.add_argument("--rounds", type=int, default=41)
+    parser.add_argument("--batch", type=int, default=200)
     args = parser.parse_args(argv)
     counter = itertools.count(1)
-    fixed = plies(1e-3)
-    made = [plies(1e-3 * (1 + 1e-9 * i)) for i in range(args.repeat + 2)]  # one fresh layup per call
-    fresh = iter(made)
+    fixed = plies(0)
+    made = iter([plies(i) for i in range(1, (args.rounds + 1) * args.batch + 2)])  # one fresh layup per call
 
     def base() -> rt.Tire:
         ring = rt.Ring(radius=0.3, thickness=0.01, width=0.1, E_theta=1e9, G=1e7, density=1100.0)
@@ -50,18 +74,40 @@ def main(argv: list[str] | None = None) -> int:
     def layup(p: list[Ply]) -> rt.Tire:
         return rt.Tire(ring=rt.Ring.from_plies(radius=0.3, width=0.1, plies=p), foundation=FOUNDATION)
 
-    t_base = median_time(base, args.repeat)
-    t_warm = median_time(lambda: layup(fixed), args.repeat)
-    t_cold = median_time(lambda: layup(next(fresh)), args.repeat)
-    t_plies = median_time(lambda: layup(plies(1e-3 * (1 + 1e-9 * next(counter)))), args.repeat)
-    ring = layup(fixed).ring
-    t_section = median_time(lambda: section_constants(ring), args.repeat)
-    print(f"homogeneous Ring + Tire      {t_base * 1e6:8.1f} us")
-    for name, t in (("10 plies, warm", t_warm), ("10 plies, cold", t_cold), ("10 plies, cold + plies", t_plies)):
-        added = t - t_base
-        verdict = "PASS" if added < TARGET else "FAIL"
-        print(f"{name:<28} {t * 1e6:8.1f} us  adds {added * 1e6:7.1f} us  {verdict} (< {TARGET * 1e6:.0f} us)")
-    print(f"section_constants, 10 plies  {t_section * 1e6:8.1f} us (once per solve)")
+    ring, hom = layup(fixed).ring, base().ring
+    variants: dict[str, Callable[[], Any]] = {
+        "homogeneous": base,
+        "warm": lambda: layup(fixed),
+        "cold": lambda: layup(next(made)),
+        "cold + plies": lambda: layup(plies(next(counter) + 10**6)),
+        "section, homogeneous": lambda: section_constants(hom),
+        "section, 10 plies": lambda: section_constants(ring),
+    }
+    samples: dict[str, list[float]] = {name: [] for name in variants}
+    for r in range(args.rounds + 1):  # round 0 warms up (caches, branch predictors) and is dropped
+        for name, fn in variants.items():
+            t = batch_time(fn, args.batch)
+            if r:
+                samples[name].append(t)
+    median = {name: statistics.median(s) for name, s in samples.items()}
+
+    def added(name: str, baseline: str) -> float:
+        return statistics.median(a - b for a, b in zip(samples[name], samples[baseline], strict=True))
+
+    print(f"{'homogeneous Ring + Tire':<28} {median['homogeneous'] * 1e6:8.1f} us")
+    for name in ("warm", "cold", "cold + plies"):
+        extra = added(name, "homogeneous")
+        verdict = "PASS" if extra < LIMIT else "FAIL"
+        print(
+            f"{'10 plies, ' + name:<28} {median[name] * 1e6:8.1f} us  adds {extra * 1e6:6.1f} us "
+            f"(x{median[name] / median['homogeneous']:.2f})  {verdict} (< {LIMIT * 1e6:.0f} us, "
+            f"target {TARGET * 1e6:.0f} us)"
+        )
+    extra = added("section, 10 plies", "section, homogeneous")
+    print(
+        f"{'section_constants, 10 plies':<28} {median['section, 10 plies'] * 1e6:8.1f} us  adds {extra * 1e6:6.1f} us"
+        f" to the homogeneous {median['section, homogeneous'] * 1e6:.1f} us (once per solve)"
+    )
     return 0
 
 
