@@ -38,9 +38,9 @@ from ..model.laminate import plane_compliance
 from ..params import Tire
 from . import ccx
 from .calculix import nodal_loads, spring_layout, support_nodes
-from .ccx import NodeRow, fmt, lines
+from .ccx import NodeRow, fmt, lines, xy_to_polar
 
-__all__ = ["FELayupResult", "solve_layup_fe", "layer_radii", "ply_elastic"]
+__all__ = ["FELayupResult", "solve_layup_fe", "layer_radii", "ply_elastic", "thickness_average"]
 
 FloatArray = NDArray[np.float64]
 
@@ -50,7 +50,8 @@ LAYER_FRACTION = 1 / 8
 
 @dataclass(frozen=True, eq=False)
 class FELayupResult:
-    """Static FE solution of a layered band: its node rows at the inner edge, at R and at the outer edge.
+    """Static FE solution of a layered band: its node rows at the inner edge, at R and at the outer edge,
+    and the thickness average of the displacement (``average``, at the element-corner angles).
 
     ``radii`` are the element-boundary radii [m]; ``ply_of_layer`` the ply of each element layer;
     ``load_resultant`` and ``hub_force`` (F_x, F_z) [N] the applied load and the foundation's force on the hub.
@@ -64,6 +65,7 @@ class FELayupResult:
     inner: NodeRow
     centroid: NodeRow
     outer: NodeRow
+    average: NodeRow
     hub_force: tuple[float, float]
     load_resultant: tuple[float, float]
     wall_time: float
@@ -95,6 +97,19 @@ def layer_radii(radius: float, bounds: Sequence[float], layer: float) -> tuple[F
         radii += list(radius + a + (b - a) * np.arange(1, m + 1) / m)
         plies += [ply] * m
     return np.array(radii), np.array(plies)
+
+
+def thickness_average(blocks: ccx.Blocks, mesh: ccx.Mesh, scale: float) -> NodeRow:
+    """(u_r, u_θ) averaged over the thickness, (1/h) ∫ u dr, at the element-corner angles (every node row
+    has a node there), by Simpson's rule in each element layer (exact for the quadratic elements)."""
+    cols = np.arange(0, mesh.theta.size, 2)
+    theta = mesh.theta[cols]
+    rows = [xy_to_polar(ccx.node_values(blocks, "displacements", "NRING", mesh.ids[i, cols]) / scale, theta)
+            for i in range(mesh.radii.size)]  # fmt: skip
+    dr = np.diff(mesh.radii[0::2])
+    total = sum(d * (rows[2 * k] + 4 * rows[2 * k + 1] + rows[2 * k + 2]) / 6 for k, d in enumerate(dr))
+    h = mesh.radii[-1] - mesh.radii[0]
+    return NodeRow(radius=float(mesh.radii[mesh.radii.size // 2]), theta=theta, displacement=total / h)
 
 
 def ply_elastic(tire: Tire, scale: float) -> list[str]:
@@ -203,6 +218,7 @@ def solve_layup_fe(
         inner=ccx.node_row(blocks, mesh, 0, scale),
         centroid=ccx.node_row(blocks, mesh, plies.size, scale),
         outer=ccx.node_row(blocks, mesh, 2 * plies.size, scale),
+        average=thickness_average(blocks, mesh, scale),
         hub_force=(float(force[0]), float(force[1])),
         load_resultant=(float(applied[0]), float(applied[1])),
         wall_time=run.wall_time,
