@@ -15,9 +15,10 @@ What is timed, per call (a call builds a ``Tire`` with a ``Ring``):
 The section constants are computed when a solver first asks (``section_constants``, once per solve): timed
 separately, against the same call for the homogeneous ring.
 
-The machine may be shared: the variants are timed interleaved, in ``--rounds`` rounds of ``--batch``
-calls each (the mean per call of a batch), and each figure is the median over the rounds of the
-difference to the baseline's batch of the same round. Figures must hold on a machine up to 2x slower,
+The machine may be shared: time is this process's CPU time (``time.process_time``, so that other
+processes' turns on the cores do not count), the variants are timed interleaved, in ``--rounds`` rounds of
+``--batch`` calls each (the mean per call of a batch), and each figure is the median over the rounds of
+the difference to the baseline's batch of the same round. Figures must hold on a machine up to 2x slower,
 so each verdict is against half the target: PASS when the added time is under 50 us (target 100 us).
 """
 
@@ -51,11 +52,11 @@ def plies(i: int) -> list[Ply]:
 
 
 def batch_time(fn: Callable[[], Any], batch: int) -> float:
-    """Mean wall time [s] per call of ``batch`` calls of ``fn``."""
-    t0 = time.perf_counter()
+    """Mean CPU time [s] per call of ``batch`` calls of ``fn``."""
+    t0 = time.process_time()
     for _ in range(batch):
         fn()
-    return (time.perf_counter() - t0) / batch
+    return (time.process_time() - t0) / batch
 
 
 def main(argv: list[str] | None = None) -> int:

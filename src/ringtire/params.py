@@ -228,7 +228,7 @@ class Ply:
         # The common case (float thickness in its bounds, finite float angle) without the generic check.
         if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -math.inf < a < math.inf):
             validate(self)
-        object.__setattr__(self, "_hash", hash((self.material, t, a)))
+        object.__setattr__(self, "_hash", hash((self.material._hash, t, a)))  # type: ignore[attr-defined]
 
 
 @lru_cache(maxsize=256)

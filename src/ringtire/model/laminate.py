@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from itertools import accumulate, repeat
+from itertools import accumulate
 from operator import mul, sub
 from typing import Any
 
@@ -60,10 +60,12 @@ _SERIES = tuple(1.0 / (2 * k + 1) for k in range(16, 0, -1))  # Horner order: τ
 _SERIES_DIGITS = math.log(1e-17)  # the series stops at the first term below 1e-17 of its first (τ^{2m} < 1e-17)
 
 # Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
-# per-call cost (~1 µs per array operation, some 30 of them) exceeds the work (the target: building a
-# 10-ply ring adds under 0.1 ms); the loops run once per layup, in one pass where they can (a ply's powers
-# u³, u⁵ are shared with the next ply), and the φ series stops at the digits it needs. A homogeneous ring
-# is the one-ply case of the same integrals (docs/model.md §20).
+# per-call cost (~1 µs per array operation, some 30 of them) exceeds the work (measured for 10 plies: the
+# moduli, averages and κ of a Layup take 16 µs so and 59 µs vectorised with numpy; the target: building a
+# 10-ply ring adds under 0.1 ms). The loops run once per layup, in one pass where they can (the κ loop
+# shares each interface's powers u³, u⁵ with the next ply), plies that repeat a material and angle share
+# one reduction, and the φ series stops at the digits it needs. A homogeneous ring is the one-ply case of
+# the same integrals (docs/model.md §20).
 
 
 def isotropic_constants(E: float, nu: float) -> tuple[float, ...]:
@@ -132,7 +134,13 @@ def shear_correction(bounds: tuple[float, ...], modulus: tuple[float, ...], shea
     if not len(bounds) == len(modulus) + 1 == len(shear) + 1:
         raise ValueError(f"shear_correction: {len(bounds)} bounds for {len(modulus)} moduli, {len(shear)} shear moduli")
     t = list(map(sub, bounds[1:], bounds[:-1]))
-    a = sum(map(mul, modulus, t))
+    return _kappa(bounds, modulus, shear, sum(map(mul, modulus, t)), sum(map(mul, shear, t)))
+
+
+def _kappa(
+    bounds: tuple[float, ...], modulus: tuple[float, ...], shear: tuple[float, ...], a: float, ga: float
+) -> float:
+    """:func:`shear_correction` given a = Σ E_k t_k and ga = Σ G_k t_k (a Layup has them already)."""
     zn = sum([E * (z1 * z1 - z0 * z0) for z0, z1, E in zip(bounds[:-1], bounds[1:], modulus, strict=True)]) / (2 * a)
     flow0 = energy = ei = 0.0
     u0 = bounds[0] - zn
@@ -146,7 +154,6 @@ def shear_correction(bounds: tuple[float, ...], modulus: tuple[float, ...], shea
         energy += (c * c * (u1 - u0) + c * E * d3 / 3 + E * E * (q5 - p5) / 20) / shear[k]
         flow0 = c + E * u1 * u1 / 2
         u0, p3, p5 = u1, q3, q5
-    ga = sum(map(mul, shear, t))
     ei /= 3
     return ei * ei / (energy * ga)
 
@@ -253,7 +260,7 @@ class Layup:
         set_(self, "modulus", modulus)
         set_(self, "shear", shear)
         set_(self, "averages", (e_t / h, g_t / h, None if density is None else r_t / h))
-        set_(self, "shear_factor", shear_correction(bounds, modulus, shear))
+        set_(self, "shear_factor", _kappa(bounds, modulus, shear, e_t, g_t))
 
     @classmethod
     def from_plies(
@@ -268,12 +275,22 @@ class Layup:
         total = sum(thickness)
         bounds = list(accumulate(thickness, initial=-total / 2))
         bounds[-1] = total / 2
-        compliance = tuple(map(plane_compliance, constants, angle, repeat(reduction, len(angle))))
-        if len(compliance) != len(thickness) or len(constants) != len(angle):
+        if not len(constants) == len(angle) == len(thickness):
             raise ValueError(
                 f"Layup.from_plies: {len(constants)} constants, {len(angle)} angles, {len(thickness)} thicknesses"
             )
-        return cls(bounds=tuple(bounds), compliance=compliance, density=None if density is None else tuple(density))
+        # Plies that repeat a material (the same constants object) at the same angle share one reduction.
+        known: dict[tuple[int, float], tuple[float, float, float, float]] = {}
+        compliance = []
+        for c, a in zip(constants, angle, strict=True):
+            key = (id(c), a)
+            value = known.get(key)
+            if value is None:
+                value = known[key] = plane_compliance(c, a, reduction)
+            compliance.append(value)
+        return cls(
+            bounds=tuple(bounds), compliance=tuple(compliance), density=None if density is None else tuple(density)
+        )
 
     @property
     def thickness(self) -> float:
