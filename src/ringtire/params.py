@@ -136,6 +136,8 @@ LAYUP_KEYS = ("thickness", "E_theta", "G", "density", "E_r")
 #: Relative difference within which a ring's thickness, E_θ, G and ρ agree with those of its plies.
 LAYUP_MATCH = 1e-12
 _ISOTROPIC_KEYS = ("E", "nu")
+_INF = math.inf
+_SET = object.__setattr__  # of a frozen dataclass
 
 
 def _modulus(symbol: str) -> Any:
@@ -222,13 +224,13 @@ class Ply:
         return self._hash  # type: ignore[attr-defined, no-any-return]
 
     def __post_init__(self) -> None:
-        if not isinstance(self.material, Material):
-            raise ParameterError(f"Ply.material must be a Material, got {type(self.material).__name__}")
-        t, a = self.thickness, self.angle
+        m, t, a = self.material, self.thickness, self.angle
+        if not isinstance(m, Material):
+            raise ParameterError(f"Ply.material must be a Material, got {type(m).__name__}")
         # The common case (float thickness in its bounds, finite float angle) without the generic check.
-        if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -math.inf < a < math.inf):
+        if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -_INF < a < _INF):
             validate(self)
-        object.__setattr__(self, "_hash", hash((self.material._hash, t, a)))  # type: ignore[attr-defined]
+        _SET(self, "_hash", hash((m._hash, t, a)))  # type: ignore[attr-defined]
 
 
 @lru_cache(maxsize=256)
