@@ -289,8 +289,9 @@ def test_shear_correction_bounds_and_invariances():
         assert shear_correction(mirror, E[::-1], G[::-1]) == pytest.approx(kappa, rel=1e-9)
 
 
-#: Building a tire from 10 plies (issue target: adds < 0.1 ms; ~60 µs measured on a loaded 2-core machine,
-#: benchmarks/bench_layup.py). The test allows 10× that, so that it fails on a regression, not on a busy machine.
+#: Building a tire from 10 plies (issue target: adds < 0.1 ms; a cold build takes ~60 µs in all, ~50 µs more
+#: than a homogeneous one, CPU time on a loaded 2-core machine, benchmarks/bench_layup.py). The test allows
+#: 15× that, so that it fails on a regression, not on a busy machine.
 BUILD_LIMIT = 1e-3
 
 
