@@ -19,6 +19,9 @@ FE model (as :mod:`ringtire.validation.calculix`, whose foundation, loads and ou
 * **Foundation and loads.** Radial SPRINGA spokes and tangential SPRING2 springs at every inner node
   with the consistent weights of the quadratic edge; consistent nodal forces of the loads on their row
   (a point load on its nearest node). Linear foundation only; stiffnesses ÷ DISPLACEMENT_SCALE.
+* **Output.** The node rows at the inner edge, at R and at the outer edge, and the displacement averaged
+  over the thickness (:func:`thickness_average`, Cowper's definition of a Timoshenko beam's w), which
+  differs from the row at R by the plies' through-thickness strain (the local indentation under a load).
 
 References: [Wang2015]_ and [Dhondt]_, listed in :mod:`ringtire.validation`.
 """
