@@ -197,9 +197,11 @@ class Material:
         if broken is not None:
             given = f"nu = {self.nu!r}" if iso else f"nu12 = {self.nu12!r}, nu13 = {self.nu13!r}, nu23 = {self.nu23!r}"
             raise ParameterError(f"{who}: {given}: the stiffness is not positive definite: {broken}")
-        object.__setattr__(self, "_hash", hash((self.name, self._constants, self.E, self.nu, self.density)))
+        # Kept: plies are hashed on every layup lookup. Of numbers only (equal materials hash equal, as eq asks),
+        # so that it is the same in every process (a str's or None's hash is not), as in a pickled copy.
+        _SET(self, "_hash", hash((self._constants, self.density or 0.0)))  # type: ignore[attr-defined]
 
-    def __hash__(self) -> int:  # the dataclass hash (of every field), kept: plies are hashed on every lookup
+    def __hash__(self) -> int:
         return self._hash  # type: ignore[attr-defined, no-any-return]
 
     @property
@@ -220,7 +222,7 @@ class Ply:
     thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §20"))
     angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §20"))
 
-    def __hash__(self) -> int:  # the dataclass hash (of every field), kept: see Material
+    def __hash__(self) -> int:  # kept, of numbers only: see Material
         return self._hash  # type: ignore[attr-defined, no-any-return]
 
     def __post_init__(self) -> None:

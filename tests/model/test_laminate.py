@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import pickle
 import time
 
 import numpy as np
@@ -321,3 +322,12 @@ def test_equal_plies_hash_equal_whatever_the_number_type():
     rubber = Material(E=4.8e6, nu=0.45)
     a, b = Ply(material=rubber, thickness=1e-3, angle=0), Ply(material=Material(E=4.8e6, nu=0.45), thickness=1e-3)
     assert a == b and hash(a) == hash(b)
+
+
+def test_ply_hashes_are_of_numbers_only_so_a_pickled_copy_keeps_them():
+    # A worker process (ringtire.study) hashes a str or None differently: the kept hashes must not use them.
+    rubber = Material(name="rubber", E=4.8e6, nu=0.45)
+    ply = Ply(material=rubber, thickness=1e-3, angle=5.0)
+    assert hash(rubber) == hash((rubber.constants, 0.0)) and hash(ply) == hash((hash(rubber), 1e-3, 5.0))
+    loaded = pickle.loads(pickle.dumps(ply))
+    assert loaded == ply and hash(loaded) == hash(ply)
