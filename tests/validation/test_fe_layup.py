@@ -18,6 +18,7 @@ Run ``python tests/validation/test_fe_layup.py`` to print the agreement tables.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 
 import numpy as np
@@ -70,13 +71,20 @@ BANDS = {
 #: Printed by the script, not tested: a sandwich shear band (0° cord faces on a rubber core), where one
 #: section rotation for all plies is 5 % too soft (docs/model.md §20).
 SANDWICH = {"sandwich": (((CORD, 1e-3, 0.0), (RUBBER, 0.01, 0.0), (CORD, 1e-3, 0.0)), 0.30, 0.18)}
+#: Printed by the script, not tested: why the cross-ply's point-load peak is off (docs/model.md §20): its
+#: 90° ply's G23 divided by 100 and times 10, and its 0° ply alone (on the same inner radius).
+MECHANISM = {
+    "90 G23/100": (((CORD, 0.003348, 0.0), (dataclasses.replace(CORD, G23=9.92e4), 0.003348, 90.0)), 0.3348, 0.168),
+    "90 G23x10": (((CORD, 0.003348, 0.0), (dataclasses.replace(CORD, G23=9.92e7), 0.003348, 90.0)), 0.3348, 0.168),
+    "0 alone": (((CORD, 0.003348, 0.0),), 0.3348 - 0.003348 / 2, 0.168),
+}
 FOUNDATION = Foundation(k_r=1e5, k_theta=2.5e4)
 LOADS = {"gaussian": GaussianLoad(radial=-1000.0, sigma=0.02, edge="outer"), "point": PointLoad(radial=-1000.0,
                                                                                                   edge="outer")}  # fmt: skip
 
 
 def tire(band: str) -> Tire:
-    layup, radius, width = {**BANDS, **SANDWICH}[band]
+    layup, radius, width = {**BANDS, **SANDWICH, **MECHANISM}[band]
     plies = [Ply(material=m, thickness=t, angle=a) for m, t, a in layup]
     return Tire(ring=Ring.from_plies(radius=radius, width=width, plies=plies), foundation=FOUNDATION)
 
@@ -177,7 +185,7 @@ def test_the_thickness_average_is_exact_for_a_quadratic_profile():
 
 if __name__ == "__main__":
     print(f"{'band':>10} {'load':>9} {'kappa':>7} {'u_FE mm':>9} {'error %':>8} {'vs avg %':>8}")
-    for band in {**BANDS, **SANDWICH}:
+    for band in {**BANDS, **SANDWICH, **MECHANISM}:
         for load in LOADS:
             u_fe = fe(band, load).centroid.u_r.min() * 1e3
             print(
