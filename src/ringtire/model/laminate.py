@@ -61,7 +61,7 @@ _SERIES_DIGITS = math.log(1e-17)  # the series stops at the first term below 1e-
 
 # Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
 # per-call cost (~1 µs per array operation, some 30 of them) exceeds the work (measured for 10 plies: the
-# moduli, averages and κ of a Layup take 16 µs so and 59 µs vectorised with numpy; the target: building a
+# moduli, averages and κ of a Layup take 16 µs as written, 59 µs vectorised with numpy; the target: building a
 # 10-ply ring adds under 0.1 ms). The loops run once per layup, in one pass where they can (the κ loop
 # shares each interface's powers u³, u⁵ with the next ply), plies that repeat a material and angle share
 # one reduction, and the φ series stops at the digits it needs. A homogeneous ring is the one-ply case of
