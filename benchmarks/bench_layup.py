@@ -10,7 +10,8 @@ What is timed, per call (a call builds a ``Tire`` with a ``Ring``):
 * ``cold``: 10 plies (alternating cord and rubber at ±20°) whose thicknesses and angles are new in every
   call, the Ply objects built beforehand: nothing of the layup is cached (neither the Layup nor any
   ply's plane compliance), the case of a design sweep over the band;
-* ``cold + plies``: as ``cold``, with the 10 Ply objects built inside the call, as a case file's plies are.
+* ``cold + plies``: as ``cold``, with the 10 Ply objects built inside the call from their (material,
+  thickness, angle), as a case file's plies are (the new numbers themselves are made beforehand).
 
 The section constants are computed when a solver first asks (``section_constants``, once per solve): timed
 separately, against the same call for the homogeneous ring.
@@ -25,7 +26,6 @@ so each verdict is against half the target: PASS when the added time is under 50
 from __future__ import annotations
 
 import argparse
-import itertools
 import statistics
 import time
 from collections.abc import Callable
@@ -45,10 +45,15 @@ TARGET = 1e-4
 LIMIT = TARGET / 2
 
 
-def plies(i: int) -> list[Ply]:
-    """10 plies, their thicknesses and angles perturbed by ``i`` (a new layup for every i > 0)."""
+def layers(i: int) -> list[tuple[Material, float, float]]:
+    """(material, thickness [m], angle [deg]) of 10 plies, perturbed by ``i`` (a new layup for every i > 0)."""
     f = 1 + 1e-9 * i
-    return [Ply(material=CORD if k % 2 else RUBBER, thickness=1e-3 * f, angle=20.0 * f * (-1) ** k) for k in range(10)]
+    return [(CORD if k % 2 else RUBBER, 1e-3 * f, 20.0 * f * (-1) ** k) for k in range(10)]
+
+
+def plies(i: int) -> list[Ply]:
+    """The 10 plies of :func:`layers`."""
+    return [Ply(material=m, thickness=t, angle=a) for m, t, a in layers(i)]
 
 
 def batch_time(fn: Callable[[], Any], batch: int) -> float:
@@ -64,9 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=41)
     parser.add_argument("--batch", type=int, default=200)
     args = parser.parse_args(argv)
-    counter = itertools.count(1)
+    calls = (args.rounds + 1) * args.batch + 2
     fixed = plies(0)
-    made = iter([plies(i) for i in range(1, (args.rounds + 1) * args.batch + 2)])  # one fresh layup per call
+    made = iter([plies(i) for i in range(1, calls)])  # one fresh layup per call
+    numbers = iter([layers(i) for i in range(calls, 2 * calls)])  # and fresh numbers for the plies of one
 
     def base() -> rt.Tire:
         ring = rt.Ring(radius=0.3, thickness=0.01, width=0.1, E_theta=1e9, G=1e7, density=1100.0)
@@ -80,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         "homogeneous": base,
         "warm": lambda: layup(fixed),
         "cold": lambda: layup(next(made)),
-        "cold + plies": lambda: layup(plies(next(counter) + 10**6)),
+        "cold + plies": lambda: layup([Ply(material=m, thickness=t, angle=a) for m, t, a in next(numbers)]),
         "section, homogeneous": lambda: section_constants(hom),
         "section, 10 plies": lambda: section_constants(ring),
     }
