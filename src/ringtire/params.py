@@ -136,15 +136,8 @@ LAYUP_KEYS = ("thickness", "E_theta", "G", "density", "E_r")
 #: Relative difference within which a ring's thickness, E_θ, G and ρ agree with those of its plies.
 LAYUP_MATCH = 1e-12
 _ISOTROPIC_KEYS = ("E", "nu")
-
-
-def _kept_hash(obj: Any, key: Any) -> int:
-    """hash(key()), computed once per (immutable) object."""
-    cached = obj.__dict__.get("_hash")
-    if cached is None:
-        cached = hash(key())
-        object.__setattr__(obj, "_hash", cached)
-    return cached  # type: ignore[no-any-return]
+_INF = math.inf
+_SET = object.__setattr__  # of a frozen dataclass
 
 
 def _modulus(symbol: str) -> Any:
@@ -204,9 +197,12 @@ class Material:
         if broken is not None:
             given = f"nu = {self.nu!r}" if iso else f"nu12 = {self.nu12!r}, nu13 = {self.nu13!r}, nu23 = {self.nu23!r}"
             raise ParameterError(f"{who}: {given}: the stiffness is not positive definite: {broken}")
+        # Kept: plies are hashed on every layup lookup. Of numbers only (equal materials hash equal, as eq asks),
+        # so that it is the same in every process (a str's or None's hash is not), as in a pickled copy.
+        _SET(self, "_hash", hash((self._constants, self.density or 0.0)))  # type: ignore[attr-defined]
 
-    def __hash__(self) -> int:  # the dataclass hash (of every field), kept: plies are hashed on every lookup
-        return _kept_hash(self, lambda: (self.name, self._constants, self.E, self.nu, self.density))
+    def __hash__(self) -> int:
+        return self._hash  # type: ignore[attr-defined, no-any-return]
 
     @property
     def constants(self) -> tuple[float, ...]:
@@ -226,13 +222,17 @@ class Ply:
     thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §20"))
     angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §20"))
 
-    def __hash__(self) -> int:  # the dataclass hash (of every field), kept: see Material
-        return _kept_hash(self, lambda: (self.material, self.thickness, self.angle))
+    def __hash__(self) -> int:  # kept, of numbers only: see Material
+        return self._hash  # type: ignore[attr-defined, no-any-return]
 
     def __post_init__(self) -> None:
-        if not isinstance(self.material, Material):
-            raise ParameterError(f"Ply.material must be a Material, got {type(self.material).__name__}")
-        validate(self)
+        m, t, a = self.material, self.thickness, self.angle
+        if not isinstance(m, Material):
+            raise ParameterError(f"Ply.material must be a Material, got {type(m).__name__}")
+        # The common case (float thickness in its bounds, finite float angle) without the generic check.
+        if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -_INF < a < _INF):
+            validate(self)
+        _SET(self, "_hash", hash((m._hash, t, a)))  # type: ignore[attr-defined]
 
 
 @lru_cache(maxsize=256)
@@ -252,7 +252,7 @@ def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
     if isinstance(plies, (str, bytes)) or not hasattr(plies, "__iter__"):
         raise ParameterError(f"Ring.plies = {plies!r}: must be a sequence of Ply")
     plies = tuple(plies)
-    if not plies or not all(isinstance(p, Ply) for p in plies):
+    if not plies or (set(map(type, plies)) != {Ply} and not all(isinstance(p, Ply) for p in plies)):
         raise ParameterError(f"Ring.plies: must be a non-empty sequence of Ply, got {plies!r}")
     if reduction not in REDUCTIONS:
         raise ParameterError(f"Ring.ply_reduction = {reduction!r}: must be one of {', '.join(map(repr, REDUCTIONS))}")

@@ -15,12 +15,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import pickle
 import time
 
 import numpy as np
 import pytest
 
 from ringtire import Foundation, GaussianLoad, Ring, Tire, solve_static
+from ringtire.exceptions import ParameterError
 from ringtire.model.laminate import plane_compliance, shear_correction
 from ringtire.model.ring import mass_matrix, ring_section, section_constants, stiffness
 from ringtire.params import Material, Ply
@@ -288,8 +290,9 @@ def test_shear_correction_bounds_and_invariances():
         assert shear_correction(mirror, E[::-1], G[::-1]) == pytest.approx(kappa, rel=1e-9)
 
 
-#: Building a tire from 10 plies (issue target: adds < 0.1 ms; ~60 µs measured on a loaded 2-core machine,
-#: benchmarks/bench_layup.py). The test allows 10× that, so that it fails on a regression, not on a busy machine.
+#: Building a tire from 10 plies (issue target: adds < 0.1 ms; a cold build takes ~60 µs in all, ~50 µs more
+#: than a homogeneous one, CPU time on a loaded 2-core machine, benchmarks/bench_layup.py). The test allows
+#: 15× that, so that it fails on a regression, not on a busy machine.
 BUILD_LIMIT = 1e-3
 
 
@@ -302,3 +305,29 @@ def test_building_a_ten_ply_tire_is_cheap():
     for plies in layups:  # a new layup each time: nothing cached
         Tire(ring=Ring.from_plies(radius=0.3, width=0.1, plies=plies), foundation=fnd)
     assert (time.perf_counter() - start) / len(layups) < BUILD_LIMIT
+
+
+# ------------------------------------------------------------------------- ply checks (fast path)
+@pytest.mark.parametrize(
+    "thickness, angle, rule",
+    [(-1e-3, 0.0, "must be > 0"), (float("nan"), 0.0, "must be finite"), (1e-3, float("inf"), "must be finite"),
+     (1e-3, "10", "must be a real number"), (2e3, 0.0, "must be <= 1000")],
+)  # fmt: skip
+def test_a_bad_ply_names_its_field_value_and_rule(thickness, angle, rule):
+    with pytest.raises(ParameterError, match=rf"Ply\.(thickness|angle) = .*{rule}"):
+        Ply(material=Material(E=4.8e6, nu=0.45), thickness=thickness, angle=angle)
+
+
+def test_equal_plies_hash_equal_whatever_the_number_type():
+    rubber = Material(E=4.8e6, nu=0.45)
+    a, b = Ply(material=rubber, thickness=1e-3, angle=0), Ply(material=Material(E=4.8e6, nu=0.45), thickness=1e-3)
+    assert a == b and hash(a) == hash(b)
+
+
+def test_ply_hashes_are_of_numbers_only_so_a_pickled_copy_keeps_them():
+    # A worker process (ringtire.study) hashes a str or None differently: the kept hashes must not use them.
+    rubber = Material(name="rubber", E=4.8e6, nu=0.45)
+    ply = Ply(material=rubber, thickness=1e-3, angle=5.0)
+    assert hash(rubber) == hash((rubber.constants, 0.0)) and hash(ply) == hash((hash(rubber), 1e-3, 5.0))
+    loaded = pickle.loads(pickle.dumps(ply))
+    assert loaded == ply and hash(loaded) == hash(ply)
