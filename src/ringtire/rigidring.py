@@ -30,12 +30,13 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from .exceptions import ParameterError
 from .params import spec, validate
 
-__all__ = ["RigidRing", "RigidRingHistory"]
+__all__ = ["RigidRing", "RigidRingHistory", "newmark_steps", "residual_scalar"]
 
 #: Newton iterations of a time step on the residual spring, and their tolerance relative to the deflection
 #: (the residual force is smooth: 2-3 iterations reach it; 1e-11 δ is far below any force's resolution).
@@ -105,8 +106,9 @@ class RigidRing:
 
         if deflection <= 0:
             return 0.0
-        z = brentq(lambda zb: self.belt_stiffness * zb - float(self.residual_force(deflection - zb)), 0.0, deflection)
-        return self.belt_stiffness * z
+        c1, c2, cb = self.vertical_c1, self.vertical_c2, self.belt_stiffness
+        z = brentq(lambda zb: cb * zb - residual_scalar(deflection - zb, c1, c2, cb)[0], 0.0, deflection, xtol=1e-15)
+        return cb * z
 
     # ------------------------------------------------------------------------------------ dynamics
     @property
@@ -135,54 +137,25 @@ class RigidRing:
         small-slope form; the road pushes back where it rises ahead).
 
         Integration: the average-acceleration Newmark rule with a Newton iteration on the residual spring per
-        step (unconditionally stable; second order in dt); x_b is linear and driven by −β F_r.
+        step (unconditionally stable; second order in dt); x_b is linear and driven by −β F_r. The time loop
+        is the compiled :func:`newmark_steps` over the pre-sampled road.
         """
         tt, w = np.asarray(t, dtype=float), np.asarray(road_height, dtype=float)
         beta = np.zeros_like(tt) if road_slope is None else np.asarray(road_slope, dtype=float)
         self.residual_force(0.0)  # refuses a curve stiffer than the belt
         if tt.ndim != 1 or tt.size < 2 or w.shape != tt.shape or beta.shape != tt.shape or not np.all(np.diff(tt) > 0):
             raise ParameterError("t, road_height, road_slope: need equal-length 1-D arrays, t increasing, >= 2 samples")
-        dt = float(tt[1] - tt[0])
-        m, k, c = self.belt_mass, self.belt_damping, self.belt_stiffness
-        lead = 4 * m / dt**2 + 2 * k / dt + c  # the Newmark step's effective stiffness without the residual spring
-        n_steps = tt.size
-        z, vz, x, vx = [0.0] * n_steps, [0.0] * n_steps, [0.0] * n_steps, [0.0] * n_steps  # plain floats: fast
-        wl, bl = w.tolist(), beta.tolist()
-        f0 = self.static_force(deflection + wl[0])
-        z[0], x[0] = f0 / c, -bl[0] * f0 / c
-        az = ax = 0.0
-        c4 = 4 / dt**2
-        for i in range(1, n_steps):  # a scalar ODE: a Python loop over steps, ~10 µs per step
-            z_p, vz_p = z[i - 1] + dt * vz[i - 1] + dt * dt / 4 * az, vz[i - 1] + dt / 2 * az
-            zi, wi = z[i - 1], wl[i]
-            for _ in range(MAX_NEWTON):
-                fr, kr = self.residual_scalar(deflection + wi - zi)
-                a_i = (zi - z_p) * c4
-                dz = -(m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - fr) / (lead + kr)
-                zi += dz
-                if abs(dz) <= NEWTON_TOL * max(abs(zi), deflection):
-                    break
-            az = (zi - z_p) * c4
-            z[i], vz[i] = zi, vz_p + dt / 2 * az
-            fx = -bl[i] * self.residual_scalar(deflection + wi - zi)[0]
-            x_p, vx_p = x[i - 1] + dt * vx[i - 1] + dt * dt / 4 * ax, vx[i - 1] + dt / 2 * ax
-            xi = (fx + m * c4 * x_p - k * (vx_p - 2 / dt * x_p)) / lead
-            ax = (xi - x_p) * c4
-            x[i], vx[i] = xi, vx_p + dt / 2 * ax
-        z, vz, x, vx = (np.array(a) for a in (z, vz, x, vx))
+        f0 = self.static_force(deflection + float(w[0]))
+        z, vz, x, vx = newmark_steps(
+            float(tt[1] - tt[0]), self.belt_mass, self.belt_damping, self.belt_stiffness, self.vertical_c1,
+            self.vertical_c2, float(deflection), np.ascontiguousarray(w), np.ascontiguousarray(beta), f0,
+        )  # fmt: skip
+        c, k = self.belt_stiffness, self.belt_damping
         return RigidRingHistory(t=tt, belt_z=z, belt_x=x, force_z=c * z + k * vz, force_x=c * x + k * vx)
 
     def residual_scalar(self, rho: float) -> tuple[float, float]:
-        """(F_r, dF_r/dρ_r) at one residual deflection ρ [m], in plain floats (the time-stepping's hot path):
-        the root of :meth:`residual_force` and its implicit derivative −(∂G/∂ρ)/(∂G/∂F)."""
-        if rho <= 0:
-            return 0.0, 0.0
-        c1, c2, cb = self.vertical_c1, self.vertical_c2, self.belt_stiffness
-        a = c2 / (cb * cb)
-        b = c1 / cb + 2 * c2 * rho / cb - 1.0
-        c = c1 * rho + c2 * rho * rho
-        f = c / -b if a == 0 else 2 * c / (-b + math.sqrt(max(b * b - 4 * a * c, 0.0)))
-        return f, -(2 * c2 * f / cb + c1 + 2 * c2 * rho) / (2 * a * f + b)
+        """(F_r, dF_r/dρ_r) at one residual deflection ρ [m] (:func:`residual_scalar`)."""
+        return residual_scalar(float(rho), self.vertical_c1, self.vertical_c2, self.belt_stiffness)
 
     def to_dict(self) -> dict[str, Any]:
         return {f.name: getattr(self, f.name) for f in fields(self)}
@@ -198,3 +171,47 @@ class RigidRingHistory:
     belt_x: NDArray[np.float64]
     force_z: NDArray[np.float64]
     force_x: NDArray[np.float64]
+
+
+@njit(cache=True)
+def residual_scalar(rho: float, c1: float, c2: float, cb: float) -> tuple[float, float]:
+    """(F_r, dF_r/dρ_r) of the residual spring at ρ [m] for the total curve (c1, c2) in series with c_b: the
+    root of :meth:`RigidRing.residual_force` and its implicit derivative −(∂G/∂ρ)/(∂G/∂F); (0, 0) for ρ <= 0."""
+    if rho <= 0:
+        return 0.0, 0.0
+    a = c2 / (cb * cb)
+    b = c1 / cb + 2 * c2 * rho / cb - 1.0
+    c = c1 * rho + c2 * rho * rho
+    f = c / -b if a == 0 else 2 * c / (-b + math.sqrt(max(b * b - 4 * a * c, 0.0)))
+    return f, -(2 * c2 * f / cb + c1 + 2 * c2 * rho) / (2 * a * f + b)
+
+
+@njit(cache=True)
+def newmark_steps(dt, m, k, c, c1, c2, deflection, w, beta, f0):  # type: ignore[no-untyped-def]
+    """Belt (z, ż, x, ẋ) [m, m/s] at the samples of w, β (module docstring, :meth:`RigidRing.simulate`):
+    average-acceleration Newmark from the static state z = f0/c_b, x = −β0 f0/c_b, a Newton iteration on
+    the residual spring per step (to :data:`NEWTON_TOL` of the deflection, at most :data:`MAX_NEWTON`)."""
+    n = w.size
+    z, vz, x, vx = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    z[0], x[0] = f0 / c, -beta[0] * f0 / c
+    c4 = 4.0 / (dt * dt)
+    lead = m * c4 + 2 * k / dt + c  # the step's effective stiffness without the residual spring
+    az = ax = 0.0
+    for i in range(1, n):
+        z_p, vz_p = z[i - 1] + dt * vz[i - 1] + dt * dt / 4 * az, vz[i - 1] + dt / 2 * az
+        zi = z[i - 1]
+        for _ in range(MAX_NEWTON):
+            fr, kr = residual_scalar(deflection + w[i] - zi, c1, c2, c)
+            a_i = (zi - z_p) * c4
+            dz = -(m * a_i + k * (vz_p + dt / 2 * a_i) + c * zi - fr) / (lead + kr)
+            zi += dz
+            if abs(dz) <= NEWTON_TOL * max(abs(zi), deflection):
+                break
+        az = (zi - z_p) * c4
+        z[i], vz[i] = zi, vz_p + dt / 2 * az
+        fx = -beta[i] * residual_scalar(deflection + w[i] - zi, c1, c2, c)[0]
+        x_p, vx_p = x[i - 1] + dt * vx[i - 1] + dt * dt / 4 * ax, vx[i - 1] + dt / 2 * ax
+        xi = (fx + m * c4 * x_p - k * (vx_p - 2 / dt * x_p)) / lead
+        ax = (xi - x_p) * c4
+        x[i], vx[i] = xi, vx_p + dt / 2 * ax
+    return z, vz, x, vx
