@@ -9,9 +9,10 @@ import pytest
 from ringtire.enveloping import TwoCam
 from ringtire.exceptions import ParameterError
 from ringtire.io.config import read_case
-from ringtire.rig import cleat_test, envelope_test, footprint_test, modal_test, reduce, vertical_test
-from ringtire.rig.cleat import spectrum
-from ringtire.rigidring import RigidRing
+from ringtire.rig import cleat_test, envelope_test, run_rigs
+from ringtire.rig.cleat import measured_effective_road, spectrum
+from ringtire.rig.envelope import default_obstacles
+from ringtire.rigidring import RigidRing, newmark_steps
 from ringtire.roads import Cleat, Flat
 
 CAMS = TwoCam(half_length=0.3, height=0.25, order=1.8, spacing=0.06)
@@ -63,42 +64,102 @@ def test_spectrum_of_a_sine():
     assert freq[np.argmax(mag)] == pytest.approx(40.0) and mag.max() == pytest.approx(25.0, rel=1e-9)  # A T / 2
 
 
-@pytest.fixture(scope="module")
-def car_rigs():
-    case = read_case("examples/cases/car_205_55R16.toml")
-    vertical = vertical_test(case.tire, 8000.0, points=8, harmonics=32)
-    footprint = footprint_test(case.tire, 8000.0, fnomin=4000.0, vertical=vertical)
-    red = reduce(vertical, footprint, modal_test(case.tire), fnomin=4000.0)
-    env = envelope_test(case.tire, [2000.0, 4000.0], footprint=footprint, c1=vertical.c1, c2=vertical.c2,
-                        harmonics=32, points=41)  # fmt: skip
-    return case, red, env
+def test_compiled_time_loop_is_its_own_source_interpreted():
+    """The numba loop against the same source run by Python (``py_func``): a nonlinear residual spring, a road
+    with a bump and a slope; equal to round-off (the two differ only in floating-point contraction)."""
+    model = RigidRing(unloaded_radius=0.3, belt_mass=4.5, belt_inertia=0.4, belt_stiffness=9e5, belt_damping=120.0,
+                      rotation_stiffness=3e4, rotation_damping=5.0, vertical_c1=2e5, vertical_c2=3e6)  # fmt: skip
+    t = np.linspace(0.0, 0.03, 200)
+    w = 0.01 * np.exp(-(((t - 0.01) / 0.002) ** 2))
+    beta = np.gradient(w, t) / 10.0
+    args = (t[1] - t[0], 4.5, 120.0, 9e5, 2e5, 3e6, 0.012, w, beta, model.static_force(0.012))
+    for compiled, interpreted in zip(newmark_steps(*args), newmark_steps.py_func(*args), strict=True):
+        np.testing.assert_allclose(compiled, interpreted, rtol=1e-12, atol=1e-15)
+    hist = model.simulate(t, w, deflection=0.012, road_slope=beta)
+    assert hist.force_z.max() > model.static_force(0.012) and hist.force_x.min() < 0  # the bump is felt
 
 
-def test_envelope_reproduces_the_quasi_static_passes(car_rigs):
-    """The target: the fitted two-cam model within 5 % RMS of the peak of each pass (measured 1.3-3.3 %)."""
-    _, _, env = car_rigs
-    assert len(env.passes) == 4
+#: The two example tires of docs/model.md §22 (both carry FNOMIN = 4 kN; the sweeps go to 8 kN).
+TIRES = ("car_205_55R16", "npt_shear_band")
+#: Harmonics of the rig and cleat runs here: N = 32 moves the peak-F_z ratios below by <= 1.3 % and the
+#: envelope RMS by <= 0.3 % against N = 64 (measured), at a third of the time.
+HARMONICS = 32
+
+
+@pytest.fixture(scope="module", params=TIRES)
+def rigs(request):
+    case = read_case(f"examples/cases/{request.param}.toml")
+    red, env = run_rigs(case.tire, fnomin=4000.0, max_load=8000.0, harmonics=HARMONICS, points=8)
+    return request.param, case, red, env
+
+
+def test_envelope_reproduces_the_quasi_static_passes(rigs):
+    """The target: the fitted two-cam model within 5 % RMS of the peak of each pass (a step and a cleat at 2, 4,
+    6 kN), through the measured vertical characteristic (measured 1.2-3.5 % car, 1.0-2.4 % non-pneumatic).
+    Through the .tir's quadratic the non-pneumatic tire's 2 kN passes miss by up to 6 % (its vertical curve is
+    not a quadratic through the origin): that is the vertical fit's error, not the enveloping model's."""
+    name, case, red, env = rigs
+    assert len(env.passes) == 6
     assert max(env.rms(p) for p in env.passes) < 0.05
+    assert env.vertical_force(red.vertical.sweep.deflection) == pytest.approx(red.vertical.sweep.force, rel=1e-12)
+    p = env.find(default_obstacles(case.tire)[1], 4000.0)
+    assert p is not None and p.load == 4000.0 and env.find(Flat(), 4000.0) is None
+    if name == "npt_shear_band":
+        assert max(env.rms_rigid(q) for q in env.passes) > 0.05 > max(env.rms(q) for q in env.passes)
     pytest.importorskip("matplotlib")
     from ringtire import plotting
 
     axes = plotting.plot_rig(env)
-    assert len(axes) == 2 and len(axes[0].lines) == 4  # two loads, ring and model, per obstacle
+    assert len(axes) == 2 and len(axes[0].lines) == 6  # three loads, ring and model, per obstacle
     with pytest.raises(ParameterError, match="loads"):
-        envelope_test(car_rigs[0].tire, [], footprint=car_rigs[1].footprint, c1=1.0, c2=0.0)
+        envelope_test(case.tire, [], footprint=red.footprint, c1=1.0, c2=0.0)
 
 
-def test_cleat_rigid_ring_against_the_flexible_ring(car_rigs):
-    """At 20 km/h the rigid ring's peak F_z is within the 10 % target of the ring's (measured +4 %); both start
-    static at the load carried (to the vertical fit's 0.2 %)."""
-    case, red, env = car_rigs
-    test = cleat_test(case.tire, CLEAT, load=4000.0, speeds=[20 / 3.6], harmonics=32, hoop_tension=case.hoop_tension,
+def test_measured_effective_road_reproduces_the_pass(rigs):
+    """On the measured effective road the rigid ring's static force is the ring's quasi-static pass (the
+    road's definition, through the rigid ring's own vertical curve), to the root finder's tolerance."""
+    _, case, red, env = rigs
+    p = env.find(default_obstacles(case.tire)[1], 4000.0)
+    w, beta = measured_effective_road(red.model, p, p.position, p.deflection)
+    static = np.array([red.model.static_force(p.deflection + wi) for wi in w])
+    np.testing.assert_allclose(static, p.force_z, rtol=1e-9)
+    np.testing.assert_allclose(-beta * p.force_z, p.force_x, rtol=1e-12, atol=1e-9)
+
+
+#: Peak F_z of the rigid ring against the ring's, the target of docs/model.md §22.7 (10 %).
+PEAK_RTOL = 0.10
+
+
+def test_cleat_rigid_ring_against_the_flexible_ring(rigs):
+    """The cleat test at 20, 40, 60 km/h (10 × 20 mm cleat, 4 kN). Both models start at the load (the ring in
+    steady rolling, to 0.2 %; the rigid ring to the vertical fit's error: 0.2 % car, 3 % non-pneumatic).
+
+    On the measured effective road the rigid ring's peak F_z is within 10 % of the ring's for the car tire at
+    every speed (measured −2, +5, +5 %): dropping the flexural modes costs <= 5 %. The non-pneumatic tire's is
+    −4, −14, −13 % there: its spokes buckle and re-engage as the belt moves, which a linear belt spring does not
+    do (the same tire on a linear foundation is within 4.3 %, measured). On the two-cam road the car tire is +4,
+    +17, +13 % (the two-cam form's double hump on a narrow cleat: the known miss of docs/model.md §22.7), the
+    non-pneumatic tire +3, −6, −8 % (the cams' overshoot offsets the foundation's loss)."""
+    name, case, red, env = rigs
+    cleat = default_obstacles(case.tire)[1]
+    test = cleat_test(case.tire, cleat, load=4000.0, harmonics=HARMONICS, hoop_tension=case.hoop_tension,
                       rigid=red.model, envelope=env, half_length=float(red.footprint.half_length(4000.0)))  # fmt: skip
-    run = test.runs[0]
-    assert run.force_z[0] == pytest.approx(4000.0, rel=1e-3)
-    assert run.rigid_force_z[0] == pytest.approx(4000.0, rel=5e-3)
-    peaks = run.peaks()
-    assert peaks["rigid_force_z_max"] == pytest.approx(peaks["force_z_max"], rel=0.10)
-    assert peaks["force_z_max"] > 4500.0  # the cleat is felt
+    ratios = {}
+    for run in test.runs:
+        assert run.force_z[0] == pytest.approx(4000.0, rel=3e-3)  # rolling's centrifugal terms: 0.2 % at 60 km/h
+        assert run.rigid_force_z[0] == pytest.approx(4000.0, rel=0.035)
+        assert run.measured_road_force_z[0] == pytest.approx(4000.0, rel=1e-9)  # the road's definition
+        peaks = run.peaks()
+        assert peaks["force_z_max"] > 5000.0  # the cleat is felt
+        kmh = round(run.speed * 3.6)
+        ratios[kmh] = (peaks["rigid_force_z_max"] / peaks["force_z_max"] - 1,
+                       peaks["measured_road_force_z_max"] / peaks["force_z_max"] - 1)  # fmt: skip
+    assert abs(ratios[20][0]) < PEAK_RTOL and abs(ratios[20][1]) < PEAK_RTOL
+    if name == "car_205_55R16":
+        assert all(abs(r[1]) < PEAK_RTOL for r in ratios.values())
+        assert all(r[0] > PEAK_RTOL for kmh, r in ratios.items() if kmh > 20)  # the two-cam form's miss
+    else:
+        assert all(abs(r[0]) < PEAK_RTOL for r in ratios.values())
+        assert all(r[1] < -PEAK_RTOL for kmh, r in ratios.items() if kmh > 20)  # the foundation's, see above
     with pytest.raises(ParameterError, match="envelope"):
-        cleat_test(case.tire, CLEAT, load=4000.0, rigid=red.model)
+        cleat_test(case.tire, cleat, load=4000.0, rigid=red.model)

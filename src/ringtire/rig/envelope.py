@@ -3,14 +3,24 @@ two-cam enveloping model to them, docs/model.md §22.6.
 
 At each load the axle is held at the deflection that carries it on the flat road and the obstacle is moved
 under the tire (:func:`~ringtire.contact.cleat_pass`). The rigid ring on the effective road of
-:class:`~ringtire.enveloping.TwoCam` gives, quasi-statically, F_n = F(δ0 + w_eff) (the total vertical curve),
-F_z = F_n and F_x = −β F_n; the four parameters p = (a_e/R0, b_e/R0, c_e, l_s/a) minimise the squared
-differences to the ring's F_z and F_x, each pass's scaled by its peak F_z (scipy's trust-region
-least squares within :data:`BOUNDS`).
+:class:`~ringtire.enveloping.TwoCam` gives, quasi-statically, F_n = F(δ0 + w_eff), F_z = F_n and F_x = −β F_n,
+with F(δ) the tire's vertical characteristic. The enveloping model is identified on the **measured**
+characteristic (the vertical test's points, monotone cubic between them: the way MF-Swift's effective road is
+obtained from a tire's quasi-static passes, [Schmeitz2004] Ch. 3), so that the error of the .tir's quadratic
+F = c1 δ + c2 δ² (the complete rigid ring's, reported by :meth:`EnvelopeTest.rms_rigid`) is not taken into the
+cam shape. The four parameters p = (a_e/R0, b_e/R0, c_e, l_s/a) minimise the squared differences to the ring's
+F_z and F_x, each pass's scaled by its peak F_z (scipy's trust-region least squares within :data:`BOUNDS`).
+
+References
+----------
+.. [Schmeitz2004] A. J. C. Schmeitz, A semi-empirical three-dimensional model of the pneumatic tyre rolling
+   over arbitrarily uneven road surfaces, PhD diss., TU Delft, 2004.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -26,8 +36,9 @@ from .vertical import FootprintTest
 
 __all__ = ["EnvelopePass", "EnvelopeTest", "envelope_test", "default_obstacles", "BOUNDS", "START"]
 
-#: Bounds and start of (a_e/R0, b_e/R0, c_e, l_s/a); the start is the published example's (1, 1, 1.8, 0.8).
-BOUNDS = ((0.2, 0.2, 1.05, 0.05), (3.0, 3.0, 6.0, 2.0))
+#: Bounds and start of (a_e/R0, b_e/R0, c_e, l_s/a); the start is the published example's (1, 1, 1.8, 0.8). c_e >= 1
+#: keeps the cam convex; l_s up to 3 a (the non-pneumatic example's fit reaches 2 a).
+BOUNDS = ((0.2, 0.2, 1.0, 0.05), (3.0, 3.0, 6.0, 3.0))
 START = (1.0, 1.0, 1.8, 0.8)
 #: Positions of a pass by default, and its span in unloaded radii (the obstacle from ahead of the patch to
 #: behind it).
@@ -59,12 +70,16 @@ class EnvelopePass:
 
 @dataclass(frozen=True, eq=False)
 class EnvelopeTest:
-    """The passes, the fitted :data:`parameters` (a_e/R0, b_e/R0, c_e, l_s/a) and the total vertical curve."""
+    """The passes, the fitted :data:`parameters` (a_e/R0, b_e/R0, c_e, l_s/a), the measured vertical
+    characteristic (``curve_deflection`` [m], ``curve_force`` [N], ascending from (0, 0)) and the .tir's quadratic
+    F = c1 δ + c2 δ² (``c1`` [N/m], ``c2`` [N/m²])."""
 
     passes: tuple[EnvelopePass, ...]
     unloaded_radius: float
     c1: float
     c2: float
+    curve_deflection: NDArray[np.float64]
+    curve_force: NDArray[np.float64]
     parameters: tuple[float, float, float, float]
 
     def cams(self, p: EnvelopePass, parameters: Any = None) -> TwoCam:
@@ -73,17 +88,48 @@ class EnvelopeTest:
         r0 = self.unloaded_radius
         return TwoCam(half_length=pae * r0, height=pbe * r0, order=ce, spacing=pls * p.half_length)
 
-    def model(self, p: EnvelopePass, parameters: Any = None, samples: int = FIT_SAMPLES) -> NDArray[np.float64]:
-        """The rigid ring's quasi-static (F_x, F_z) [N], (k, 2), on the effective road of pass ``p``."""
+    @functools.cached_property
+    def _characteristic(self) -> tuple[Any, float]:
+        from scipy.interpolate import PchipInterpolator
+
+        curve = PchipInterpolator(self.curve_deflection, self.curve_force)
+        return curve, float(curve.derivative()(self.curve_deflection[-1]))
+
+    def vertical_force(self, deflection: Any) -> NDArray[np.float64]:
+        """The measured characteristic F(δ) [N] at ``deflection`` [m]: monotone cubic (PCHIP) through the points,
+        the tangent line beyond the last one, 0 for δ <= 0."""
+        curve, slope = self._characteristic
+        d, f = self.curve_deflection[-1], self.curve_force[-1]
+        x = np.maximum(np.asarray(deflection, dtype=float), 0.0)
+        return np.where(x <= d, curve(np.minimum(x, d)), f + slope * (x - d))
+
+    def model(
+        self, p: EnvelopePass, parameters: Any = None, samples: int = FIT_SAMPLES, *, curve: str = "measured"
+    ) -> NDArray[np.float64]:
+        """The rigid ring's quasi-static (F_x, F_z) [N], (k, 2), on the effective road of pass ``p``, through the
+        measured characteristic (``curve="measured"``) or the .tir's quadratic (``"fit"``)."""
         w, beta = self.cams(p, parameters).effective(p.obstacle, -p.position, samples=samples)
         d = np.maximum(p.deflection + w, 0.0)
-        fn = self.c1 * d + self.c2 * d * d
+        fn = self.vertical_force(d) if curve == "measured" else self.c1 * d + self.c2 * d * d
         return np.stack([-beta * fn, fn], axis=1)
 
     def rms(self, p: EnvelopePass) -> float:
-        """RMS of the model's F_z against the ring's over the pass, relative to the ring's peak F_z [-]."""
+        """RMS of the enveloping model's F_z (measured characteristic) against the ring's over the pass,
+        relative to the ring's peak F_z [-]."""
         err = self.model(p)[:, 1] - p.force_z
         return float(np.sqrt(np.mean(err**2)) / np.max(p.force_z))
+
+    def rms_rigid(self, p: EnvelopePass) -> float:
+        """As :meth:`rms` through the .tir's quadratic characteristic: the complete rigid ring, quasi-statically."""
+        err = self.model(p, curve="fit")[:, 1] - p.force_z
+        return float(np.sqrt(np.mean(err**2)) / np.max(p.force_z))
+
+    def find(self, obstacle: Any, load: float) -> EnvelopePass | None:
+        """The pass over ``obstacle`` at ``load`` [N] (to 1e-9 relative), or None."""
+        for p in self.passes:
+            if p.obstacle == obstacle and abs(p.load - load) <= 1e-9 * load:
+                return p
+        return None
 
     def to_dict(self) -> dict[str, Any]:
         pae, pbe, ce, pls = self.parameters
@@ -93,7 +139,7 @@ class EnvelopeTest:
                 {"obstacle": getattr(p.obstacle, "label", str(p.obstacle)), "load": p.load, "deflection": p.deflection,
                  "position": p.position.tolist(), "force_x": p.force_x.tolist(), "force_z": p.force_z.tolist(),
                  "model_force_x": self.model(p)[:, 0].tolist(), "model_force_z": self.model(p)[:, 1].tolist(),
-                 "rms_relative": self.rms(p)}
+                 "rms_relative": self.rms(p), "rms_relative_quadratic": self.rms_rigid(p)}
                 for p in self.passes
             ],
         }  # fmt: skip
@@ -112,7 +158,8 @@ def envelope_test(
 ) -> EnvelopeTest:
     """Quasi-static passes of ``obstacles`` (default :func:`default_obstacles`) at each load [N], and the fit.
 
-    ``footprint`` gives the half contact length per load, (c1, c2) the total vertical curve F = c1 δ + c2 δ²;
+    ``footprint`` gives the half contact length per load and, through its sweep, the measured vertical
+    characteristic; (c1, c2) the .tir's quadratic F = c1 δ + c2 δ²;
     ``contact`` are solve_contact's options (harmonics, grid_points, rim_radius, method).
 
     Raises
@@ -137,7 +184,11 @@ def envelope_test(
             forces = np.array([r.force for r in cleat_pass(tire, obstacle, x, deflection=delta, **options)])
             passes.append(EnvelopePass(obstacle=obstacle, load=float(load), deflection=delta, position=x,
                                        force_x=forces[:, 0], force_z=forces[:, 1], half_length=a))  # fmt: skip
-    test = EnvelopeTest(passes=tuple(passes), unloaded_radius=tire.outer_radius, c1=c1, c2=c2, parameters=START)
+    sweep = footprint.sweep
+    curve = {"curve_deflection": np.concatenate([[0.0], sweep.deflection]),
+             "curve_force": np.concatenate([[0.0], sweep.force])}  # fmt: skip
+    test = EnvelopeTest(passes=tuple(passes), unloaded_radius=tire.outer_radius, c1=c1, c2=c2, parameters=START,
+                        **curve)  # fmt: skip
 
     def residual(p: NDArray[np.float64]) -> NDArray[np.float64]:
         parts = []
@@ -147,5 +198,4 @@ def envelope_test(
         return np.concatenate(parts)
 
     fit = least_squares(residual, np.array(START), bounds=BOUNDS, x_scale=np.array(START), diff_step=1e-4)
-    return EnvelopeTest(passes=test.passes, unloaded_radius=tire.outer_radius, c1=c1, c2=c2,
-                        parameters=tuple(float(v) for v in fit.x))  # fmt: skip
+    return dataclasses.replace(test, parameters=tuple(float(v) for v in fit.x))

@@ -115,7 +115,7 @@ def reduce(vertical: VerticalTest, footprint: FootprintTest, modal: ModalTest, *
 #: Units of the rig documents' keys (the JSON of ``ringtire rig`` and ``ringtire export``).
 UNITS = {
     "max_load": "N", "deflection": "m", "force_z": "N", "secant_stiffness": "N/m", "tangent_stiffness": "N/m",
-    "c1": "N/m", "c2": "N/m^2", "rms_relative": "-", "contact_length": "m", "q_ra1": "-", "q_ra2": "-",
+    "c1": "N/m", "c2": "N/m^2", "rms_relative": "-", "rms_relative_quadratic": "-", "contact_length": "m", "q_ra1": "-", "q_ra2": "-",
     "vertical_stiffness": "N/m", "frequency_hz": "Hz", "damping_ratio": "-", "rigidity": "-", "belt_mass": "kg",
     "belt_inertia": "kg m^2", "unloaded_radius": "m", "belt_stiffness": "N/m", "belt_damping": "N s/m",
     "rotation_stiffness": "N m/rad", "rotation_damping": "N m s/rad", "vertical_c1": "N/m", "vertical_c2": "N/m^2",
