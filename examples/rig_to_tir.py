@@ -31,7 +31,8 @@ def main(n_max: int = 64, out: str | None = None) -> dict[str, dict[str, float]]
     numbers = {}
     for name in TIRES:
         case = read_case(CASES / f"{name}.toml")
-        red, envelope = run_rigs(case.tire, fnomin=FNOMIN, max_load=2 * FNOMIN, harmonics=n_max)
+        red, envelope = run_rigs(case.tire, fnomin=FNOMIN, max_load=2 * FNOMIN, harmonics=n_max,
+                                 hoop_tension=case.hoop_tension)  # fmt: skip
         text = render_tir(tir_entries(red, envelope), provenance=f"ringtire {__version__}",
                           comments=[f"ringtire {__version__}: examples/rig_to_tir.py, case {name}.toml"])  # fmt: skip
         path = folder / f"{name}.tir"

@@ -50,6 +50,10 @@ def test_export_tir_round_trip_against_the_reduction(tmp_path, capsys):
     assert tir.get("INERTIA", "BELT_MASS") * omega**2 == pytest.approx(red["belt_stiffness"], rel=1e-12)
     assert "ringtire" in tir_path.read_text().split("[MODEL]")[1].split("[")[0]
     assert all(key not in tir.values.get("STRUCTURAL", {}) for key in ("LONGITUDINAL_STIFFNESS", "Q_BVX"))
+    # The speed terms are for the LONGVL written beside them (the published files' 16.7 m/s without a base).
+    assert tir.get("MODEL", "LONGVL") == 16.7 and tir.get("VERTICAL", "Q_RE0") == 1.0
+    assert (tir.get("VERTICAL", "Q_V1"), tir.get("VERTICAL", "Q_V2")) == (red["q_v1"], red["q_v2"])
+    assert tir_path.read_text().count("[MODEL]") == 1  # LONGVL under the one [MODEL] header
 
 
 def test_export_onto_a_base_keeps_its_other_lines(tmp_path, capsys):
@@ -64,6 +68,8 @@ def test_export_onto_a_base_keeps_its_other_lines(tmp_path, capsys):
     assert out.get("LONGITUDINAL_COEFFICIENTS", "PKX1") == base.get("LONGITUDINAL_COEFFICIENTS", "PKX1")
     assert out.get("STRUCTURAL", "LONGITUDINAL_STIFFNESS") == base.get("STRUCTURAL", "LONGITUDINAL_STIFFNESS")
     assert out.get("STRUCTURAL", "FREQ_LONG") != base.get("STRUCTURAL", "FREQ_LONG")
+    assert out.get("MODEL", "LONGVL") == base.get("MODEL", "LONGVL")  # the base's reference speed is used, kept
+    assert "Q_V2" in printed and "LONGVL" not in printed
 
 
 @pytest.mark.parametrize(

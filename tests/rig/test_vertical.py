@@ -88,3 +88,32 @@ def test_bad_input(rigid_tire, table1_tire):
         vertical_test(rigid_tire, -1.0)
     with pytest.raises(ParameterError, match="max_load = 100000 N: the tire cannot carry it"):
         vertical_test(rigid_tire, 1e5, harmonics=16, rim_radius=0.285)
+
+
+#: The speed terms' fit against the ring's F_z(V): the Magic Formula's two terms (linear and quadratic in Ω)
+#: leave 0.4 % (car) and 3.4 % (non-pneumatic) of the largest change over 0..120 km/h (measured, N = 64).
+SPEED_FIT_RTOL = 0.05
+
+
+@pytest.mark.parametrize("name", ["car_205_55R16", "npt_shear_band"])
+def test_speed_terms_reproduce_the_rolling_contact(name):
+    """Q_V1, Q_V2 fitted to the steady rolling contact at FNOMIN's deflection give back its F_z(V) through the
+    Magic Formula's (1 + Q_V2 s) F(δ + R0 Q_V1 s²), s = |Ω| R0/V0 (relative to each one's F_z at rest), and
+    scale with V0 as the form says (s ∝ 1/V0)."""
+    from ringtire.io.config import read_case
+    from ringtire.rig.vertical import LONGVL, speed_test
+
+    case = read_case(f"examples/cases/{name}.toml")
+    vertical = vertical_test(case.tire, 8000.0, points=8, harmonics=32)
+    d = vertical.deflection_at(4000.0)
+    test = speed_test(case.tire, d, tangent_stiffness=vertical.stiffness_at(4000.0), hoop_tension=case.hoop_tension,
+                      harmonics=32)  # fmt: skip
+    assert test.force_z[0] == pytest.approx(float(vertical.fitted(d)), rel=0.03)  # at rest: the flat-plate test
+    change = test.force_z / test.force_z[0] - 1
+    mf = test.mf_force(vertical.c1, vertical.c2)
+    assert np.abs(change).max() > 1e-4  # the ring softens slightly with speed (0.2 % and 0.8 % at 120 km/h)
+    np.testing.assert_allclose(mf / mf[0] - 1, change, rtol=0, atol=SPEED_FIT_RTOL * np.abs(change).max())
+    q_v1, q_v2 = test.coefficients(2 * LONGVL)
+    assert (q_v1, q_v2) == pytest.approx((4 * test.q_v1, 2 * test.q_v2), rel=1e-12)
+    with pytest.raises(ParameterError, match="speeds"):
+        speed_test(case.tire, d, tangent_stiffness=1e5, speeds=[10.0, 20.0, 30.0])

@@ -146,7 +146,8 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
             *(f"{getattr(p.obstacle, 'label', p.obstacle)} at {p.load:g} N: F_z RMS {env.rms(p):.2%} of its peak"
               for p in env.passes),
         ]  # fmt: skip
-    red, env = rig.run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
+    red, env = rig.run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points,
+                            hoop_tension=case.hoop_tension, **contact)  # fmt: skip
     speeds = [v / 3.6 for v in (args.speeds or DEFAULT_SPEEDS_KMH)]
     result = rig.cleat_test(case.tire, _cleat_road(case), load=fnomin, speeds=speeds, harmonics=contact["harmonics"],
                             grid_points=contact.get("grid_points"), hoop_tension=case.hoop_tension, rigid=red.model,
@@ -223,16 +224,22 @@ def cmd_export(args: argparse.Namespace) -> int:
     if not args.out.parent.is_dir():
         raise ParameterError(f"--out {args.out}: the folder {args.out.parent} does not exist (create it first)")
     base = args.base.read_bytes().decode("latin-1") if args.base is not None else None
+    longvl = None
     if base is not None:
         from ..io.tir import parse_tir
 
-        parse_tir(base, str(args.base))  # a base that does not parse is refused before any solve
+        parsed = parse_tir(base, str(args.base))  # a base that does not parse is refused before any solve
+        longvl = parsed.values.get("MODEL", {}).get("LONGVL")
+        if longvl is not None and not (isinstance(longvl, float) and longvl > 0):
+            raise ParameterError(f"{args.base}, line {parsed.lines[('MODEL', 'LONGVL')]}: [MODEL] LONGVL = "
+                                 f"{longvl!r}: the reference speed must be a number > 0 (m/s)")  # fmt: skip
     case = read_case(args.case)
     require_density(case, "the rigid ring's belt mass and modes need it")
     fnomin, max_load = _loads(case, args)
     contact = _contact(case, args)
-    red, envelope = run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
-    entries = tir_entries(red, envelope, rim_radius=contact.get("rim_radius"))
+    red, envelope = run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points,
+                             hoop_tension=case.hoop_tension, **contact)  # fmt: skip
+    entries = tir_entries(red, envelope, rim_radius=contact.get("rim_radius"), longvl=longvl)
     provenance = f"ringtire {__version__}"
     if base is None:
         text = render_tir(entries, provenance=provenance, comments=[

@@ -158,13 +158,14 @@ TIME                     = 'second'
 
 
 def render_tir(entries: Iterable[TirEntry], *, comments: Iterable[str], provenance: str) -> str:
-    """A new .tir file: the MDI header, SI [UNITS], a [MODEL] section holding ``comments`` (``$`` lines), and
-    the entries by section in the order given."""
+    """A new .tir file: the MDI header, SI [UNITS], a [MODEL] section holding ``comments`` (``$`` lines) and the
+    [MODEL] entries, and the other entries by section in the order given."""
     out = [HEADER, "$" + "-" * 74 + "model\n[MODEL]\n"]
     out += [f"$ {c}\n" for c in comments]
-    by_section: dict[str, list[TirEntry]] = {}
+    by_section: dict[str, list[TirEntry]] = {"MODEL": []}
     for e in entries:
         by_section.setdefault(e.section, []).append(e)
+    out += [e.line(provenance) + "\n" for e in by_section.pop("MODEL")]  # under the [MODEL] header above
     for section, items in by_section.items():
         out.append("$" + "-" * max(1, 79 - len(section)) + section.lower() + f"\n[{section}]\n")
         out += [e.line(provenance) + "\n" for e in items]

@@ -16,6 +16,7 @@ from __future__ import annotations
 from ..io.tir import TirEntry
 from .envelope import EnvelopeTest
 from .reduce import Reduction
+from .vertical import LONGVL
 
 __all__ = ["tir_entries", "NOT_COMPUTED"]
 
@@ -27,9 +28,10 @@ NOT_COMPUTED = {
         "BELT_IXX": "out of plane: the ring model is in-plane",
     },
     "VERTICAL": {
-        "Q_V1 Q_V2": "the speed dependence of the vertical stiffness and radius: not run yet",
-        "BREFF DREFF FREFF Q_RE0": "the effective rolling radius: not computed",
-        "BOTTOM_OFFST BOTTOM_STIFF": "bottoming on the rim: not computed",
+        "BREFF DREFF FREFF": "the effective rolling radius: the ring's contact is frictionless (no tread shear, no "
+        "slip), so the model has no effective rolling radius of its own (its rolls take R_t - d as an input)",
+        "BOTTOM_OFFST BOTTOM_STIFF": "bottoming: the ring model has no rim-contact stiffness; a load that brings "
+        "the ring to [contact] rim_radius is refused, so there is no bottomed curve to fit",
         "MC_CONTOUR_A MC_CONTOUR_B Q_FCX Q_FCY Q_CAM PFZ1 Q_FCY2 Q_CAM1 Q_CAM2 Q_CAM3 Q_FYS1 Q_FYS2 Q_FYS3": (
             "camber, lateral-force, pressure and contour effects: out of plane or not varied"
         ),
@@ -39,7 +41,9 @@ NOT_COMPUTED = {
         "in the ring model: no longitudinal stiffness of the loaded tire",
         "LATERAL_STIFFNESS YAW_STIFFNESS FREQ_LAT FREQ_YAW DAMP_LAT DAMP_YAW PCFY1 PCFY2 PCFY3 PCMZ1": "out of plane",
         "DAMP_VLOW": "a numerical low-speed damping of the slip model, not a tire property",
-        "Q_BVX Q_BVT": "load and speed influence on the belt stiffness: not varied yet",
+        "Q_BVX Q_BVT": "load and speed influence on the belt's in-plane stiffnesses: the loaded modal test gives the "
+        "belt modes at FNOMIN (ringtire rig modal), but ringtire does not implement the published expression "
+        "these coefficients enter",
     },
     "CONTACT_PATCH": {
         "Q_RB1 Q_RB2": "the contact width: the ring model is in-plane (its width is fixed)",
@@ -51,12 +55,21 @@ NOT_COMPUTED = {
 
 
 def tir_entries(
-    red: Reduction, envelope: EnvelopeTest | None = None, *, rim_radius: float | None = None
+    red: Reduction,
+    envelope: EnvelopeTest | None = None,
+    *,
+    rim_radius: float | None = None,
+    longvl: float | None = None,
 ) -> list[TirEntry]:
-    """The .tir keys of a reduction, in the order of the published files, SI units."""
+    """The .tir keys of a reduction, in the order of the published files, SI units. Q_V1, Q_V2 are for the
+    reference speed ``longvl`` [m/s] (a base file's [MODEL] LONGVL); without it LONGVL = 16.7 m/s is written."""
     m, r0, fz0 = red.model, red.model.unloaded_radius, red.fnomin
     tire = red.vertical.sweep.tire
-    entries = [
+    v0 = LONGVL if longvl is None else float(longvl)
+    entries = [] if longvl is not None else [
+        TirEntry("MODEL", "LONGVL", v0, "m/s", "reference speed V0 of the speed terms Q_V1, Q_V2")
+    ]  # fmt: skip
+    entries += [
         TirEntry("DIMENSION", "UNLOADED_RADIUS", r0, "m", "free tyre radius: the tread surface R_t"),
         TirEntry("DIMENSION", "WIDTH", tire.ring.width, "m", "nominal section width: the ring's width b"),
     ]
@@ -70,6 +83,16 @@ def tir_entries(
                  "tyre vertical stiffness C_z: tangent of the flat-plate test at FNOMIN"),
         TirEntry("VERTICAL", "VERTICAL_DAMPING", red.vertical_damping, "N s/m",
                  "tyre vertical damping: belt damper in series with the residual spring, low frequency"),
+    ]  # fmt: skip
+    if red.speed is not None:
+        q_v1, q_v2 = red.speed.coefficients(v0)
+        entries += [
+            TirEntry("VERTICAL", "Q_RE0", 1.0, "-", "ratio of free tyre radius with nominal radius: R0 at rest"),
+            TirEntry("VERTICAL", "Q_V1", q_v1, "-",
+                     "tyre radius increase with speed: equivalent, from F_z of the steady rolling contact"),
+            TirEntry("VERTICAL", "Q_V2", q_v2, "-", "vertical stiffness increase with speed (as Q_V1)"),
+        ]  # fmt: skip
+    entries += [
         TirEntry("VERTICAL", "Q_FZ2", m.vertical_c2 * r0**2 / fz0, "-",
                  "quadratic term in load vs deflection: F/FNOMIN = q1 d/R0 + Q_FZ2 (d/R0)^2"),
         TirEntry("STRUCTURAL", "FREQ_LONG", red.modal.translation.frequency_hz, "Hz",

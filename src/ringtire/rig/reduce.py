@@ -7,7 +7,9 @@
 * the total vertical curve F = c1 δ + c2 δ² of the vertical test; the residual stiffness in series,
   c_rz = 1/(1/C_z − 1/c_b) at the nominal load with C_z the tangent stiffness there;
 * the vertical damping of the series pair at low frequency, k_z = k_b (c_rz/(c_b + c_rz))²;
-* the contact-patch form Q_RA1, Q_RA2 of the footprint test.
+* the contact-patch form Q_RA1, Q_RA2 of the footprint test;
+* the speed terms Q_V1, Q_V2 of the vertical force from the steady rolling contact at FNOMIN's deflection
+  (:func:`~ringtire.rig.vertical.speed_test`).
 
 References
 ----------
@@ -18,6 +20,7 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
@@ -25,7 +28,7 @@ from ..exceptions import ParameterError
 from ..rigidring import RigidRing
 from .envelope import EnvelopeTest, envelope_test
 from .modal import ModalTest, modal_test
-from .vertical import FootprintTest, VerticalTest, footprint_test, vertical_test
+from .vertical import FootprintTest, SpeedTest, VerticalTest, footprint_test, speed_test, vertical_test
 
 __all__ = ["Reduction", "reduce", "run_rigs", "UNITS"]
 
@@ -39,6 +42,7 @@ class Reduction:
     vertical: VerticalTest
     footprint: FootprintTest
     modal: ModalTest
+    speed: SpeedTest | None = None
 
     @property
     def nominal_stiffness(self) -> float:
@@ -69,7 +73,9 @@ class Reduction:
             "rotation_damping_ratio": self.modal.rotation.damping_ratio,
             "q_ra1": self.footprint.q_ra1,
             "q_ra2": self.footprint.q_ra2,
-        }
+            **({"q_v1": self.speed.q_v1, "q_v2": self.speed.q_v2, "longvl": self.speed.reference_speed}
+               if self.speed is not None else {}),
+        }  # fmt: skip
 
 
 def reduce(vertical: VerticalTest, footprint: FootprintTest, modal: ModalTest, *, fnomin: float) -> Reduction:
@@ -123,7 +129,8 @@ UNITS = {
     "vertical_damping": "N s/m", "translation_frequency_hz": "Hz", "translation_damping_ratio": "-",
     "rotation_frequency_hz": "Hz", "rotation_damping_ratio": "-", "ellips_length": "-", "ellips_height": "-",
     "ellips_order": "-", "ellips_shift": "-", "load": "N", "position": "m", "force_x": "N", "model_force_x": "N",
-    "model_force_z": "N", "speed_km_h": "km/h", "t": "s", "spectrum": "N s (per force), Hz (frequency_hz)",
+    "model_force_z": "N", "q_v1": "-", "q_v2": "-", "longvl": "m/s", "speed": "m/s", "speed_km_h": "km/h",
+    "t": "s", "spectrum": "N s (per force), Hz (frequency_hz)",
     "peaks": "N", "seconds": "s",
 }  # fmt: skip
 
@@ -133,14 +140,24 @@ ENVELOPE_LOADS = (0.5, 1.0, 1.5)
 
 
 def run_rigs(
-    tire: Any, *, fnomin: float, max_load: float, modal_harmonics: int = 6, points: int = 12, **contact: Any
+    tire: Any,
+    *,
+    fnomin: float,
+    max_load: float,
+    modal_harmonics: int = 6,
+    points: int = 12,
+    hoop_tension: str = "consistent",
+    **contact: Any,
 ) -> tuple[Reduction, EnvelopeTest]:
-    """The vertical, footprint, modal and envelope tests of ``tire`` (contact options ``contact`` as for
-    :func:`~ringtire.rig.vertical.load_sweep`), the reduction at ``fnomin`` [N] and the envelope fit (at
-    :data:`ENVELOPE_LOADS` × fnomin, those within ``max_load``)."""
+    """The vertical (at rest and at speed, hoop tension ``hoop_tension``), footprint, modal and envelope tests
+    of ``tire`` (contact options ``contact`` as for :func:`~ringtire.rig.vertical.load_sweep`), the reduction
+    at ``fnomin`` [N] and the envelope fit (at :data:`ENVELOPE_LOADS` × fnomin, those within ``max_load``)."""
     vertical = vertical_test(tire, max_load, points=points, **contact)
     footprint = footprint_test(tire, max_load, fnomin=fnomin, vertical=vertical)
     red = reduce(vertical, footprint, modal_test(tire, modal_harmonics), fnomin=fnomin)
+    speeds = speed_test(tire, vertical.deflection_at(fnomin), tangent_stiffness=red.nominal_stiffness,
+                        hoop_tension=hoop_tension, **contact)  # fmt: skip
+    red = dataclasses.replace(red, speed=speeds)
     loads = [f * fnomin for f in ENVELOPE_LOADS if f * fnomin <= max_load]
     envelope = envelope_test(tire, loads, footprint=footprint, c1=vertical.c1, c2=vertical.c2, **contact)
     return red, envelope

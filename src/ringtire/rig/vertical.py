@@ -22,7 +22,16 @@ from ..contact import solve_contact, stiffness_curve
 from ..exceptions import ModelValidityWarning, ParameterError
 from ..params import Tire
 
-__all__ = ["LoadSweep", "load_sweep", "VerticalTest", "vertical_test", "FootprintTest", "footprint_test"]
+__all__ = [
+    "LoadSweep",
+    "load_sweep",
+    "VerticalTest",
+    "vertical_test",
+    "FootprintTest",
+    "footprint_test",
+    "SpeedTest",
+    "speed_test",
+]
 
 #: Deflections of a sweep by default (the fits have 2 coefficients; 12 points show their residual).
 SWEEP_POINTS = 12
@@ -201,3 +210,82 @@ def footprint_test(
     rho = sweep.force / (cz * r0)
     q_ra1, q_ra2 = quadratic_fit(np.sqrt(rho), sweep.contact_length / 2 / r0)  # a/R0 = q_ra1 √ρ' + q_ra2 ρ'
     return FootprintTest(sweep=sweep, vertical_stiffness=cz, q_ra1=q_ra1, q_ra2=q_ra2)
+
+
+#: Road speeds of the speed test by default [km/h] (a vehicle's range; 0 is the flat-plate test itself).
+SPEED_TEST_KMH = (0.0, 30.0, 60.0, 90.0, 120.0)
+#: The Magic Formula's reference speed V0 = LONGVL [m/s] when the .tir has none (the published files' 16.7).
+LONGVL = 16.7
+
+
+@dataclass(frozen=True, eq=False)
+class SpeedTest:
+    """The vertical force F_z [N] of the steady rolling contact on a flat road at a fixed axle ``deflection``
+    [m], per road ``speed`` [m/s] (the first 0), and the fit of the .tir's Q_V1, Q_V2 at R0 [m], FNOMIN [N],
+    C_z [N/m] and the reference speed V0 = LONGVL [m/s]."""
+
+    deflection: float
+    speed: NDArray[np.float64]
+    force_z: NDArray[np.float64]
+    q_v1: float
+    q_v2: float
+    unloaded_radius: float
+    reference_speed: float
+
+    def mf_force(self, c1: float, c2: float) -> NDArray[np.float64]:
+        """F_z [N] per speed of the Magic Formula's vertical force with the fitted Q_V1, Q_V2 and the curve
+        F = c1 ρ + c2 ρ² (docs/model.md §22.1): (1 + Q_V2 |Ω| R0/V0) F(ρ), ρ = δ + R0 Q_V1 (Ω R0/V0)²,
+        Ω = V/(R0 − δ)."""
+        r0, v0 = self.unloaded_radius, self.reference_speed
+        s = self.speed / (r0 - self.deflection) * r0 / v0
+        rho = self.deflection + r0 * self.q_v1 * s**2
+        return (1 + self.q_v2 * s) * (c1 * rho + c2 * rho**2)
+
+    def coefficients(self, reference_speed: float) -> tuple[float, float]:
+        """(Q_V1, Q_V2) for another reference speed V0 [m/s]: s scales as 1/V0, so Q_V2 as V0 and Q_V1 as V0²."""
+        ratio = reference_speed / self.reference_speed
+        return self.q_v1 * ratio**2, self.q_v2 * ratio
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"deflection": self.deflection, "speed": self.speed.tolist(), "force_z": self.force_z.tolist(),
+                "q_v1": self.q_v1, "q_v2": self.q_v2, "reference_speed": self.reference_speed}  # fmt: skip
+
+
+def speed_test(
+    tire: Tire,
+    deflection: float,
+    *,
+    tangent_stiffness: float,
+    speeds: Any = tuple(v / 3.6 for v in SPEED_TEST_KMH),
+    hoop_tension: str = "consistent",
+    reference_speed: float = LONGVL,
+    **contact: Any,
+) -> SpeedTest:
+    """The vertical test at speed: the steady rolling contact (:func:`~ringtire.contact.solve_contact` with the
+    ring rotating at Ω = −V/(R_t − δ), hoop tension ``hoop_tension``) at the fixed ``deflection`` [m] per speed
+    [m/s], and the least-squares Q_V2, Q_V1 of F_z/F_z(0) − 1 = Q_V2 s + (C_z R0/F_z(0)) Q_V1 s², s = |Ω| R0/V0
+    (the Magic Formula's speed terms to first order, C_z = ``tangent_stiffness`` [N/m] at the deflection).
+
+    Raises
+    ------
+    ParameterError
+        Speeds not starting at 0 or fewer than three; no density; a speed beyond the ring's breathing limit
+        (as :func:`~ringtire.model.rotating.hoop_tension`).
+    """
+    from ..model.rotating import Rotation
+
+    v = np.asarray(speeds, dtype=float)
+    if v.ndim != 1 or v.size < 3 or v[0] != 0 or not np.all(np.diff(v) > 0):
+        raise ParameterError(f"speeds = {speeds!r} m/s: the speed test needs >= 3 ascending speeds from 0")
+    r0, radius = tire.outer_radius, tire.outer_radius - deflection
+    options = {k: w for k, w in contact.items() if k not in ("deflection", "load", "rotation")}
+    force = []
+    for speed in v:
+        rot = None if speed == 0 else Rotation(speed=-speed / radius, hoop_tension=hoop_tension)
+        force.append(solve_contact(tire, None, deflection=float(deflection), rotation=rot, **options).force[1])
+    fz = np.array(force)
+    s = v / radius * r0 / reference_speed
+    design = np.stack([s, tangent_stiffness * r0 / fz[0] * s**2], axis=1)
+    (q_v2, q_v1), *_ = np.linalg.lstsq(design[1:], fz[1:] / fz[0] - 1, rcond=None)
+    return SpeedTest(deflection=float(deflection), speed=v, force_z=fz, q_v1=float(q_v1), q_v2=float(q_v2),
+                     unloaded_radius=r0, reference_speed=float(reference_speed))  # fmt: skip
