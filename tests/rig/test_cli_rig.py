@@ -99,7 +99,8 @@ def test_rig_cleat_runs_both_models(tmp_path, capsys):
     assert main(args) == 0 and png.stat().st_size > 0
     run = json.loads(js.read_text())["runs"][0]
     assert run["speed_km_h"] == pytest.approx(30.0) and len(run["rigid"]["force_z"]) == len(run["force_z"])
-    assert run["peaks"]["force_z_max"] > 4000.0 and "rigid ring" in capsys.readouterr().out
+    assert run["peaks"]["force_z_max"] > 4000.0 and "measured effective road" in capsys.readouterr().out
+    assert len(run["rigid_measured_road"]["force_z"]) == len(run["force_z"])
 
 
 def test_rig_tydex_file_reads_back(tmp_path):

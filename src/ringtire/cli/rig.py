@@ -155,9 +155,12 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     lines = []
     for run in result.runs:
         p = run.peaks()
-        lines.append(f"{run.speed * 3.6:g} km/h: peak F_z {p['force_z_max']:.5g} N (rigid ring {p['rigid_force_z_max']:.5g}),"
-                     f" F_x {p['force_x_min']:.4g} .. {p['force_x_max']:.4g} N (rigid ring {p['rigid_force_x_min']:.4g} .. "
-                     f"{p['rigid_force_x_max']:.4g}); {run.seconds:.3g} s (rigid ring {run.rigid_seconds:.2g} s)")  # fmt: skip
+        measured = (f", {p['measured_road_force_z_max']:.5g} on the measured effective road"
+                    if "measured_road_force_z_max" in p else "")  # fmt: skip
+        lines.append(f"{run.speed * 3.6:g} km/h: peak F_z {p['force_z_max']:.5g} N (rigid ring {p['rigid_force_z_max']:.5g}"
+                     f"{measured}), F_x {p['force_x_min']:.4g} .. {p['force_x_max']:.4g} N (rigid ring "
+                     f"{p['rigid_force_x_min']:.4g} .. {p['rigid_force_x_max']:.4g}); {run.seconds:.3g} s (rigid ring "
+                     f"{run.rigid_seconds:.2g} s)")  # fmt: skip
     return result, lines
 
 
