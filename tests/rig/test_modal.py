@@ -123,3 +123,29 @@ def test_loaded_belt_modes_match_the_rigid_body_closed_form(rigid_tire):
     assert lm.fore_aft.omega == pytest.approx(np.sqrt((base + kt * sin2) / test.belt_mass), rel=RIGID_RTOL)
     assert lm.rotation.frequency_hz == pytest.approx(test.rotation.frequency_hz, rel=1e-6)  # two eigensolvers
     assert min(lm.vertical.rigidity, lm.fore_aft.rigidity) > 0.99
+
+
+def test_damped_mode_is_the_state_space_eigenvalue():
+    """The inverse iteration from each undamped mode lands on its own state-space eigenvalue of
+    (λ²M + λC + K)x = 0 (a 6-DOF chain, non-proportional damping of a few %), to round-off."""
+    from scipy.linalg import eigh
+
+    from ringtire.rig.loaded import damped_mode
+
+    rng = np.random.default_rng(14)
+    n = 6
+    k = np.diag(np.full(n, 2e5)) - np.diag(np.full(n - 1, 1e5), 1) - np.diag(np.full(n - 1, 1e5), -1)
+    m = np.diag(rng.uniform(1.0, 3.0, n))
+    c = np.diag(rng.uniform(5.0, 40.0, n))
+    state = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(m, k), -np.linalg.solve(m, c)]])
+    exact = np.linalg.eigvals(state)
+    exact = exact[exact.imag > 0]
+    _, phi = eigh(k, m)
+    found = set()
+    for j in range(n):
+        lam, shape = damped_mode(k, m, c, phi[:, j])
+        assert np.min(np.abs(exact - lam)) <= 1e-10 * abs(lam)
+        found.add(int(np.argmin(np.abs(exact - lam))))
+        residual = (lam**2 * m + lam * c + k) @ shape
+        assert np.linalg.norm(residual) <= 1e-9 * np.linalg.norm(k @ shape)
+    assert len(found) == n  # each undamped mode leads to its own damped one

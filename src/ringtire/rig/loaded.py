@@ -20,12 +20,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..contact import solve_contact
+from ..exceptions import ConvergenceError
 from ..model.ring import PHI, UR, UT
 from ..params import Tire
 from ..solvers.partial import arc_gram, global_matrices, w_indices
 from .modal import BeltMode
 
-__all__ = ["LoadedModes", "loaded_modes", "LOADED_HARMONICS"]
+__all__ = ["LoadedModes", "loaded_modes", "damped_mode", "LOADED_HARMONICS"]
 
 #: Harmonics of the coupled loaded problem (6N + 3 unknowns; the patch of a car tire spans ~2π/20).
 LOADED_HARMONICS = 24
@@ -81,17 +82,51 @@ def loaded_modes(tire: Tire, load: float, *, harmonics: int = LOADED_HARMONICS, 
             gram = arc_gram(harmonics, a, b)
             k[sel] -= removed * fnd.k_r * gram
             c[sel] -= removed * fnd.c_r * gram
-    size = k.shape[0]
-    m_inv = np.linalg.inv(m)
-    lam, vec = np.linalg.eig(np.block([[np.zeros((size, size)), np.eye(size)], [-m_inv @ k, -m_inv @ c]]))
-    up = lam.imag > 0
-    lam, shapes = lam[up], vec[:size, up]
-    norms = np.einsum("ik,ij,jk->k", shapes.conj(), m, shapes).real
+    from scipy.linalg import eigh
+
+    _, phi = eigh(k, m)  # the undamped modes, mass-normalised: each belt mode is found among them
     modes = {}
     for name, rigid in _rigid_vectors(harmonics, tire.ring.radius).items():
-        overlap = np.abs(rigid @ m @ shapes) ** 2 / (rigid @ m @ rigid * norms)
-        j = int(np.argmax(overlap))
-        omega = float(np.abs(lam[j]))
+        j = int(np.argmax((rigid @ m @ phi) ** 2))
+        lam, shape = damped_mode(k, m, c, phi[:, j])
+        overlap = abs(rigid @ m @ shape) ** 2 / (rigid @ m @ rigid * np.vdot(shape, m @ shape).real)
+        omega = float(abs(lam))
         modes[name] = BeltMode(n=0 if name == "rotation" else 1, frequency_hz=omega / (2 * np.pi),
-                               damping_ratio=float(-lam[j].real / omega), rigidity=float(overlap[j]))  # fmt: skip
+                               damping_ratio=float(-lam.real / omega), rigidity=float(overlap))  # fmt: skip
     return LoadedModes(load=float(load), deflection=res.deflection, patch=patch, **modes)
+
+
+#: Iterations of :func:`damped_mode` and their tolerance on λ (relative): it converges quadratically from the
+#: undamped mode (light damping), in 3-4 iterations to round-off; where the stiffness spans many decades (a
+#: near-rigid belt) round-off stops it earlier, and it ends when the change stops falling.
+MODE_ITERATIONS, MODE_RTOL = 20, 1e-13
+
+
+def damped_mode(
+    k: NDArray[np.float64], m: NDArray[np.float64], c: NDArray[np.float64], start: NDArray[np.float64]
+) -> tuple[complex, NDArray[np.complex128]]:
+    """The damped mode (λ with Im λ > 0, shape x) of (λ² M + λ C + K) x = 0 nearest the undamped mode ``start``
+    (symmetric K, M, C): inverse iteration x ← (λ² M + λ C + K)⁻¹ (2λ M + C) x with λ the root of the
+    Rayleigh functional xᵀ(λ² M + λ C + K) x = 0 nearest the last (the complex-symmetric form, no conjugate).
+
+    Raises
+    ------
+    ConvergenceError
+        No convergence in :data:`MODE_ITERATIONS` iterations.
+    """
+    x = start.astype(complex)
+    lam = complex(-0.5 * (start @ c @ start) / (start @ m @ start), np.sqrt((start @ k @ start) / (start @ m @ start)))
+    history = []
+    for _ in range(MODE_ITERATIONS):
+        a, b, cc = x @ m @ x, x @ c @ x, x @ k @ x
+        disc = np.sqrt(b * b - 4 * a * cc)
+        roots = ((-b + disc) / (2 * a), (-b - disc) / (2 * a))
+        new = min(roots, key=lambda r: abs(r - lam))
+        history.append(abs(new - lam))
+        done = history[-1] <= MODE_RTOL * abs(new) or (len(history) > 3 and history[-1] >= history[-2])
+        lam = complex(new)
+        if done:
+            return lam, x
+        y = np.linalg.solve(lam * lam * m + lam * c + k, (2 * lam * m + c) @ x)
+        x = y / np.linalg.norm(y)
+    raise ConvergenceError(f"damped_mode: no convergence in {MODE_ITERATIONS} iterations (last λ = {lam:.6g})")
