@@ -28,11 +28,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from .params import spec, validate
 
-__all__ = ["TwoCam", "CAM_SAMPLES"]
+__all__ = ["TwoCam", "CAM_SAMPLES", "cam_maximum"]
 
 #: Points of the uniform grid across a cam (its length 2 a_e; ~0.3 mm apart for a_e = 0.3 m).
 CAM_SAMPLES = 2001
@@ -60,20 +61,19 @@ class TwoCam:
 
     def cam_heights(self, road: Any, centres: ArrayLike, *, samples: int = CAM_SAMPLES) -> NDArray[np.float64]:
         """The height z_cam [m] of the lowest point of a cam resting on ``road`` at each centre x_c [m], on
-        ``samples`` points across the cam (odd: the centre is one) and the road's breakpoints."""
+        ``samples`` points across the cam (odd: the centre is one) and the road's breakpoints (the maximum by
+        the compiled :func:`cam_maximum`)."""
         xc = np.atleast_1d(np.asarray(centres, dtype=float))
         s = np.linspace(-1.0, 1.0, samples | 1)[1:-1] * self.half_length
-        xi = xc[:, None] + s[None, :]  # (k, S)
-        best = np.max(road.elevation(xi) - self.contour(s)[None, :], axis=1)
+        grid = road.elevation(xc[:, None] + s[None, :])  # (k, S)
+        pts = np.empty(0)
         hints = getattr(road, "breakpoints", None)
         if hints is not None:
-            lo, hi = xc.min() - self.half_length, xc.max() + self.half_length
-            bp = np.asarray(hints(lo, hi), dtype=float)
-            if bp.size:
-                pts = np.concatenate([bp - 1e-9, bp, bp + 1e-9])  # both sides of a jump
-                u = pts[None, :] - xc[:, None]
-                best = np.maximum(best, np.max(road.elevation(pts)[None, :] - self.contour(u), axis=1))
-        return best
+            bp = np.asarray(hints(xc.min() - self.half_length, xc.max() + self.half_length), dtype=float)
+            pts = np.concatenate([bp - 1e-9, bp, bp + 1e-9])  # both sides of a jump
+        eta = road.elevation(pts) if pts.size else np.empty(0)
+        return cam_maximum(xc, np.ascontiguousarray(grid, dtype=float), np.asarray(self.contour(s), dtype=float),
+                           pts, np.asarray(eta, dtype=float), self.half_length, self.height, self.order)  # fmt: skip
 
     def effective(
         self, road: Any, x: ArrayLike, *, samples: int = CAM_SAMPLES
@@ -81,7 +81,24 @@ class TwoCam:
         """(w_eff, β) at contact centres x [m]: the mean height [m] and the slope [-] of the two cams."""
         xx = np.atleast_1d(np.asarray(x, dtype=float))
         half = 0.5 * self.spacing
-        front = self.cam_heights(road, xx + half, samples=samples)
-        rear = self.cam_heights(road, xx - half, samples=samples)
+        front, rear = np.split(self.cam_heights(road, np.concatenate([xx + half, xx - half]), samples=samples), 2)
         slope = (front - rear) / self.spacing if self.spacing > 0 else np.zeros_like(xx)
         return 0.5 * (front + rear), slope
+
+
+@njit(cache=True)
+def cam_maximum(centres, grid, lift, points, eta, half_length, height, order):  # type: ignore[no-untyped-def]
+    """max over ξ of η(ξ) − lift(ξ − x_c) per centre: on the grid (``grid`` (k, S) the road at x_c + s_j,
+    ``lift`` (S,) the contour there) and at the road's ``points`` (heights ``eta``), the contour
+    b_e (1 − (1 − (|u|/a_e)^c_e)^(1/c_e)) for |u| < a_e (:meth:`TwoCam.contour`)."""
+    out = np.empty(centres.size)
+    for i in range(centres.size):
+        best = -np.inf
+        for j in range(lift.size):
+            best = max(best, grid[i, j] - lift[j])
+        for p in range(points.size):
+            r = abs(points[p] - centres[i]) / half_length
+            if r < 1.0:
+                best = max(best, eta[p] - height * (1.0 - (1.0 - r**order) ** (1.0 / order)))
+        out[i] = best
+    return out
