@@ -114,8 +114,8 @@ def plot_envelope_test(test: Any, *, axes: Any = None) -> Any:
 
 
 def plot_cleat_test(test: Any, *, axes: Any = None) -> Any:
-    """Axle F_z and F_x against obstacle position per speed (ring solid, rigid ring dashed), and the F_z
-    spectra: three panels."""
+    """Axle F_z and F_x against obstacle position per speed (ring solid, rigid ring on the two-cam road dashed,
+    on the measured effective road dotted), and the F_z spectra: three panels."""
     from ..rig.cleat import spectrum
 
     if axes is None:
@@ -132,6 +132,9 @@ def plot_cleat_test(test: Any, *, axes: Any = None) -> Any:
             )
             axes[1].plot(run.position * 1e3, run.rigid_force_x, "--", color=line.get_color())
             axes[2].plot(freq, spectrum(run.t, run.rigid_force_z)[1], "--", color=line.get_color())
+        if run.measured_road_force_z is not None:
+            axes[0].plot(run.position * 1e3, run.measured_road_force_z, ":", color=line.get_color(),
+                         label=f"{label} rigid ring, measured road")  # fmt: skip
     for ax, name in zip(axes[:2], ("F_z", "F_x"), strict=True):
         ax.set_xlabel("obstacle position x [mm] (hub frame)")
         ax.set_ylabel(f"axle {name} [N]")
