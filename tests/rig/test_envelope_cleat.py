@@ -163,3 +163,24 @@ def test_cleat_rigid_ring_against_the_flexible_ring(rigs):
         assert all(r[1] < -PEAK_RTOL for kmh, r in ratios.items() if kmh > 20)  # the foundation's, see above
     with pytest.raises(ParameterError, match="envelope"):
         cleat_test(case.tire, cleat, load=4000.0, rigid=red.model)
+
+
+def test_rigid_ring_and_cams_from_the_written_tir(rigs):
+    """The .tir written from the reduction gives back the rigid ring and the two cams it was written from (every
+    value is written as its exact repr, so to the round-off of the inverse formulas): the model the cleat test
+    runs is the one a reader of the file builds."""
+    from ringtire.io.tir import parse_tir, render_tir
+    from ringtire.rig.export import rigid_ring_from_tir, tir_entries, two_cam_from_tir
+
+    _, case, red, env = rigs
+    tir = parse_tir(render_tir(tir_entries(red, env), comments=["test"], provenance="test"))
+    model = rigid_ring_from_tir(tir)
+    for key, value in red.model.to_dict().items():
+        assert getattr(model, key) == pytest.approx(value, rel=1e-12), key
+    p = env.find(default_obstacles(case.tire)[1], 4000.0)
+    cams, expected = two_cam_from_tir(tir, 4000.0), env.cams(p)
+    for key in ("half_length", "height", "order", "spacing"):
+        assert getattr(cams, key) == pytest.approx(getattr(expected, key), rel=1e-12), key
+    with pytest.raises(KeyError, match="FREQ_LONG"):
+        rigid_ring_from_tir(parse_tir("[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[VERTICAL]\nFNOMIN = 4000\n"
+                                      "VERTICAL_STIFFNESS = 2e5\nQ_FZ2 = 1\n[INERTIA]\nBELT_MASS = 4\nBELT_IYY = 0.4\n"))  # fmt: skip

@@ -13,12 +13,17 @@ References
 
 from __future__ import annotations
 
-from ..io.tir import TirEntry
+import math
+
+from ..enveloping import TwoCam
+from ..exceptions import ParameterError
+from ..io.tir import TirEntry, TirFile
+from ..rigidring import RigidRing
 from .envelope import EnvelopeTest
 from .reduce import Reduction
 from .vertical import LONGVL
 
-__all__ = ["tir_entries", "NOT_COMPUTED"]
+__all__ = ["tir_entries", "NOT_COMPUTED", "rigid_ring_from_tir", "two_cam_from_tir"]
 
 #: Keys of the sections ringtire writes that it leaves alone, and why.
 NOT_COMPUTED = {
@@ -120,3 +125,50 @@ def tir_entries(
             TirEntry("CONTACT_PATCH", "ELLIPS_ORDER", ce, "-", "order of ellipsoid c_e"),
         ]
     return entries
+
+
+def rigid_ring_from_tir(tir: TirFile) -> RigidRing:
+    """The rigid ring of a .tir file's keys (the inverse of :func:`tir_entries`, docs/model.md §22.3, §22.5):
+    c_b = m_b ω_1², k_b = 2 ζ_1 m_b ω_1 (ω_1 = 2π FREQ_LONG, ζ_1 = DAMP_LONG), the same for the wind-up mode,
+    c2 = Q_FZ2 F_z0/R0² and c1 = q_Fz1 F_z0/R0 with q_Fz1 = √((C_z R0/F_z0)² − 4 Q_FZ2).
+
+    Raises
+    ------
+    KeyError
+        A key it needs is missing (naming the key and section).
+    ParameterError
+        Values that give no rigid ring (as :class:`~ringtire.rigidring.RigidRing`), or C_z² R0² < 4 Q_FZ2 F_z0².
+    """
+
+    def get(section: str, key: str) -> float:
+        return float(tir.get(section, key))
+
+    r0, fz0 = get("DIMENSION", "UNLOADED_RADIUS"), get("VERTICAL", "FNOMIN")
+    cz, q2 = get("VERTICAL", "VERTICAL_STIFFNESS"), get("VERTICAL", "Q_FZ2")
+    m_b, i_b = get("INERTIA", "BELT_MASS"), get("INERTIA", "BELT_IYY")
+    w1, w0 = 2 * math.pi * get("STRUCTURAL", "FREQ_LONG"), 2 * math.pi * get("STRUCTURAL", "FREQ_WINDUP")
+    square = (cz * r0 / fz0) ** 2 - 4 * q2
+    if not square > 0:
+        raise ParameterError(f"{tir.source}: (C_z R0/FNOMIN)^2 - 4 Q_FZ2 = {square:.6g}: no vertical curve")
+    return RigidRing(
+        unloaded_radius=r0, belt_mass=m_b, belt_inertia=i_b, belt_stiffness=m_b * w1**2,
+        belt_damping=2 * get("STRUCTURAL", "DAMP_LONG") * m_b * w1, rotation_stiffness=i_b * w0**2,
+        rotation_damping=2 * get("STRUCTURAL", "DAMP_WINDUP") * i_b * w0, vertical_c1=math.sqrt(square) * fz0 / r0,
+        vertical_c2=q2 * fz0 / r0**2,
+    )  # fmt: skip
+
+
+def two_cam_from_tir(tir: TirFile, load: float) -> TwoCam:
+    """The two-cam model of a .tir file's ELLIPS_* keys at ``load`` [N]: its spacing ELLIPS_SHIFT × a with the
+    half contact length a/R0 = Q_RA2 ρ + Q_RA1 √ρ, ρ = load/(C_z R0) (docs/model.md §22.1, §22.6)."""
+    r0 = float(tir.get("DIMENSION", "UNLOADED_RADIUS"))
+    rho = load / (float(tir.get("VERTICAL", "VERTICAL_STIFFNESS")) * r0)
+    a = r0 * (
+        float(tir.get("CONTACT_PATCH", "Q_RA2")) * rho + float(tir.get("CONTACT_PATCH", "Q_RA1")) * math.sqrt(rho)
+    )
+    return TwoCam(
+        half_length=float(tir.get("CONTACT_PATCH", "ELLIPS_LENGTH")) * r0,
+        height=float(tir.get("CONTACT_PATCH", "ELLIPS_HEIGHT")) * r0,
+        order=float(tir.get("CONTACT_PATCH", "ELLIPS_ORDER")),
+        spacing=float(tir.get("CONTACT_PATCH", "ELLIPS_SHIFT")) * a,
+    )
