@@ -39,7 +39,7 @@ def verdict(ok: bool) -> str:
     return "PASS" if ok else "FAIL"
 
 
-def all_rigs(case, harmonics: int):  # type: ignore[no-untyped-def]
+def all_rigs(case, harmonics: int):
     """Every rig test of one tire, as ``ringtire rig`` runs them; returns the reduction, envelope and cleat test."""
     tire = case.tire
     red, env = run_rigs(tire, fnomin=FNOMIN, max_load=2 * FNOMIN, harmonics=harmonics)

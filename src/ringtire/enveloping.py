@@ -87,7 +87,7 @@ class TwoCam:
 
 
 @njit(cache=True)
-def cam_maximum(centres, grid, lift, points, eta, half_length, height, order):  # type: ignore[no-untyped-def]
+def cam_maximum(centres, grid, lift, points, eta, half_length, height, order):
     """max over ξ of η(ξ) − lift(ξ − x_c) per centre: on the grid (``grid`` (k, S) the road at x_c + s_j,
     ``lift`` (S,) the contour there) and at the road's ``points`` (heights ``eta``), the contour
     b_e (1 − (1 − (|u|/a_e)^c_e)^(1/c_e)) for |u| < a_e (:meth:`TwoCam.contour`)."""

@@ -15,6 +15,9 @@ deflection ρ_r = δ0 + w − z_b, the contact force F_r(ρ_r) ≥ 0 on the belt
 The contact is frictionless (as the ring model's): no tangential force, so the rotation mode and the
 fore/aft translation are not excited by a flat or vertical road input.
 
+The time loop (:func:`newmark_steps`) and the residual spring (:func:`residual_scalar`) are numba functions;
+with ``NUMBA_DISABLE_JIT=1`` (or their ``py_func``) the same source runs interpreted, the tests' reference.
+
 References
 ----------
 .. [Pacejka2012] H. B. Pacejka, Tire and Vehicle Dynamics, 3rd ed., Butterworth-Heinemann, 2012, Ch. 9
@@ -187,7 +190,7 @@ def residual_scalar(rho: float, c1: float, c2: float, cb: float) -> tuple[float,
 
 
 @njit(cache=True)
-def newmark_steps(dt, m, k, c, c1, c2, deflection, w, beta, f0):  # type: ignore[no-untyped-def]
+def newmark_steps(dt, m, k, c, c1, c2, deflection, w, beta, f0):
     """Belt (z, ż, x, ẋ) [m, m/s] at the samples of w, β (module docstring, :meth:`RigidRing.simulate`):
     average-acceleration Newmark from the static state z = f0/c_b, x = −β0 f0/c_b, a Newton iteration on
     the residual spring per step (to :data:`NEWTON_TOL` of the deflection, at most :data:`MAX_NEWTON`)."""
