@@ -73,7 +73,8 @@ def test_compiled_time_loop_is_its_own_source_interpreted():
     w = 0.01 * np.exp(-(((t - 0.01) / 0.002) ** 2))
     beta = np.gradient(w, t) / 10.0
     args = (t[1] - t[0], 4.5, 120.0, 9e5, 2e5, 3e6, 0.012, w, beta, model.static_force(0.012))
-    for compiled, interpreted in zip(newmark_steps(*args), newmark_steps.py_func(*args), strict=True):
+    interpreted_loop = getattr(newmark_steps, "py_func", newmark_steps)  # the function itself without the JIT
+    for compiled, interpreted in zip(newmark_steps(*args), interpreted_loop(*args), strict=True):
         np.testing.assert_allclose(compiled, interpreted, rtol=1e-12, atol=1e-15)
     hist = model.simulate(t, w, deflection=0.012, road_slope=beta)
     assert hist.force_z.max() > model.static_force(0.012) and hist.force_x.min() < 0  # the bump is felt
