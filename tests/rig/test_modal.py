@@ -65,7 +65,7 @@ def car():
 def test_rigid_ring_reproduces_the_vertical_curve(car):
     """The belt spring in series with the residual spring gives the flexible ring's force within 1 % from a
     quarter of the maximum load up (the target; the quadratic fit's residual, measured 0.2 %)."""
-    _, red = car
+    case, red = car
     sweep = red.vertical.sweep
     big = sweep.force > 0.25 * sweep.max_load
     model = np.array([red.model.static_force(d) for d in sweep.deflection[big]])
@@ -73,6 +73,13 @@ def test_rigid_ring_reproduces_the_vertical_curve(car):
     # The residual stiffness in series with the belt's gives the tangent stiffness at the nominal load.
     series = 1 / (1 / red.model.belt_stiffness + 1 / red.residual_stiffness)
     assert series == pytest.approx(red.nominal_stiffness, rel=1e-10)
+    # VERTICAL_STIFFNESS (the fit's tangent at FNOMIN) against the ring's own tangent there, by central
+    # differences of two contacts 0.2 mm apart (error O(h^2) ~ 1e-6): the 1 % target (measured 0.6 %).
+    from ringtire.contact import solve_contact
+
+    d0 = solve_contact(case.tire, None, load=4000.0, harmonics=64).deflection
+    force = [solve_contact(case.tire, None, deflection=d0 + h, harmonics=64).force[1] for h in (-1e-4, 1e-4)]
+    assert red.nominal_stiffness == pytest.approx((force[1] - force[0]) / 2e-4, rel=0.01)
 
 
 def test_rigid_ring_n1_response_matches_the_flexible_ring(car):
