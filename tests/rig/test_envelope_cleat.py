@@ -83,7 +83,7 @@ def test_compiled_time_loop_is_its_own_source_interpreted():
 #: The two example tires of docs/model.md §22 (both carry FNOMIN = 4 kN; the sweeps go to 8 kN).
 TIRES = ("car_205_55R16", "npt_shear_band")
 #: Harmonics of the rig and cleat runs here: N = 32 moves the peak-F_z ratios below by <= 3 points and the
-#: envelope RMS by <= 0.3 % against N = 64 (measured), at a third of the time.
+#: envelope RMS by <= 0.3 % against N = 64 (measured), in about half the time (measured).
 HARMONICS = 32
 
 
