@@ -27,6 +27,7 @@ def test_rig_writes_its_document_and_plot(tmp_path, capsys, test):
     assert png.stat().st_size > 0 and doc["test"] == test and doc["units"]["frequency_hz"] == "Hz"
     if test == "vertical":
         assert len(doc["force_z"]) == 6 and doc["force_z"][-1] == pytest.approx(8000.0, rel=1e-9)
+        assert doc["speed"]["speed"][0] == 0.0 and doc["units"]["q_v2"] == "-"  # the case rotates: the speed terms
     elif test == "footprint":
         assert doc["contact_length"] == sorted(doc["contact_length"])
     else:

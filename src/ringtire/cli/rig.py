@@ -110,14 +110,25 @@ def _flat_plate(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     from .. import rig
 
     fnomin, max_load = _loads(case, args)
-    vertical = rig.vertical_test(case.tire, max_load, points=args.points, **_contact(case, args))
+    contact = _contact(case, args)
+    vertical = rig.vertical_test(case.tire, max_load, points=args.points, **contact)
     if args.test == "vertical":
-        return vertical, [
+        lines = [
             f"F = c1 d + c2 d^2: c1 = {vertical.c1:.6g} N/m, c2 = {vertical.c2:.6g} N/m^2 "
             f"(RMS {vertical.fit_rms:.2%} of the maximum load)",
             f"tangent stiffness at {fnomin:g} N: {vertical.stiffness_at(fnomin):.6g} N/m; deflection at "
             f"{max_load:g} N: {vertical.sweep.deflection[-1] * 1e3:.4g} mm",
         ]
+        if case.tire.ring.density is not None:  # the case rotates: the speed terms too
+            from ..rig.vertical import speed_test
+
+            speed = speed_test(case.tire, vertical.deflection_at(fnomin), tangent_stiffness=vertical.stiffness_at(fnomin),
+                               hoop_tension=case.hoop_tension, **contact)  # fmt: skip
+            vertical = dataclasses.replace(vertical, speed=speed)
+            lines.append(f"at speed (fixed deflection {speed.deflection * 1e3:.4g} mm): F_z {speed.force_z[0]:.5g} N at "
+                         f"rest, {speed.force_z[-1]:.5g} N at {speed.speed[-1] * 3.6:.3g} km/h; Q_V1 = {speed.q_v1:.4g}, "
+                         f"Q_V2 = {speed.q_v2:.4g} (LONGVL {speed.reference_speed:g} m/s)")  # fmt: skip
+        return vertical, lines
     result = rig.footprint_test(case.tire, max_load, fnomin=fnomin, vertical=vertical)
     length = result.sweep.contact_length
     return result, [

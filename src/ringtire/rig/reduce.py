@@ -129,7 +129,7 @@ UNITS = {
     "vertical_damping": "N s/m", "translation_frequency_hz": "Hz", "translation_damping_ratio": "-",
     "rotation_frequency_hz": "Hz", "rotation_damping_ratio": "-", "ellips_length": "-", "ellips_height": "-",
     "ellips_order": "-", "ellips_shift": "-", "load": "N", "position": "m", "force_x": "N", "model_force_x": "N",
-    "model_force_z": "N", "q_v1": "-", "q_v2": "-", "longvl": "m/s", "speed": "m/s", "speed_km_h": "km/h",
+    "model_force_z": "N", "q_v1": "-", "q_v2": "-", "longvl": "m/s", "speed": "m/s", "reference_speed": "m/s", "speed_km_h": "km/h",
     "t": "s", "spectrum": "N s (per force), Hz (frequency_hz)",
     "peaks": "N", "seconds": "s",
 }  # fmt: skip

@@ -98,11 +98,13 @@ def quadratic_fit(x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[float
 
 @dataclass(frozen=True, eq=False)
 class VerticalTest:
-    """Load-deflection of a flat-plate test: ``c1`` [N/m] and ``c2`` [N/m²] of F = c1 δ + c2 δ²."""
+    """Load-deflection of a flat-plate test: ``c1`` [N/m] and ``c2`` [N/m²] of F = c1 δ + c2 δ²; ``speed``: the
+    same at speed (:class:`SpeedTest`) when run."""
 
     sweep: LoadSweep
     c1: float
     c2: float
+    speed: Any = None
 
     @property
     def secant(self) -> NDArray[np.float64]:
@@ -148,6 +150,7 @@ class VerticalTest:
             "secant_stiffness": self.secant.tolist(),
             "tangent_stiffness": self.tangent.tolist(),
             "fit": {"c1": self.c1, "c2": self.c2, "rms_relative": self.fit_rms},
+            **({"speed": self.speed.to_dict()} if self.speed is not None else {}),
         }
 
 
