@@ -27,6 +27,7 @@ def test_rig_writes_its_document_and_plot(tmp_path, capsys, test):
     assert png.stat().st_size > 0 and doc["test"] == test and doc["units"]["frequency_hz"] == "Hz"
     if test == "vertical":
         assert len(doc["force_z"]) == 6 and doc["force_z"][-1] == pytest.approx(8000.0, rel=1e-9)
+        assert doc["speed"]["speed"][0] == 0.0 and doc["units"]["q_v2"] == "-"  # the case rotates: the speed terms
     elif test == "footprint":
         assert doc["contact_length"] == sorted(doc["contact_length"])
     else:
@@ -50,6 +51,10 @@ def test_export_tir_round_trip_against_the_reduction(tmp_path, capsys):
     assert tir.get("INERTIA", "BELT_MASS") * omega**2 == pytest.approx(red["belt_stiffness"], rel=1e-12)
     assert "ringtire" in tir_path.read_text().split("[MODEL]")[1].split("[")[0]
     assert all(key not in tir.values.get("STRUCTURAL", {}) for key in ("LONGITUDINAL_STIFFNESS", "Q_BVX"))
+    # The speed terms are for the LONGVL written beside them (the published files' 16.7 m/s without a base).
+    assert tir.get("MODEL", "LONGVL") == 16.7 and tir.get("VERTICAL", "Q_RE0") == 1.0
+    assert (tir.get("VERTICAL", "Q_V1"), tir.get("VERTICAL", "Q_V2")) == (red["q_v1"], red["q_v2"])
+    assert tir_path.read_text().count("[MODEL]") == 1  # LONGVL under the one [MODEL] header
 
 
 def test_export_onto_a_base_keeps_its_other_lines(tmp_path, capsys):
@@ -64,6 +69,8 @@ def test_export_onto_a_base_keeps_its_other_lines(tmp_path, capsys):
     assert out.get("LONGITUDINAL_COEFFICIENTS", "PKX1") == base.get("LONGITUDINAL_COEFFICIENTS", "PKX1")
     assert out.get("STRUCTURAL", "LONGITUDINAL_STIFFNESS") == base.get("STRUCTURAL", "LONGITUDINAL_STIFFNESS")
     assert out.get("STRUCTURAL", "FREQ_LONG") != base.get("STRUCTURAL", "FREQ_LONG")
+    assert out.get("MODEL", "LONGVL") == base.get("MODEL", "LONGVL")  # the base's reference speed is used, kept
+    assert "Q_V2" in printed and "LONGVL" not in printed
 
 
 @pytest.mark.parametrize(
@@ -93,7 +100,8 @@ def test_rig_cleat_runs_both_models(tmp_path, capsys):
     assert main(args) == 0 and png.stat().st_size > 0
     run = json.loads(js.read_text())["runs"][0]
     assert run["speed_km_h"] == pytest.approx(30.0) and len(run["rigid"]["force_z"]) == len(run["force_z"])
-    assert run["peaks"]["force_z_max"] > 4000.0 and "rigid ring" in capsys.readouterr().out
+    assert run["peaks"]["force_z_max"] > 4000.0 and "measured effective road" in capsys.readouterr().out
+    assert len(run["rigid_measured_road"]["force_z"]) == len(run["force_z"])
 
 
 def test_rig_tydex_file_reads_back(tmp_path):

@@ -110,14 +110,25 @@ def _flat_plate(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     from .. import rig
 
     fnomin, max_load = _loads(case, args)
-    vertical = rig.vertical_test(case.tire, max_load, points=args.points, **_contact(case, args))
+    contact = _contact(case, args)
+    vertical = rig.vertical_test(case.tire, max_load, points=args.points, **contact)
     if args.test == "vertical":
-        return vertical, [
+        lines = [
             f"F = c1 d + c2 d^2: c1 = {vertical.c1:.6g} N/m, c2 = {vertical.c2:.6g} N/m^2 "
             f"(RMS {vertical.fit_rms:.2%} of the maximum load)",
             f"tangent stiffness at {fnomin:g} N: {vertical.stiffness_at(fnomin):.6g} N/m; deflection at "
             f"{max_load:g} N: {vertical.sweep.deflection[-1] * 1e3:.4g} mm",
         ]
+        if case.tire.ring.density is not None:  # the case rotates: the speed terms too
+            from ..rig.vertical import speed_test
+
+            speed = speed_test(case.tire, vertical.deflection_at(fnomin), tangent_stiffness=vertical.stiffness_at(fnomin),
+                               hoop_tension=case.hoop_tension, **contact)  # fmt: skip
+            vertical = dataclasses.replace(vertical, speed=speed)
+            lines.append(f"at speed (fixed deflection {speed.deflection * 1e3:.4g} mm): F_z {speed.force_z[0]:.5g} N at "
+                         f"rest, {speed.force_z[-1]:.5g} N at {speed.speed[-1] * 3.6:.3g} km/h; Q_V1 = {speed.q_v1:.4g}, "
+                         f"Q_V2 = {speed.q_v2:.4g} (LONGVL {speed.reference_speed:g} m/s)")  # fmt: skip
+        return vertical, lines
     result = rig.footprint_test(case.tire, max_load, fnomin=fnomin, vertical=vertical)
     length = result.sweep.contact_length
     return result, [
@@ -146,7 +157,8 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
             *(f"{getattr(p.obstacle, 'label', p.obstacle)} at {p.load:g} N: F_z RMS {env.rms(p):.2%} of its peak"
               for p in env.passes),
         ]  # fmt: skip
-    red, env = rig.run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
+    red, env = rig.run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points,
+                            hoop_tension=case.hoop_tension, **contact)  # fmt: skip
     speeds = [v / 3.6 for v in (args.speeds or DEFAULT_SPEEDS_KMH)]
     result = rig.cleat_test(case.tire, _cleat_road(case), load=fnomin, speeds=speeds, harmonics=contact["harmonics"],
                             grid_points=contact.get("grid_points"), hoop_tension=case.hoop_tension, rigid=red.model,
@@ -154,9 +166,12 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     lines = []
     for run in result.runs:
         p = run.peaks()
-        lines.append(f"{run.speed * 3.6:g} km/h: peak F_z {p['force_z_max']:.5g} N (rigid ring {p['rigid_force_z_max']:.5g}),"
-                     f" F_x {p['force_x_min']:.4g} .. {p['force_x_max']:.4g} N (rigid ring {p['rigid_force_x_min']:.4g} .. "
-                     f"{p['rigid_force_x_max']:.4g}); {run.seconds:.3g} s (rigid ring {run.rigid_seconds:.2g} s)")  # fmt: skip
+        measured = (f", {p['measured_road_force_z_max']:.5g} on the measured effective road"
+                    if "measured_road_force_z_max" in p else "")  # fmt: skip
+        lines.append(f"{run.speed * 3.6:g} km/h: peak F_z {p['force_z_max']:.5g} N (rigid ring {p['rigid_force_z_max']:.5g}"
+                     f"{measured}), F_x {p['force_x_min']:.4g} .. {p['force_x_max']:.4g} N (rigid ring "
+                     f"{p['rigid_force_x_min']:.4g} .. {p['rigid_force_x_max']:.4g}); {run.seconds:.3g} s (rigid ring "
+                     f"{run.rigid_seconds:.2g} s)")  # fmt: skip
     return result, lines
 
 
@@ -223,16 +238,22 @@ def cmd_export(args: argparse.Namespace) -> int:
     if not args.out.parent.is_dir():
         raise ParameterError(f"--out {args.out}: the folder {args.out.parent} does not exist (create it first)")
     base = args.base.read_bytes().decode("latin-1") if args.base is not None else None
+    longvl = None
     if base is not None:
         from ..io.tir import parse_tir
 
-        parse_tir(base, str(args.base))  # a base that does not parse is refused before any solve
+        parsed = parse_tir(base, str(args.base))  # a base that does not parse is refused before any solve
+        longvl = parsed.values.get("MODEL", {}).get("LONGVL")
+        if longvl is not None and not (isinstance(longvl, float) and longvl > 0):
+            raise ParameterError(f"{args.base}, line {parsed.lines[('MODEL', 'LONGVL')]}: [MODEL] LONGVL = "
+                                 f"{longvl!r}: the reference speed must be a number > 0 (m/s)")  # fmt: skip
     case = read_case(args.case)
     require_density(case, "the rigid ring's belt mass and modes need it")
     fnomin, max_load = _loads(case, args)
     contact = _contact(case, args)
-    red, envelope = run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points, **contact)
-    entries = tir_entries(red, envelope, rim_radius=contact.get("rim_radius"))
+    red, envelope = run_rigs(case.tire, fnomin=fnomin, max_load=max_load, points=args.points,
+                             hoop_tension=case.hoop_tension, **contact)  # fmt: skip
+    entries = tir_entries(red, envelope, rim_radius=contact.get("rim_radius"), longvl=longvl)
     provenance = f"ringtire {__version__}"
     if base is None:
         text = render_tir(entries, provenance=provenance, comments=[

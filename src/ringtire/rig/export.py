@@ -13,11 +13,17 @@ References
 
 from __future__ import annotations
 
-from ..io.tir import TirEntry
+import math
+
+from ..enveloping import TwoCam
+from ..exceptions import ParameterError
+from ..io.tir import TirEntry, TirFile
+from ..rigidring import RigidRing
 from .envelope import EnvelopeTest
 from .reduce import Reduction
+from .vertical import LONGVL
 
-__all__ = ["tir_entries", "NOT_COMPUTED"]
+__all__ = ["tir_entries", "NOT_COMPUTED", "rigid_ring_from_tir", "two_cam_from_tir"]
 
 #: Keys of the sections ringtire writes that it leaves alone, and why.
 NOT_COMPUTED = {
@@ -27,9 +33,10 @@ NOT_COMPUTED = {
         "BELT_IXX": "out of plane: the ring model is in-plane",
     },
     "VERTICAL": {
-        "Q_V1 Q_V2": "the speed dependence of the vertical stiffness and radius: not run yet",
-        "BREFF DREFF FREFF Q_RE0": "the effective rolling radius: not computed",
-        "BOTTOM_OFFST BOTTOM_STIFF": "bottoming on the rim: not computed",
+        "BREFF DREFF FREFF": "the effective rolling radius: the ring's contact is frictionless (no tread shear, no "
+        "slip), so the model has no effective rolling radius of its own (its rolls take R_t - d as an input)",
+        "BOTTOM_OFFST BOTTOM_STIFF": "bottoming: the ring model has no rim-contact stiffness; a load that brings "
+        "the ring to [contact] rim_radius is refused, so there is no bottomed curve to fit",
         "MC_CONTOUR_A MC_CONTOUR_B Q_FCX Q_FCY Q_CAM PFZ1 Q_FCY2 Q_CAM1 Q_CAM2 Q_CAM3 Q_FYS1 Q_FYS2 Q_FYS3": (
             "camber, lateral-force, pressure and contour effects: out of plane or not varied"
         ),
@@ -39,7 +46,9 @@ NOT_COMPUTED = {
         "in the ring model: no longitudinal stiffness of the loaded tire",
         "LATERAL_STIFFNESS YAW_STIFFNESS FREQ_LAT FREQ_YAW DAMP_LAT DAMP_YAW PCFY1 PCFY2 PCFY3 PCMZ1": "out of plane",
         "DAMP_VLOW": "a numerical low-speed damping of the slip model, not a tire property",
-        "Q_BVX Q_BVT": "load and speed influence on the belt stiffness: not varied yet",
+        "Q_BVX Q_BVT": "load and speed influence on the belt's in-plane stiffnesses: the loaded modal test gives the "
+        "belt modes at FNOMIN (ringtire rig modal), but ringtire does not implement the published expression "
+        "these coefficients enter",
     },
     "CONTACT_PATCH": {
         "Q_RB1 Q_RB2": "the contact width: the ring model is in-plane (its width is fixed)",
@@ -51,12 +60,21 @@ NOT_COMPUTED = {
 
 
 def tir_entries(
-    red: Reduction, envelope: EnvelopeTest | None = None, *, rim_radius: float | None = None
+    red: Reduction,
+    envelope: EnvelopeTest | None = None,
+    *,
+    rim_radius: float | None = None,
+    longvl: float | None = None,
 ) -> list[TirEntry]:
-    """The .tir keys of a reduction, in the order of the published files, SI units."""
+    """The .tir keys of a reduction, in the order of the published files, SI units. Q_V1, Q_V2 are for the
+    reference speed ``longvl`` [m/s] (a base file's [MODEL] LONGVL); without it LONGVL = 16.7 m/s is written."""
     m, r0, fz0 = red.model, red.model.unloaded_radius, red.fnomin
     tire = red.vertical.sweep.tire
-    entries = [
+    v0 = LONGVL if longvl is None else float(longvl)
+    entries = [] if longvl is not None else [
+        TirEntry("MODEL", "LONGVL", v0, "m/s", "reference speed V0 of the speed terms Q_V1, Q_V2")
+    ]  # fmt: skip
+    entries += [
         TirEntry("DIMENSION", "UNLOADED_RADIUS", r0, "m", "free tyre radius: the tread surface R_t"),
         TirEntry("DIMENSION", "WIDTH", tire.ring.width, "m", "nominal section width: the ring's width b"),
     ]
@@ -70,6 +88,16 @@ def tir_entries(
                  "tyre vertical stiffness C_z: tangent of the flat-plate test at FNOMIN"),
         TirEntry("VERTICAL", "VERTICAL_DAMPING", red.vertical_damping, "N s/m",
                  "tyre vertical damping: belt damper in series with the residual spring, low frequency"),
+    ]  # fmt: skip
+    if red.speed is not None:
+        q_v1, q_v2 = red.speed.coefficients(v0)
+        entries += [
+            TirEntry("VERTICAL", "Q_RE0", 1.0, "-", "ratio of free tyre radius with nominal radius: R0 at rest"),
+            TirEntry("VERTICAL", "Q_V1", q_v1, "-",
+                     "tyre radius increase with speed: equivalent, from F_z of the steady rolling contact"),
+            TirEntry("VERTICAL", "Q_V2", q_v2, "-", "vertical stiffness increase with speed (as Q_V1)"),
+        ]  # fmt: skip
+    entries += [
         TirEntry("VERTICAL", "Q_FZ2", m.vertical_c2 * r0**2 / fz0, "-",
                  "quadratic term in load vs deflection: F/FNOMIN = q1 d/R0 + Q_FZ2 (d/R0)^2"),
         TirEntry("STRUCTURAL", "FREQ_LONG", red.modal.translation.frequency_hz, "Hz",
@@ -97,3 +125,50 @@ def tir_entries(
             TirEntry("CONTACT_PATCH", "ELLIPS_ORDER", ce, "-", "order of ellipsoid c_e"),
         ]
     return entries
+
+
+def rigid_ring_from_tir(tir: TirFile) -> RigidRing:
+    """The rigid ring of a .tir file's keys (the inverse of :func:`tir_entries`, docs/model.md §22.3, §22.5):
+    c_b = m_b ω_1², k_b = 2 ζ_1 m_b ω_1 (ω_1 = 2π FREQ_LONG, ζ_1 = DAMP_LONG), the same for the wind-up mode,
+    c2 = Q_FZ2 F_z0/R0² and c1 = q_Fz1 F_z0/R0 with q_Fz1 = √((C_z R0/F_z0)² − 4 Q_FZ2).
+
+    Raises
+    ------
+    KeyError
+        A key it needs is missing (naming the key and section).
+    ParameterError
+        Values that give no rigid ring (as :class:`~ringtire.rigidring.RigidRing`), or C_z² R0² < 4 Q_FZ2 F_z0².
+    """
+
+    def get(section: str, key: str) -> float:
+        return float(tir.get(section, key))
+
+    r0, fz0 = get("DIMENSION", "UNLOADED_RADIUS"), get("VERTICAL", "FNOMIN")
+    cz, q2 = get("VERTICAL", "VERTICAL_STIFFNESS"), get("VERTICAL", "Q_FZ2")
+    m_b, i_b = get("INERTIA", "BELT_MASS"), get("INERTIA", "BELT_IYY")
+    w1, w0 = 2 * math.pi * get("STRUCTURAL", "FREQ_LONG"), 2 * math.pi * get("STRUCTURAL", "FREQ_WINDUP")
+    square = (cz * r0 / fz0) ** 2 - 4 * q2
+    if not square > 0:
+        raise ParameterError(f"{tir.source}: (C_z R0/FNOMIN)^2 - 4 Q_FZ2 = {square:.6g}: no vertical curve")
+    return RigidRing(
+        unloaded_radius=r0, belt_mass=m_b, belt_inertia=i_b, belt_stiffness=m_b * w1**2,
+        belt_damping=2 * get("STRUCTURAL", "DAMP_LONG") * m_b * w1, rotation_stiffness=i_b * w0**2,
+        rotation_damping=2 * get("STRUCTURAL", "DAMP_WINDUP") * i_b * w0, vertical_c1=math.sqrt(square) * fz0 / r0,
+        vertical_c2=q2 * fz0 / r0**2,
+    )  # fmt: skip
+
+
+def two_cam_from_tir(tir: TirFile, load: float) -> TwoCam:
+    """The two-cam model of a .tir file's ELLIPS_* keys at ``load`` [N]: its spacing ELLIPS_SHIFT × a with the
+    half contact length a/R0 = Q_RA2 ρ + Q_RA1 √ρ, ρ = load/(C_z R0) (docs/model.md §22.1, §22.6)."""
+    r0 = float(tir.get("DIMENSION", "UNLOADED_RADIUS"))
+    rho = load / (float(tir.get("VERTICAL", "VERTICAL_STIFFNESS")) * r0)
+    a = r0 * (
+        float(tir.get("CONTACT_PATCH", "Q_RA2")) * rho + float(tir.get("CONTACT_PATCH", "Q_RA1")) * math.sqrt(rho)
+    )
+    return TwoCam(
+        half_length=float(tir.get("CONTACT_PATCH", "ELLIPS_LENGTH")) * r0,
+        height=float(tir.get("CONTACT_PATCH", "ELLIPS_HEIGHT")) * r0,
+        order=float(tir.get("CONTACT_PATCH", "ELLIPS_ORDER")),
+        spacing=float(tir.get("CONTACT_PATCH", "ELLIPS_SHIFT")) * a,
+    )
