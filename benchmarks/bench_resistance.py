@@ -18,6 +18,8 @@ from ringtire.io.config import default_contact_case
 from ringtire.resistance import rolling_resistance
 
 SPEED, LOAD, REPEAT = 60 / 3.6, 2000.0, 9
+#: The issue's 20 ms for one value, halved: another machine of this kind may be 2x slower.
+MARGIN_TARGET = 0.010
 
 
 def tire(kind: str):
@@ -44,13 +46,17 @@ def main() -> None:
         ref = rolling_resistance(t, speed=SPEED, load=LOAD, harmonics=128)
         for n in (64, 48, 32):
             rr = rolling_resistance(t, speed=SPEED, load=LOAD, harmonics=n)  # also the cached critical speed
-            cold = best(lambda v: rolling_resistance(t, speed=v, load=LOAD, harmonics=n))
-            warm = best(lambda v: rolling_resistance(t, speed=v, load=LOAD, harmonics=n, guess=rr.deflection))
-            fixed = best(lambda v: rolling_resistance(t, speed=v, deflection=rr.deflection, harmonics=n))
-            print(f"{kind:11s} N = {n:3d}: F = {rr.force:.5g} N (coefficient {rr.coefficient:.4g}, {rr.power:.4g} W, "
-                  f"δ = {rr.deflection * 1e3:.3f} mm; D/V vs N = 128: {rr.force / ref.force - 1:+.1e}); "
-                  f"load search {cold * 1e3:.1f} ms, from a neighbour's δ {warm * 1e3:.1f} ms, at a deflection "
-                  f"{fixed * 1e3:.1f} ms (target 20 ms)")
+            cold = best(lambda v, t=t, n=n: rolling_resistance(t, speed=v, load=LOAD, harmonics=n))
+            warm = best(
+                lambda v, t=t, n=n, d=rr.deflection: rolling_resistance(t, speed=v, load=LOAD, harmonics=n, guess=d)
+            )
+            fixed = best(lambda v, t=t, n=n, d=rr.deflection: rolling_resistance(t, speed=v, deflection=d, harmonics=n))
+            print(
+                f"{kind:11s} N = {n:3d}: F = {rr.force:.5g} N (coefficient {rr.coefficient:.4g}, {rr.power:.4g} W, "
+                f"δ = {rr.deflection * 1e3:.3f} mm; D/V vs N = 128: {rr.force / ref.force - 1:+.1e}); "
+                f"load search {cold * 1e3:.1f} ms, from a neighbour's δ {warm * 1e3:.1f} ms, at a deflection "
+                f"{fixed * 1e3:.1f} ms; target 20 ms, with the 2x margin 10 ms: {'PASS' if cold < MARGIN_TARGET else 'FAIL'}"
+            )
 
 
 if __name__ == "__main__":
