@@ -12,6 +12,7 @@ import pytest
 
 from ringtire.fit import data_set, fit
 from ringtire.fit.model import make_parameter, predict, with_values
+from ringtire.fit.solve import AGREE_RTOL
 from ringtire.io.config import read_case
 
 from .conftest import BASE
@@ -52,7 +53,9 @@ def test_noise_free_data_are_recovered_exactly():
     assert result.converged
     for e, value in zip(result.estimates, truth.values(), strict=False):
         assert e.value == pytest.approx(value, rel=EXACT_RTOL)
-        assert e.determined and e.contains(value)
+        # determined, to round-off: the residuals left are the model's round-off (σ ~ 1e-12), not noise, so the
+        # interval's width says "exact" but its coverage has no meaning (the truth may lie a few of them away)
+        assert e.determined and e.upper - e.lower < EXACT_RTOL * value
     assert all(m.percent_of_range < 1e-6 for m in result.misfits)
     text = json.dumps(result.to_dict(), allow_nan=False)  # never NaN in a result
     assert '"converged": true' in text
@@ -123,10 +126,16 @@ def test_the_starts_of_a_multi_start_agree_on_a_well_posed_fit():
     values = model_data(TRUTH, ("frequencies",))
     result = fit(BASE, list(TRUTH), items(values, noise=0.01, seed=1), starts=3, seed=2)
     assert len(result.starts) == 3 and result.starts_agree
-    ends = np.array([s.end for s in result.starts])
-    assert np.allclose(ends, ends[0], rtol=1e-4)
-    # one batched screening (8 per start) and the local fits: counted, and timed per evaluation
-    assert result.evaluations > 24 and 0 < result.seconds_per_evaluation < 1
+    # the first start runs to its end; the later ones end at the best fit or stop in its confidence region
+    first, *later = result.starts
+    assert not first.reached_best and first.cost == result.cost
+    half = {k: (e.upper - e.lower) / 2 for k, e in zip(TRUTH, result.estimates, strict=False)}
+    for s in later:
+        assert s.converged and (s.reached_best or s.cost <= result.cost * (1 + AGREE_RTOL))
+        for k, end, e in zip(TRUTH, s.end, result.estimates, strict=False):
+            assert abs(end - e.value) < half[k]  # within the 95 % interval of the best fit
+    # one batched screening (2 per start and the base case) and the local fits: counted, and timed
+    assert result.evaluations > 7 and 0 < result.seconds_per_evaluation < 1
 
 
 @pytest.mark.parametrize(

@@ -9,7 +9,9 @@ The cleat test's forces, which cross zero, are divided by the range of their cha
 The residuals are a function of the scaled coordinates ``x`` of the parameters
 (:class:`~ringtire.fit.model.Parameter`). :meth:`Problem.residuals` evaluates a stack of parameter sets at
 once: the frequencies of the whole stack are one stacked eigenproblem, and so the finite-difference
-Jacobian (:meth:`Problem.jacobian`) and the multi-start screening cost one batched call.
+Jacobian (:meth:`Problem.jacobian`) and the multi-start screening cost one batched call. The model values of
+the last :data:`CACHE_SIZE` parameter sets are kept, so that a point the optimiser, the Jacobian and the
+result each ask for is solved once (and counted once in :attr:`Problem.evaluations`).
 """
 
 from __future__ import annotations
@@ -26,17 +28,19 @@ from ..study.evaluate import FAILURES
 from .data import DataSet
 from .model import Parameter, predict, with_values
 
-__all__ = ["Problem", "FORWARD_STEP", "CENTRAL_STEP", "FAILED_RESIDUAL"]
+__all__ = ["Problem", "FORWARD_STEP", "FAILED_RESIDUAL", "CACHE_SIZE"]
 
-#: Forward-difference step in the scaled coordinates (a relative change 1e-6 of a log parameter) of the
-#: Jacobian the iterations use: the contact solver's rtol 1e-10 is then a 1e-4 relative error of a column.
-FORWARD_STEP = 1e-6
-#: Central-difference step of the Jacobian at the optimum (the uncertainty): truncation O(h²) = 1e-8,
-#: solver noise 1e-10 / h = 1e-6, both far below the 1e-3 relative accuracy the intervals need.
-CENTRAL_STEP = 1e-4
+#: Forward-difference step in the scaled coordinates (a relative change 1e-5 of a log parameter) of the
+#: Jacobian of the iterations, and the step of the central one for the uncertainty at the optimum. Against
+#: a central difference (h = 1e-4) on the four-parameter example fit, its columns differ by <= 1e-5
+#: relative, where h = 1e-6 differs by up to 7e-4 (the contact solutions' round-off, ~1e-11 in a residual,
+#: divided by h) and h = 1e-4 by 5e-5 (truncation, O(h)); the intervals need 1e-3.
+FORWARD_STEP = 1e-5
 #: Residual of a point whose model evaluation failed (an invalid parameter set, a contact the solver
 #: refuses): a misfit 1000 times the data's size, so that the trust region rejects the step.
 FAILED_RESIDUAL = 1e3
+#: Parameter sets whose model values are kept (the optimiser's point, its Jacobian's points, the base case).
+CACHE_SIZE = 16
 
 
 @dataclass
@@ -49,7 +53,7 @@ class Problem:
     evaluations: int = 0
     seconds: float = 0.0
     failures: int = 0
-    _last: tuple[bytes, np.ndarray] | None = field(default=None, repr=False)
+    _cache: dict[bytes, list[np.ndarray]] = field(default_factory=dict, repr=False)
 
     @property
     def size(self) -> int:
@@ -78,11 +82,35 @@ class Problem:
         return [np.concatenate([r[k] if r is not None else np.full((1, d.size), np.nan) for r in rows])
                 for k, d in enumerate(self.data)]  # fmt: skip
 
+    def evaluate_base(self) -> None:
+        """Solve the base case (x = 0), raising the model's own error where it fails (kept in the cache)."""
+        start = time.perf_counter()
+        got = predict([self.case], self.data)
+        self.evaluations += 1
+        self.seconds += time.perf_counter() - start
+        self._keep(np.zeros(len(self.parameters)), [g[0] for g in got])
+
+    def _keep(self, x: np.ndarray, values: list[np.ndarray]) -> None:
+        if len(self._cache) >= CACHE_SIZE:
+            del self._cache[next(iter(self._cache))]  # the oldest
+        self._cache[np.asarray(x, dtype=float).tobytes()] = values
+
     @single_threaded
     def predictions(self, xs: Any) -> list[np.ndarray]:
         """Per data set, the model values (len(xs), points) at the scaled coordinates ``xs`` (k, p); NaN rows
-        where a parameter set is invalid or its solution fails."""
+        where a parameter set is invalid or its solution fails. Kept points are not solved again."""
         xs = np.atleast_2d(np.asarray(xs, dtype=float))
+        found = {x.tobytes(): self._cache[x.tobytes()] for x in xs if x.tobytes() in self._cache}
+        new = [i for i, x in enumerate(xs) if x.tobytes() not in found]
+        if new:
+            for i, values in zip(new, self._solve(xs[new]), strict=True):
+                found[xs[i].tobytes()] = values
+                self._keep(xs[i], values)
+        rows = [found[x.tobytes()] for x in xs]
+        return [np.stack([row[k] for row in rows]) for k in range(len(self.data))]
+
+    def _solve(self, xs: np.ndarray) -> list[list[np.ndarray]]:
+        """Per parameter set of ``xs``, the model values of each data set (NaN where it fails)."""
         start = time.perf_counter()
         cases: list[Any] = []
         ok = []
@@ -92,19 +120,18 @@ class Problem:
                 ok.append(True)
             except FAILURES:
                 ok.append(False)
-        good = cases  # the parameter sets that make a valid case, in order
         out = [np.full((len(xs), d.size), np.nan) for d in self.data]
-        if good:
+        if cases:
             try:
-                got = self._predict(good)
+                got = self._predict(cases)
             except FAILURES:
-                got = [np.full((len(good), d.size), np.nan) for d in self.data]
+                got = [np.full((len(cases), d.size), np.nan) for d in self.data]
             idx = np.flatnonzero(ok)
             for k in range(len(self.data)):
                 out[k][idx] = got[k]
         self.evaluations += len(xs)
         self.seconds += time.perf_counter() - start
-        return out
+        return [[o[i] for o in out] for i in range(len(xs))]
 
     def scale(self, predictions: list[np.ndarray]) -> np.ndarray:
         """Residuals (k, m) of predictions; a failed row's residuals are :data:`FAILED_RESIDUAL`."""
@@ -120,26 +147,27 @@ class Problem:
         return self.scale(self.predictions(xs))
 
     def residual(self, x: Any) -> np.ndarray:
-        """Residuals (m,) at one point (kept for the Jacobian at the same point)."""
-        r = self.residuals(np.asarray(x, dtype=float)[None])[0]
-        self._last = (np.asarray(x, dtype=float).tobytes(), r)
-        return r
+        """Residuals (m,) at one point."""
+        return self.residuals(np.asarray(x, dtype=float)[None])[0]
 
-    def jacobian(self, x: Any, *, central: bool = False) -> np.ndarray:
-        """∂r/∂x (m, p) by finite differences, every perturbed point in one batched evaluation; a forward
-        step backs off where the upper bound is near (least_squares keeps x inside the bounds)."""
-        x = np.asarray(x, dtype=float)
-        p = len(x)
-        h = CENTRAL_STEP if central else FORWARD_STEP
+    def _steps(self, x: np.ndarray) -> np.ndarray:
+        """The forward steps (p,): +h, or −h where the upper bound is within h."""
         upper = np.array([q.x_bounds[1] for q in self.parameters])
-        if central:
-            steps = np.concatenate([x + h * np.eye(p), x - h * np.eye(p)])
-            r = self.residuals(steps)
-            return ((r[:p] - r[p:]) / (2 * h)).T
-        sign = np.where(x + h <= upper, 1.0, -1.0)
-        r = self.residuals(x + np.diag(sign * h))
-        if self._last is not None and self._last[0] == x.tobytes():
-            r0 = self._last[1]
-        else:
-            r0 = self.residual(x)
-        return ((r - r0) / (sign * h)[:, None]).T
+        return np.where(x + FORWARD_STEP <= upper, 1.0, -1.0) * FORWARD_STEP
+
+    def jacobian(self, x: Any) -> np.ndarray:
+        """∂r/∂x (m, p) by forward differences (:data:`FORWARD_STEP`), every perturbed point in one batched
+        evaluation; the step backs off where the upper bound is near (least_squares keeps x inside the bounds)."""
+        x = np.asarray(x, dtype=float)
+        h = self._steps(x)
+        r = self.residuals(np.concatenate([x[None], x + np.diag(h)]))
+        return ((r[1:] - r[0]) / h[:, None]).T
+
+    def central_jacobian(self, x: Any, forward: np.ndarray) -> np.ndarray:
+        """∂r/∂x (m, p) by central differences at ``x``, from its :meth:`jacobian` ``forward`` and the mirrored
+        steps (p more points): where the residuals have a kink at x (the contact set, or a roll's, changes
+        there), the mean of the two one-sided slopes, which the forward one alone can miss by 15 %."""
+        x = np.asarray(x, dtype=float)
+        h = self._steps(x)
+        r = self.residuals(np.concatenate([x[None], x - np.diag(h)]))
+        return 0.5 * (forward + ((r[0] - r[1:]) / h[:, None]).T)

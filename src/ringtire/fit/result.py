@@ -60,12 +60,14 @@ class Misfit:
 
 @dataclass(frozen=True)
 class Start:
-    """One local fit of the multi-start: its starting values, where it ended, its cost, whether it converged."""
+    """One local fit of the multi-start: its starting values, where it ended, its cost, whether it converged,
+    and whether it stopped on reaching the best fit's basin (:mod:`ringtire.fit.solve`)."""
 
     start: tuple[float, ...]
     end: tuple[float, ...]
     cost: float
     converged: bool
+    reached_best: bool = False
 
 
 def _finite(value: float) -> float | None:
@@ -146,7 +148,13 @@ class FitResult:
             "seconds": self.seconds,
             "seconds_per_evaluation": self.seconds_per_evaluation,
             "starts": [
-                {"start": list(s.start), "end": list(s.end), "cost": s.cost, "converged": s.converged}
+                {
+                    "start": list(s.start),
+                    "end": list(s.end),
+                    "cost": s.cost,
+                    "converged": s.converged,
+                    "reached_best": s.reached_best,
+                }
                 for s in self.starts
             ],  # fmt: skip
             "starts_agree": self.starts_agree,
@@ -168,6 +176,9 @@ class FitResult:
             out.append(f"data {m.label} ({m.kind}, {m.points} points): RMS residual {m.rms:.4g} {m.unit} "
                        f"= {m.percent_of_range:.3g} % of its range")  # fmt: skip
         agree = "agree" if self.starts_agree else "do NOT agree (a local minimum: see starts in the JSON)"
+        reached = sum(s.reached_best for s in self.starts)
+        if reached:
+            agree += f" ({reached} stopped on reaching the best fit's basin)"
         out.append(f"{len(self.starts)} start(s), {agree}; {self.evaluations} model evaluations, "
                    f"{1e3 * self.seconds_per_evaluation:.3g} ms each, {self.seconds:.3g} s in all")  # fmt: skip
         status = "converged" if self.converged else "NOT converged"

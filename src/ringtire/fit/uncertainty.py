@@ -28,7 +28,7 @@ from .model import Parameter
 __all__ = ["Undetermined", "Uncertainty", "uncertainty", "RANK_RTOL", "SPREAD_LIMIT", "INVOLVED", "LEVEL"]
 
 #: Relative singular value at or below which a direction is structurally undetermined: far above the
-#: noise of the central-difference Jacobian (~1e-6 relative, :data:`~ringtire.fit.problem.CENTRAL_STEP`).
+#: noise of the forward-difference Jacobian (~1e-5 relative, :data:`~ringtire.fit.problem.FORWARD_STEP`).
 RANK_RTOL = 1e-4
 #: 95 % half-interval along a direction (scaled coordinate) above which the data do not determine it:
 #: a factor 2 either way of a log parameter's combination.
@@ -135,12 +135,12 @@ def _merged(parameters: Sequence[Parameter], found: list[Undetermined]) -> list[
 
 def uncertainty(jac: np.ndarray, residuals: np.ndarray, parameters: Sequence[Parameter]) -> Uncertainty:
     """The :class:`Uncertainty` of a fit from its scaled Jacobian (m, p) and residuals (m,) at the optimum."""
-    from scipy.stats import t as student
+    from scipy.special import stdtrit  # Student's t quantile, without importing scipy.stats (~1 s)
 
     m, p = jac.shape
     dof = m - p
     sigma = math.sqrt(float(residuals @ residuals) / dof) if dof > 0 else math.inf
-    t = float(student.ppf(0.5 + LEVEL / 2, dof)) if dof > 0 else math.inf
+    t = float(stdtrit(dof, 0.5 + LEVEL / 2)) if dof > 0 else math.inf
     _, s, vt = np.linalg.svd(jac, full_matrices=False)
     s_max = float(s[0]) if s.size and s[0] > 0 else 1.0
     undetermined: list[Undetermined] = []
