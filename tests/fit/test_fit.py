@@ -27,22 +27,22 @@ EXACT_RTOL = 1e-6
 COVERAGE = 0.90
 
 
-def model_data(truth, kinds=("stiffness", "frequencies"), n=N):
+def model_data(truth, kinds=("stiffness", "frequencies"), n=N, deflections=DEFLECTIONS):
     """The model's own stiffness curve and frequencies at ``truth`` (SI arrays)."""
     case = read_case(BASE)
     params = [make_parameter(case, k, where="truth") for k in truth]
-    skeleton = {"stiffness": data_set("stiffness", {"deflection": DEFLECTIONS, "force": DEFLECTIONS}),
+    skeleton = {"stiffness": data_set("stiffness", {"deflection": deflections, "force": deflections}),
                 "frequencies": data_set("frequencies", {"n": n, "frequency": n + 1.0})}  # fmt: skip
     got = predict([with_values(case, params, list(truth.values()))], [skeleton[k] for k in kinds])
     return {k: g[0] for k, g in zip(kinds, got, strict=False)}
 
 
-def items(values, noise=0.0, seed=0, n=N):
+def items(values, noise=0.0, seed=0, n=N, deflections=DEFLECTIONS):
     rng = np.random.default_rng(seed)
     out = []
     for kind, y in values.items():
         y = y * (1 + noise * rng.standard_normal(y.shape))
-        out.append({"kind": kind, "deflection": DEFLECTIONS, "force": y} if kind == "stiffness"
+        out.append({"kind": kind, "deflection": deflections, "force": y} if kind == "stiffness"
                    else {"kind": kind, "n": n, "frequency": y})  # fmt: skip
     return out
 
@@ -61,16 +61,19 @@ def test_noise_free_data_are_recovered_exactly():
     assert '"converged": true' in text
 
 
-#: Noisy fits of the combined (contact and modal) data: ten contact solves an evaluation make each ~0.4 s, so 40
-#: seeds (the binomial spread of 95 % coverage over 40 trials is ±1.4 hits: 36 of 40 is 90 %).
-COMBINED_TRIALS = 40
+#: The combined (contact and modal) data of the coverage test: a stiffness curve of three deflections and
+#: three frequencies, the fewest points that determine k_r and E_θ (3 degrees of freedom left per fit): ~13
+#: evaluations of ~3 ms a fit, so that the issue's full 100 trials take a few seconds.
+COVERAGE_DEFLECTIONS = np.linspace(0.005, 0.02, 3)
+COVERAGE_N = np.arange(1, 4)
 
 
 def _coverage(truth, values, trials, **kw):
     hits = np.zeros(len(truth))
     determined = np.zeros(len(truth))
+    case = read_case(BASE)
     for seed in range(trials):
-        result = fit(BASE, list(truth), items(values, noise=0.01, seed=seed), starts=1, **kw)
+        result = fit(case, list(truth), items(values, noise=0.01, seed=seed), starts=1, **kw)
         determined += [e.determined for e in result.estimates]
         hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
     return hits / np.maximum(determined, 1), determined
@@ -83,17 +86,16 @@ def test_intervals_cover_the_truth_in_90_of_100_noisy_frequency_fits():
     assert np.all(coverage >= COVERAGE), coverage
 
 
-@pytest.mark.slow
-def test_intervals_cover_the_truth_with_a_stiffness_curve_and_three_frequencies():
-    truth = TRUTH
-    values = model_data(truth, ("stiffness", "frequencies"), n=np.arange(1, 4))
+def test_intervals_cover_the_truth_in_90_of_100_fits_to_a_stiffness_curve_and_three_frequencies():
+    truth, d, n = TRUTH, COVERAGE_DEFLECTIONS, COVERAGE_N
+    values = model_data(truth, ("stiffness", "frequencies"), n=n, deflections=d)
+    case = read_case(BASE)
     hits = np.zeros(2)
-    for seed in range(COMBINED_TRIALS):
-        data = items(values, noise=0.01, seed=seed, n=np.arange(1, 4))
-        result = fit(BASE, list(truth), data, starts=1)
+    for seed in range(100):
+        result = fit(case, list(truth), items(values, noise=0.01, seed=seed, n=n, deflections=d), starts=1)
         assert all(e.determined for e in result.estimates)
         hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
-    assert np.all(hits >= COMBINED_TRIALS * COVERAGE), hits
+    assert np.all(hits >= 100 * COVERAGE), hits
 
 
 def test_a_stiffness_curve_alone_does_not_determine_k_r_and_E_theta_frequencies_do():
