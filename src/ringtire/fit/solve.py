@@ -53,8 +53,9 @@ MAX_EVALUATIONS = 100
 #: ftol, xtol and gtol of least_squares: noise-free synthetic data are met to ~1e-8 relative.
 TOL = 1e-10
 #: Gauss–Newton step, in standard errors of each parameter, below which a local fit has converged: the
-#: estimates then lie within 1 % of their standard errors of the stationary point (to first order).
-CONVERGED_STEP = 0.01
+#: estimates then lie within 5 % of their standard errors of the stationary point (to first order), a shift
+#: that moves a 95 % interval's coverage by < 0.1 %; 0.01 cost one more Jacobian a fit (4-parameter example).
+CONVERGED_STEP = 0.05
 #: Distance from the best fit, in its standard errors of each parameter, within which a later start's
 #: Gauss–Newton step is trusted to say where it ends (the linearisation behind the intervals holds there).
 BASIN_ERRORS = 1.0
