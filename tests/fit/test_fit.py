@@ -12,10 +12,10 @@ import pytest
 
 from ringtire.fit import data_set, fit
 from ringtire.fit.model import make_parameter, predict, with_values
-from ringtire.fit.solve import AGREE_RTOL
+from ringtire.fit.solve import AGREE_RTOL, CONVERGED_STEP, latin_hypercube
 from ringtire.io.config import read_case
 
-from .conftest import BASE
+from .conftest import BASE, FIT_EXAMPLES
 
 TRUTH = {"foundation.k_r": 1e5, "ring.E_theta": 2e9}
 DEFLECTIONS = np.linspace(0.002, 0.02, 10)
@@ -164,3 +164,42 @@ def test_bad_python_input_is_one_parameter_error_naming_it(parameters, data, kw,
     with pytest.raises(ParameterError, match=None) as err:
         fit(BASE, parameters, data, **kw)
     assert message in str(err.value) and "\n" not in str(err.value)
+
+
+def test_a_latin_hypercube_has_one_point_in_each_slice_of_every_coordinate():
+    u = latin_hypercube(7, 3, np.random.default_rng(4))
+    assert u.shape == (7, 3) and np.all((u >= 0) & (u < 1))
+    for j in range(3):
+        assert sorted(np.floor(7 * u[:, j]).astype(int)) == list(range(7))
+
+
+def test_a_fit_ends_where_plain_trust_region_least_squares_does():
+    # the secant phase and the Gauss-Newton stopping rule against scipy's trf on finite differences alone,
+    # run to its tolerances: the same point to the rule's 5 % of a standard error (first order: 2x)
+    from scipy.optimize import least_squares
+
+    from ringtire.fit.problem import Problem
+
+    case = read_case(BASE)
+    data = items(model_data(TRUTH, ("frequencies",)), noise=0.01, seed=5)
+    result = fit(case, list(TRUTH), data, starts=1)
+    assert result.message.startswith("the Gauss–Newton step")  # ended by the rule, not by scipy's tolerances
+    params = [e.parameter for e in result.estimates]
+    problem = Problem(case=case, parameters=params, data=result.data)
+    lo, hi = np.array([p.x_bounds for p in params]).T
+    ref = least_squares(problem.residual, np.zeros(2), jac=problem.jacobian, bounds=(lo, hi), method="trf",
+                        ftol=1e-12, xtol=1e-12, gtol=1e-12)  # fmt: skip
+    for e, x in zip(result.estimates, ref.x, strict=True):
+        assert abs(e.parameter.to_x(e.value) - x) <= 2 * CONVERGED_STEP * e.standard_error / e.value
+
+
+def test_the_four_parameter_example_fit_takes_about_a_third_of_the_evaluations_it_did():
+    # examples/fit/plate_modes.toml (10-point stiffness curve, 6 frequencies, 3 starts): 252 evaluations
+    # before the secant phase, the stopping rules and the reached-best starts; 70 now (70-110 over seeds)
+    from ringtire.fit.spec import read_fit
+
+    result = read_fit(FIT_EXAMPLES / "plate_modes.toml").run()
+    assert result.converged and result.starts_agree and result.evaluations <= 120
+    assert any(s.reached_best for s in result.starts)
+    known = {"foundation.k_r": 1e5, "foundation.k_theta": 3e4, "ring.E_theta": 2e9, "tread.modulus": 1e7}
+    assert all(e.contains(known[e.parameter.key]) for e in result.estimates)  # make_data.py's truth

@@ -3,16 +3,18 @@
 :func:`fit` screens the base case and a sample of starting points (a Latin hypercube, one batched
 evaluation), runs ``scipy.optimize.least_squares`` (trust-region reflective, within the bounds, in the
 parameters' scaled coordinates) from the lowest-cost ones, keeps the lowest cost, and takes the uncertainty
-from the forward-difference Jacobian at the optimum (:mod:`ringtire.fit.uncertainty`).
+from a central-difference Jacobian at the optimum (:mod:`ringtire.fit.uncertainty`).
 
-Two rules end a local fit before scipy's own tolerances do, both read at each Jacobian (x, r, J):
+Far from a minimum the iterations use Broyden Jacobians (:class:`_Secant`: one evaluation an iteration
+instead of p + 1), near one finite differences. Two rules end a local fit before scipy's own tolerances do:
 
-* **converged**: every parameter is determined and the Gauss–Newton step −J⁺r, which stays within the
-  bounds, is at most :data:`CONVERGED_STEP` of its standard error: what is left to move is negligible
-  against what the data fix;
-* **reached the best fit** (the later starts only): the start lies within :data:`BASIN_ERRORS` standard
-  errors of the best converged fit in every parameter and its Gauss–Newton step lands within
-  :data:`AGREE_ERRORS` of them: it is in the best fit's basin, and would end there. It counts as agreeing.
+* **converged** (read at each finite-difference Jacobian): every parameter is determined and the
+  Gauss–Newton step −J⁺r, which stays within the bounds, is at most :data:`CONVERGED_STEP` of its standard
+  error: what is left to move is negligible against what the data fix;
+* **reached the best fit** (the later starts only, read at each residual evaluation): the point lies in
+  the best converged fit's 95 % likelihood-ratio confidence region and the best fit's linear model puts
+  the minimum within :data:`AGREE_ERRORS` standard errors of it: the start is in the best fit's basin and
+  would end there. It counts as agreeing, and its :class:`~ringtire.fit.result.Start` says so.
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ from .result import Estimate, FitResult, Start, misfits
 from .uncertainty import LEVEL, uncertainty
 
 __all__ = [
-    "fit", "DEFAULT_STARTS", "SCREEN_PER_START", "SCREEN_DECADES", "AGREE_RTOL", "MAX_EVALUATIONS", "TOL",
+    "fit", "latin_hypercube", "DEFAULT_STARTS", "SCREEN_PER_START", "SCREEN_DECADES", "AGREE_RTOL", "MAX_EVALUATIONS", "TOL",
     "CONVERGED_STEP", "ROUNDOFF", "BASIN_ERRORS", "AGREE_ERRORS", "SECANT_MISS", "SECANT_UPDATES",
 ]  # fmt: skip
 
@@ -56,8 +58,8 @@ TOL = 1e-10
 #: estimates then lie within 5 % of their standard errors of the stationary point (to first order), a shift
 #: that moves a 95 % interval's coverage by < 0.1 %; 0.01 cost one more Jacobian a fit (4-parameter example).
 CONVERGED_STEP = 0.05
-#: Distance from the best fit, in its standard errors of each parameter, within which a later start's
-#: Gauss–Newton step is trusted to say where it ends (the linearisation behind the intervals holds there).
+#: Gauss–Newton step, in standard errors of each parameter, within which x is near a minimum: the
+#: iterations use finite-difference Jacobians there (a secant one would bias the stationary point).
 BASIN_ERRORS = 1.0
 #: RMS scaled residual below which data are met to the model's own round-off (its contact solutions to a
 #: relative 1e-10, noise-free synthetic data): the Gauss–Newton step and σ are round-off there, and
@@ -145,7 +147,7 @@ def _data(items: Sequence[Any]) -> list[DataSet]:
     return out
 
 
-def _latin_hypercube(count: int, dims: int, rng: np.random.Generator) -> np.ndarray:
+def latin_hypercube(count: int, dims: int, rng: np.random.Generator) -> np.ndarray:
     """``count`` points of a Latin hypercube in the unit cube [0, 1)^dims: one in each of ``count`` equal
     slices of every coordinate, at a random place in it."""
     slices = np.stack([rng.permutation(count) for _ in range(dims)], axis=1)
@@ -164,7 +166,7 @@ def _screen(problem: Problem, starts: int, seed: int) -> list[np.ndarray]:
         half = SCREEN_DECADES * math.log(10) if p.log else 0.5
         lo.append(max(a, -half))
         hi.append(min(b, half))
-    u = _latin_hypercube(SCREEN_PER_START * starts, len(lo), np.random.default_rng(seed))
+    u = latin_hypercube(SCREEN_PER_START * starts, len(lo), np.random.default_rng(seed))
     xs = np.concatenate([first[None], np.array(lo) + u * (np.array(hi) - np.array(lo))])  # the base lies in the box
     cost = 0.5 * np.sum(problem.residuals(xs) ** 2, axis=1)
     return [xs[i] for i in np.argsort(cost, kind="stable")[:starts]]
