@@ -18,7 +18,6 @@ the data name one): one stacked eigenproblem for a whole batch of parameter sets
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import warnings
 from collections.abc import Mapping, Sequence
@@ -28,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ModelValidityWarning, ParameterError
+from ..io.case_keys import TIRE_PARTS, case_part, split_key, with_keys
 from ..io.case_schema import field_specs
 from ..io.units import show_key, show_value
 from .data import DATA_KINDS, DataSet
@@ -37,7 +37,7 @@ __all__ = ["Parameter", "make_parameter", "with_values", "predict", "check_data_
 #: Decades a positive parameter may move either way from its base value without ``[fit.bounds]``.
 DEFAULT_DECADES = 3.0
 #: The parts of the tire whose fields may be fitted.
-PARTS = ("ring", "foundation", "tread", "inflation")
+PARTS = TIRE_PARTS
 
 
 @dataclass(frozen=True)
@@ -55,11 +55,11 @@ class Parameter:
 
     @property
     def section(self) -> str:
-        return self.key.split(".", 1)[0]
+        return split_key(self.key)[0]
 
     @property
     def name(self) -> str:
-        return self.key.split(".", 1)[1]
+        return split_key(self.key)[1]
 
     @property
     def width(self) -> float:
@@ -100,8 +100,8 @@ def make_parameter(case: Any, key: Any, bounds: tuple[float, float] | None = Non
         raise ParameterError(
             f'{where} {show_value(key)}: expected a dotted key of {", ".join(PARTS)}, e.g. "foundation.k_r"'
         )
-    section, name = key.split(".")
-    part = getattr(case.tire, section)
+    section, name = split_key(key)
+    part = case_part(case, section)
     if part is None:
         raise ParameterError(f"{where} {show_key(key)}: the base case has no [{section}] section")
     specs = field_specs(type(part))
@@ -142,11 +142,7 @@ def make_parameter(case: Any, key: Any, bounds: tuple[float, float] | None = Non
 
 def with_values(case: Any, parameters: Sequence[Parameter], values: Sequence[float]) -> Any:
     """``case`` with the fitted parameters set to ``values`` (SI): its parts replaced and so re-validated."""
-    grouped: dict[str, dict[str, float]] = {}
-    for p, v in zip(parameters, values, strict=False):
-        grouped.setdefault(p.section, {})[p.name] = float(v)
-    parts = {s: dataclasses.replace(getattr(case.tire, s), **kw) for s, kw in grouped.items()}
-    return dataclasses.replace(case, tire=dataclasses.replace(case.tire, **parts))
+    return with_keys(case, {p.key: float(v) for p, v in zip(parameters, values, strict=False)})
 
 
 def check_data_fits(case: Any, data: Sequence[DataSet], parameters: Sequence[Parameter], *, where: str) -> None:

@@ -29,7 +29,6 @@ is one :class:`~ringtire.ParameterError` line naming the file, the key, the valu
 from __future__ import annotations
 
 import copy
-import dataclasses
 import functools
 import hashlib
 import json
@@ -44,6 +43,7 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ParameterError
+from ..io.case_keys import case_part, split_key, with_keys
 from ..io.case_reading import parse_case
 from ..io.case_schema import SCHEMA, field_specs
 from ..io.units import show_key, show_value, to_si
@@ -89,11 +89,11 @@ class Axis:
 
     @property
     def section(self) -> str:
-        return self.key.split(".", 1)[0]
+        return split_key(self.key)[0]
 
     @property
     def name(self) -> str:
-        return self.key.split(".", 1)[1]
+        return split_key(self.key)[1]
 
     @property
     def is_range(self) -> bool:
@@ -181,7 +181,7 @@ class Study:
         data = copy.deepcopy(dict(self.base_data))
         integers = {a.key for a in self.axes if a.integer}
         for key, value in values.items():
-            section, name = key.split(".", 1)
+            section, name = split_key(key)
             value = _plain(value)
             data.setdefault(section, {})
             data[section][name] = int(value) if key in integers else value
@@ -199,7 +199,7 @@ class Study:
         if not self.replaceable:
             return self.parse(values)
         try:
-            return _replaced(self.base_case, self.group(values))
+            return with_keys(self.base_case, self.values(values))
         except ParameterError as err:
             raise ParameterError(f"{self.base} ({self.label(values)}): {err}") from None
 
@@ -211,15 +211,10 @@ class Study:
     def label(values: Mapping[str, Any]) -> str:
         return ", ".join(f"{k} = {show_value(_plain(v))}" for k, v in values.items())
 
-    def group(self, values: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
-        """``{"ring": {"thickness": 0.02}, ...}``: the values by section, as the fields take them."""
+    def values(self, values: Mapping[str, Any]) -> dict[str, Any]:
+        """``values`` by dotted key as the fields take them: Python numbers, integers for an integer axis."""
         integers = {a.key for a in self.axes if a.integer}
-        grouped: dict[str, dict[str, Any]] = {}
-        for key, value in values.items():
-            section, name = key.split(".", 1)
-            value = _plain(value)
-            grouped.setdefault(section, {})[name] = int(value) if key in integers else value
-        return grouped
+        return {k: int(_plain(v)) if k in integers else _plain(v) for k, v in values.items()}
 
     @functools.cached_property
     def base_case(self) -> Any:
@@ -231,28 +226,13 @@ class Study:
         """Whether every varied key is a plain field of a part the base case has (see :meth:`case`)."""
         case = self.base_case
         for a in self.axes:
-            part = getattr(case.tire, a.section, None) if a.section in _TIRE_PARTS else getattr(case, a.section, None)
+            part = case_part(case, a.section)
             if part is None or not hasattr(part, "__dataclass_fields__") or a.name not in part.__dataclass_fields__:
                 return False
             meta = field_specs(type(part)).get(a.name, {})
             if meta.get("or") or meta.get("path") or meta.get("array") or meta.get("text"):
                 return False
         return True
-
-
-#: The sections that are parts of the :class:`~ringtire.Tire` (the others are fields of the case).
-_TIRE_PARTS = ("ring", "foundation", "tread", "inflation")
-
-
-def _replaced(case: Any, grouped: Mapping[str, Mapping[str, Any]]) -> Any:
-    """``case`` with the fields of its parts replaced: the tire's parts, then the case's; a cleat re-checked."""
-    tire_parts = {s: dataclasses.replace(getattr(case.tire, s), **kw) for s, kw in grouped.items() if s in _TIRE_PARTS}
-    tire = dataclasses.replace(case.tire, **tire_parts) if tire_parts else case.tire
-    others = {s: dataclasses.replace(getattr(case, s), **kw) for s, kw in grouped.items() if s not in _TIRE_PARTS}
-    new = dataclasses.replace(case, tire=tire, **others)
-    if hasattr(new.road, "check_fits"):
-        new.road.check_fits(tire.outer_radius)
-    return new
 
 
 def _plain(value: Any) -> Any:
