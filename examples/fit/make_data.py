@@ -3,6 +3,7 @@ with 1 % Gaussian noise (seeded), as CSV files with units in their headers.
 
     python examples/fit/make_data.py          # writes plate.csv, modes.csv, footprint.csv, npt_*.csv here
     ringtire fit examples/fit/known_tire.toml --json fit.json --plot fit.png --write-case fitted.toml
+    ringtire fit examples/fit/plate_modes.toml       # the same without the footprint: the speed case
     ringtire fit examples/fit/npt.toml --plot npt_fit.png
     ringtire fit examples/fit/cleat.toml --json cleat_fit.json --plot cleat_fit.png
 
