@@ -199,7 +199,7 @@ class Study:
         if not self.replaceable:
             return self.parse(values)
         try:
-            return with_keys(self.base_case, self.values(values))
+            return with_keys(self.base_case, self.field_values(values))
         except ParameterError as err:
             raise ParameterError(f"{self.base} ({self.label(values)}): {err}") from None
 
@@ -211,7 +211,7 @@ class Study:
     def label(values: Mapping[str, Any]) -> str:
         return ", ".join(f"{k} = {show_value(_plain(v))}" for k, v in values.items())
 
-    def values(self, values: Mapping[str, Any]) -> dict[str, Any]:
+    def field_values(self, values: Mapping[str, Any]) -> dict[str, Any]:
         """``values`` by dotted key as the fields take them: Python numbers, integers for an integer axis."""
         integers = {a.key for a in self.axes if a.integer}
         return {k: int(_plain(v)) if k in integers else _plain(v) for k, v in values.items()}
