@@ -12,9 +12,10 @@ import pytest
 
 from ringtire.fit import data_set, fit
 from ringtire.fit.model import make_parameter, predict, with_values
+from ringtire.fit.solve import AGREE_RTOL, CONVERGED_STEP, latin_hypercube
 from ringtire.io.config import read_case
 
-from .conftest import BASE
+from .conftest import BASE, FIT_EXAMPLES
 
 TRUTH = {"foundation.k_r": 1e5, "ring.E_theta": 2e9}
 DEFLECTIONS = np.linspace(0.002, 0.02, 10)
@@ -26,22 +27,22 @@ EXACT_RTOL = 1e-6
 COVERAGE = 0.90
 
 
-def model_data(truth, kinds=("stiffness", "frequencies"), n=N):
+def model_data(truth, kinds=("stiffness", "frequencies"), n=N, deflections=DEFLECTIONS):
     """The model's own stiffness curve and frequencies at ``truth`` (SI arrays)."""
     case = read_case(BASE)
     params = [make_parameter(case, k, where="truth") for k in truth]
-    skeleton = {"stiffness": data_set("stiffness", {"deflection": DEFLECTIONS, "force": DEFLECTIONS}),
+    skeleton = {"stiffness": data_set("stiffness", {"deflection": deflections, "force": deflections}),
                 "frequencies": data_set("frequencies", {"n": n, "frequency": n + 1.0})}  # fmt: skip
     got = predict([with_values(case, params, list(truth.values()))], [skeleton[k] for k in kinds])
     return {k: g[0] for k, g in zip(kinds, got, strict=False)}
 
 
-def items(values, noise=0.0, seed=0, n=N):
+def items(values, noise=0.0, seed=0, n=N, deflections=DEFLECTIONS):
     rng = np.random.default_rng(seed)
     out = []
     for kind, y in values.items():
         y = y * (1 + noise * rng.standard_normal(y.shape))
-        out.append({"kind": kind, "deflection": DEFLECTIONS, "force": y} if kind == "stiffness"
+        out.append({"kind": kind, "deflection": deflections, "force": y} if kind == "stiffness"
                    else {"kind": kind, "n": n, "frequency": y})  # fmt: skip
     return out
 
@@ -52,22 +53,27 @@ def test_noise_free_data_are_recovered_exactly():
     assert result.converged
     for e, value in zip(result.estimates, truth.values(), strict=False):
         assert e.value == pytest.approx(value, rel=EXACT_RTOL)
-        assert e.determined and e.contains(value)
+        # determined, to round-off: the residuals left are the model's round-off (σ ~ 1e-12), not noise, so the
+        # interval's width says "exact" but its coverage has no meaning (the truth may lie a few of them away)
+        assert e.determined and e.upper - e.lower < EXACT_RTOL * value
     assert all(m.percent_of_range < 1e-6 for m in result.misfits)
     text = json.dumps(result.to_dict(), allow_nan=False)  # never NaN in a result
     assert '"converged": true' in text
 
 
-#: Noisy fits of the combined (contact and modal) data: ten contact solves an evaluation make each ~0.4 s, so 40
-#: seeds (the binomial spread of 95 % coverage over 40 trials is ±1.4 hits: 36 of 40 is 90 %).
-COMBINED_TRIALS = 40
+#: The combined (contact and modal) data of the coverage test: a stiffness curve of three deflections and
+#: three frequencies, the fewest points that determine k_r and E_θ (3 degrees of freedom left per fit): ~13
+#: evaluations of ~3 ms a fit, so that the issue's full 100 trials take a few seconds.
+COVERAGE_DEFLECTIONS = np.linspace(0.005, 0.02, 3)
+COVERAGE_N = np.arange(1, 4)
 
 
 def _coverage(truth, values, trials, **kw):
     hits = np.zeros(len(truth))
     determined = np.zeros(len(truth))
+    case = read_case(BASE)
     for seed in range(trials):
-        result = fit(BASE, list(truth), items(values, noise=0.01, seed=seed), starts=1, **kw)
+        result = fit(case, list(truth), items(values, noise=0.01, seed=seed), starts=1, **kw)
         determined += [e.determined for e in result.estimates]
         hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
     return hits / np.maximum(determined, 1), determined
@@ -80,17 +86,16 @@ def test_intervals_cover_the_truth_in_90_of_100_noisy_frequency_fits():
     assert np.all(coverage >= COVERAGE), coverage
 
 
-@pytest.mark.slow
-def test_intervals_cover_the_truth_with_a_stiffness_curve_and_three_frequencies():
-    truth = TRUTH
-    values = model_data(truth, ("stiffness", "frequencies"), n=np.arange(1, 4))
+def test_intervals_cover_the_truth_in_90_of_100_fits_to_a_stiffness_curve_and_three_frequencies():
+    truth, d, n = TRUTH, COVERAGE_DEFLECTIONS, COVERAGE_N
+    values = model_data(truth, ("stiffness", "frequencies"), n=n, deflections=d)
+    case = read_case(BASE)
     hits = np.zeros(2)
-    for seed in range(COMBINED_TRIALS):
-        data = items(values, noise=0.01, seed=seed, n=np.arange(1, 4))
-        result = fit(BASE, list(truth), data, starts=1)
+    for seed in range(100):
+        result = fit(case, list(truth), items(values, noise=0.01, seed=seed, n=n, deflections=d), starts=1)
         assert all(e.determined for e in result.estimates)
         hits += [e.contains(v) for e, v in zip(result.estimates, truth.values(), strict=False)]
-    assert np.all(hits >= COMBINED_TRIALS * COVERAGE), hits
+    assert np.all(hits >= 100 * COVERAGE), hits
 
 
 def test_a_stiffness_curve_alone_does_not_determine_k_r_and_E_theta_frequencies_do():
@@ -123,10 +128,16 @@ def test_the_starts_of_a_multi_start_agree_on_a_well_posed_fit():
     values = model_data(TRUTH, ("frequencies",))
     result = fit(BASE, list(TRUTH), items(values, noise=0.01, seed=1), starts=3, seed=2)
     assert len(result.starts) == 3 and result.starts_agree
-    ends = np.array([s.end for s in result.starts])
-    assert np.allclose(ends, ends[0], rtol=1e-4)
-    # one batched screening (8 per start) and the local fits: counted, and timed per evaluation
-    assert result.evaluations > 24 and 0 < result.seconds_per_evaluation < 1
+    # the first start runs to its end; the later ones end at the best fit or stop in its confidence region
+    first, *later = result.starts
+    assert not first.reached_best and first.cost == result.cost
+    half = {k: (e.upper - e.lower) / 2 for k, e in zip(TRUTH, result.estimates, strict=False)}
+    for s in later:
+        assert s.converged and (s.reached_best or s.cost <= result.cost * (1 + AGREE_RTOL))
+        for k, end, e in zip(TRUTH, s.end, result.estimates, strict=False):
+            assert abs(end - e.value) < half[k]  # within the 95 % interval of the best fit
+    # one batched screening (2 per start and the base case) and the local fits: counted, and timed
+    assert result.evaluations > 7 and 0 < result.seconds_per_evaluation < 1
 
 
 @pytest.mark.parametrize(
@@ -153,3 +164,42 @@ def test_bad_python_input_is_one_parameter_error_naming_it(parameters, data, kw,
     with pytest.raises(ParameterError, match=None) as err:
         fit(BASE, parameters, data, **kw)
     assert message in str(err.value) and "\n" not in str(err.value)
+
+
+def test_a_latin_hypercube_has_one_point_in_each_slice_of_every_coordinate():
+    u = latin_hypercube(7, 3, np.random.default_rng(4))
+    assert u.shape == (7, 3) and np.all((u >= 0) & (u < 1))
+    for j in range(3):
+        assert sorted(np.floor(7 * u[:, j]).astype(int)) == list(range(7))
+
+
+def test_a_fit_ends_where_plain_trust_region_least_squares_does():
+    # the secant phase and the Gauss-Newton stopping rule against scipy's trf on finite differences alone,
+    # run to its tolerances: the same point to the rule's 5 % of a standard error (first order: 2x)
+    from scipy.optimize import least_squares
+
+    from ringtire.fit.problem import Problem
+
+    case = read_case(BASE)
+    data = items(model_data(TRUTH, ("frequencies",)), noise=0.01, seed=5)
+    result = fit(case, list(TRUTH), data, starts=1)
+    assert result.message.startswith("the Gauss–Newton step")  # ended by the rule, not by scipy's tolerances
+    params = [e.parameter for e in result.estimates]
+    problem = Problem(case=case, parameters=params, data=result.data)
+    lo, hi = np.array([p.x_bounds for p in params]).T
+    ref = least_squares(problem.residual, np.zeros(2), jac=problem.jacobian, bounds=(lo, hi), method="trf",
+                        ftol=1e-12, xtol=1e-12, gtol=1e-12)  # fmt: skip
+    for e, x in zip(result.estimates, ref.x, strict=True):
+        assert abs(e.parameter.to_x(e.value) - x) <= 2 * CONVERGED_STEP * e.standard_error / e.value
+
+
+def test_the_four_parameter_example_fit_takes_about_a_third_of_the_evaluations_it_did():
+    # examples/fit/plate_modes.toml (10-point stiffness curve, 6 frequencies, 3 starts): 252 evaluations
+    # before the secant phase, the stopping rules and the reached-best starts; 70 now (70-110 over seeds)
+    from ringtire.fit.spec import read_fit
+
+    result = read_fit(FIT_EXAMPLES / "plate_modes.toml").run()
+    assert result.converged and result.starts_agree and result.evaluations <= 120
+    assert any(s.reached_best for s in result.starts)
+    known = {"foundation.k_r": 1e5, "foundation.k_theta": 3e4, "ring.E_theta": 2e9, "tread.modulus": 1e7}
+    assert all(e.contains(known[e.parameter.key]) for e in result.estimates)  # make_data.py's truth
