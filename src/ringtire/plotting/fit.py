@@ -44,6 +44,9 @@ def plot_fit_data(result: Any, index: int, *, axes: Any = None) -> Any:
     zero_line(bottom)
     bottom.set_ylabel("residual [%]")
     bottom.set_xlabel(_LABELS[name])
+    if name == "n":  # wave numbers are integers: no ticks between them
+        for ax in axes:
+            ax.xaxis.set_major_locator(require_matplotlib().MaxNLocator(integer=True))
     return axes
 
 
