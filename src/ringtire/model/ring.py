@@ -231,19 +231,21 @@ def reduced_inverse(
     # T invertible (the unconstrained ring, T = I): T (TᴴAT)⁻¹ Tᴴ = A⁻¹
     square = basis is None or basis.shape[-1] == a.shape[-1]
     th = None if square else np.conj(np.swapaxes(basis, 1, 2))
-    red = a if square else th @ a @ basis
-    modes = modes or {}
-    # The modes in the coordinates of the reduced blocks (u = T z).
-    vecs = [mode if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0] for i, mode in modes.items()]
-    from .blocks import inverse_blocks  # compiled on first use; importing numba is kept out of `import ringtire`
-
-    ok, inv = inverse_blocks(
-        np.ascontiguousarray(red, dtype=np.complex128),
-        np.array(list(modes), dtype=np.int64),
-        np.array(vecs, dtype=np.complex128).reshape(len(vecs), red.shape[-1]),
-    )
-    if not ok:
-        raise np.linalg.LinAlgError("Singular matrix")
+    red = a.copy() if square else th @ a @ basis
+    zs = {}
+    for i, mode in (modes or {}).items():
+        z = mode.copy() if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
+        z = z / np.sqrt(np.vdot(z, z).real)
+        # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
+        s = np.abs(red[i]).max() or np.abs(red).max()
+        # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
+        red[i] = red[i] + s * np.outer(z, z.conj())
+        zs[i] = (z, s)
+    # numpy's batched LU: a compiled Gauss-Jordan took a quarter of the time (7 against 30 µs for N = 50) but
+    # cost ~3 s of first compile in each process that builds a compliance, more than a design study saves.
+    inv = np.linalg.inv(red)
+    for i, (z, s) in zs.items():
+        inv[i] -= np.outer(z, z.conj()) / s
     return inv if square else basis @ inv @ th
 
 
