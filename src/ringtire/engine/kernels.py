@@ -39,8 +39,6 @@ __all__ = [
     "active_set",
     "compensation",
     "sweeps",
-    "to_grid",
-    "from_grid",
 ]
 
 OK = 0
@@ -80,20 +78,6 @@ def reduced_set(side, d, scale=-1.0):
     if scale < 0.0:
         scale = np.abs(d).max()
     return side * d < -THRESHOLD_RTOL * scale
-
-
-@njit(cache=True, inline="always")
-def to_grid(c, syn_scale, m):
-    """Grid samples (m,) of the field with harmonics c (N+1,) (:func:`ringtire.model.harmonics.synthesize`)."""
-    spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
-    spectrum[: c.size] = c * syn_scale
-    return np.fft.irfft(spectrum, m)
-
-
-@njit(cache=True, inline="always")
-def from_grid(f, dec_scale):
-    """Harmonics (N+1,) of grid samples f (:func:`ringtire.model.harmonics.decompose`)."""
-    return np.fft.rfft(f)[: dec_scale.size] * dec_scale
 
 
 @njit(cache=True, inline="always")

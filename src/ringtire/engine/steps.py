@@ -41,6 +41,8 @@ __all__ = [
     "update_contact_sets",
     "unilateral_steps",
     "contact_steps",
+    "to_grid",
+    "from_grid",
 ]
 
 #: Kernel status: the steps up to ``stop`` are done.
@@ -75,6 +77,20 @@ Outputs = namedtuple(
 
 
 @njit(cache=True, inline="always")
+def to_grid(c, syn_scale, m):
+    """Grid samples (m,) of the field with harmonics c (N+1,) (:func:`ringtire.model.harmonics.synthesize`)."""
+    spectrum = np.zeros(m // 2 + 1, dtype=np.complex128)
+    spectrum[: c.size] = c * syn_scale
+    return np.fft.irfft(spectrum, m)
+
+
+@njit(cache=True, inline="always")
+def from_grid(f, dec_scale):
+    """Harmonics (N+1,) of grid samples f (:func:`ringtire.model.harmonics.decompose`)."""
+    return np.fft.rfft(f)[: dec_scale.size] * dec_scale
+
+
+@njit(cache=True, inline="always")
 def linear_step(step_matrix, state, q, load):
     """s1 = step_matrix · state + Σ_k q_k load_k per harmonic: the Newmark map of the linear ring (9 × 9 each)."""
     s1 = np.empty_like(state)
@@ -99,19 +115,19 @@ def step_inputs(step, state, grid, fx, law):
     m = grid.shape[1]
     s1 = linear_step(fx.step_matrix, state, fx.q_t[step], fx.load)
     beta = law.k_r * law.u0 - law.c_r * ((2 / law.dt) * grid[0] + grid[1])
-    w_lin = kernels.to_grid(s1[:, 0].copy(), fx.syn_scale, m)
+    w_lin = to_grid(s1[:, 0].copy(), fx.syn_scale, m)
     return s1, w_lin, beta, 2 * grid[2] - grid[3]
 
 
 @njit(cache=True, inline="always")
 def _add_grid_force(base, force, fx):
     """base + the state increment of the radial grid force ``force``, and the new w on the grid."""
-    fk = kernels.from_grid(force, fx.dec_scale)
+    fk = from_grid(force, fx.dec_scale)
     s1 = base.copy()
     for n in range(base.shape[0]):
         for i in range(9):
             s1[n, i] += fx.comp_gain[n, i] * fk[n]
-    return s1, kernels.to_grid(s1[:, 0].copy(), fx.syn_scale, force.size)
+    return s1, to_grid(s1[:, 0].copy(), fx.syn_scale, force.size)
 
 
 @njit(cache=True)
