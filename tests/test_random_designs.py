@@ -56,18 +56,14 @@ def _sample(generator, count: int, seed: int, contact: bool) -> dict[str, int]:
     return counts
 
 
-#: Measured on 600 contact designs (seed 8, 2026-12-17): 583 solved, 14 refused with a reason, 3 failed (0.5 %,
-#: was 12, 2 %, before the equilibrium check's round-off scale and the descent's round-off floor): rings on
-#: foundations of k_r <= 16 N/m/rad without k_theta, pre-compressed, whose tread compression is ~1e-8 of the
-#: deflection (the ring translates almost freely), where the lcp ends 1e-7 of the deflection off the gap checks.
-KNOWN_GAP = pytest.mark.xfail(
-    reason="contact: 0.5 % of random designs (nearly free rings on soft, pre-compressed foundations) still end off "
-    "the lcp's gap tolerance; not yet at the 99.9 % target",
-    strict=False,
-)
+#: Measured on 600 contact designs (seed 8, 2026-12-17): 576 solved, 24 refused with a reason, none failed (3, 0.5 %,
+#: before the lcp's one refinement step on its converged sets: rings on foundations of k_r <= 16 N/m/rad
+#: without k_theta, pre-compressed, that the foundation barely holds, ended ~1e-7 of the deflection off the gap
+#: checks); 5 took 1.6-3.1 s (collapsible and tensionless foundations 10^8 times the ring's bending at
+#: N = 149-186): the issue's "no solve over 1 s" is not met yet.
 
 
-@pytest.mark.parametrize("contact", [False, pytest.param(True, marks=KNOWN_GAP)], ids=["static", "contact"])
+@pytest.mark.parametrize("contact", [False, True], ids=["static", "contact"])
 def test_random_designs_solve_or_refuse_with_a_reason(contact):
     counts = _sample(random_contact if contact else random_static, FAST, 20240 + contact, contact)
     assert counts["failed"] == 0, counts
@@ -75,19 +71,20 @@ def test_random_designs_solve_or_refuse_with_a_reason(contact):
 
 #: Measured on 1,500 designs (seed 7, 2026-12-17, with the bilinear law drawn too): static 1,493 solved, 4 refused
 #: with a reason, 3 failed (0.2 %: foundations 10^7-10^9 times stiffer than the ring's bending, k_r R³/(E_θ I),
-#: where the set solves and the energy descent stall at a relative residual of 1e-7..1e-4), and 14 took over 1 s
-#: on a machine loaded by other work (was 40 failed, 2.7 %, before the static solver ran its dense fallbacks on
-#: one BLAS thread). The target of the issue (99.9 %, none over 1 s) is not met yet.
+#: where the active set wanders between sets of 100 and 540 collapsed points and the energy descent stalls at a
+#: relative residual of 1e-7..1e-4), and 8 took over 1 s (re-measured on an idle machine; 14 under load; was 40
+#: failed, 2.7 %, before the static solver ran its dense fallbacks on one BLAS thread). The target of the issue
+#: (99.9 %, none over 1 s) is not met yet.
 MANY_GAP = pytest.mark.xfail(
-    reason="random designs: the 99.9 % target is open (on larger samples 0.2 % of static designs, stiff foundations "
-    "at the round-off floor, and 0.5 % of contact designs still fail; some take over 1 s)",
+    reason="random designs: the 99.9 % target is open for statics (on larger samples 0.2 % of static designs, "
+    "foundations 10^7-10^9 times the ring's bending where the active set wanders and the energy descent stalls, "
+    "still fail; some static and contact solves take over 1 s)",
     strict=False,
 )
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("contact", [False, True], ids=["static", "contact"])
-@MANY_GAP
+@pytest.mark.parametrize("contact", [pytest.param(False, marks=MANY_GAP), True], ids=["static", "contact"])
 def test_many_random_designs(contact):
     counts = _sample(random_contact if contact else random_static, SLOW, 7 + contact, contact)
     assert counts["failed"] <= FAILURE_RATE * SLOW, counts

@@ -164,3 +164,20 @@ def test_pre_deformation_delays_the_collapse_and_keeps_equilibrium():
     assert pre.collapsed_arcs[0][1] < base.collapsed_arcs[0][1]
     assert pre.force[1] > base.force[1]
     assert pre.hub_force[1] == pytest.approx(pre.force[1], rel=1e-10)
+
+
+def test_a_ring_its_foundation_barely_holds_meets_the_gap_checks():
+    """K_r = 16 N/m/rad, no K_θ, pre-compressed (a random design, seed 8, that failed): the sets' solve has a
+    condition number of ~1e8 and ended 1.1e-10 m off a 3.6e-13 m gap tolerance; one refinement step on the
+    converged sets brings it to round-off."""
+    ring = rt.Ring(radius=0.6894396975592628, thickness=0.006284023935981387, width=0.4427732630358594,
+                   E_theta=5585754257.701836, G=23338133.05090429, section="thin")  # fmt: skip
+    tire = rt.Tire(
+        ring=ring,
+        foundation=rt.Foundation(k_r=15.95364200340845, kind="collapsible", pre_deformation=-8.897810447573511e-05),
+        tread=Tread(thickness=0.028725878118087477, modulus=3051356.809217516),
+    )
+    res = solve_contact(tire, deflection=0.00035901484047731204, harmonics=15)
+    assert res.force[1] == pytest.approx(res.hub_force[1], rel=1e-8)
+    in_contact = res.pressure_force > 0
+    assert in_contact.any() and np.abs(res.gap[in_contact]).max() <= 1e-9 * res.deflection

@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine.contact import ContactProblem, contact_state, feedback, lcp
+from ..engine.contact import ContactProblem, contact_state, feedback, lcp, refine
 from ..engine.foundation import check_support
 from ..engine.operator import static_operator
 from ..engine.threads import single_threaded
@@ -195,11 +195,13 @@ def solve_contact(
         pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method
     )
     depth = float(-pb.g0.min())
+    tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
+    if method == "lcp":
+        f, p, w, g = _refined(pb, f, p, chi, act, w, g, window_mask, tol)
     worst = float(np.min(np.where(window_mask, g, np.inf)))
     if pb.unilateral:
         check_support(tire.foundation, chi)  # first: an unsupported ring's state means nothing
     _check_touches(tire, p, worst, delta)
-    tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if worst < -tol:
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
     _check_ring_position(tire, w, delta, r_rim)
@@ -351,6 +353,19 @@ def _ring_solution(
         residual_history=tuple(history),
         rotation=rotation,
     )
+
+
+def _refined(
+    pb: ContactProblem, f: Any, p: Any, chi: Any, act: Any, w: Any, g: Any, window: np.ndarray, tol: float
+) -> tuple[Any, Any, Any, Any]:
+    """(f, P, w, g), refined once on the converged sets when a point of the window penetrates by more than
+    ``tol`` or carries pressure across a gap above it: an ill-conditioned ring (a nearly free translation)."""
+    in_window = np.where(window, g, 0.0)
+    if not (np.any(in_window < -tol) or np.any((p > 0) & (np.abs(in_window) > tol))):
+        return f, p, w, g
+    f, p = refine(pb, f, p, chi, act)
+    w = contact_state(pb, f, p)
+    return f, p, w, pb.g0 - w + p / pb.k_t
 
 
 def _check_complementarity(

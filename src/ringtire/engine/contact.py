@@ -16,6 +16,7 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -29,7 +30,7 @@ from . import energy
 from .foundation import CYCLE_TOL, off_threshold, solve_foundation, threshold_system
 from .operator import GridOperator
 
-__all__ = ["ContactProblem", "solve_sets", "lcp", "threshold_sets", "projected", "feedback", "contact_state"]
+__all__ = ["ContactProblem", "solve_sets", "lcp", "threshold_sets", "projected", "feedback", "contact_state", "refine"]
 
 
 @dataclass
@@ -117,6 +118,25 @@ def _solve_factored(fac: tuple[str, Any], b: NDArray[np.float64]) -> NDArray[np.
     kind, data = fac
     x, _ = dpotrs(data, b, lower=True) if kind == "cholesky" else dgetrs(*data, b)
     return x
+
+
+def refine(
+    pb: ContactProblem, f: NDArray[np.float64], p: NDArray[np.float64], chi: NDArray[np.bool_], act: NDArray[np.bool_]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """f and P after one step of iterative refinement on their sets (the sets' cached factorisation).
+
+    The residuals of the solved sets, the law's (α + γ∂θ) w + β − f on C and the gap g on I, are solved for
+    again as the right-hand side of the same equations (w_lin = 0, β = the law's residual, g0 = g) and the
+    correction added: a ring whose translation the foundation barely restrains (a condition number of ~1e8)
+    leaves its sets' solve ~1e-7 of the deflection off the gap, which one step brings to round-off.
+    """
+    w = contact_state(pb, f, p)
+    beta = np.broadcast_to(pb.beta, (pb.m,))
+    law = np.where(chi, pb.op.slope(w) + beta - f, 0.0) if pb.unilateral else np.zeros(pb.m)
+    gap = pb.g0 - w + p / pb.k_t
+    correction = dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=np.where(act, gap, 0.0), beta=law)
+    df, dp = solve_sets(correction, chi, np.flatnonzero(act))
+    return f + df, p + dp
 
 
 def contact_state(pb: ContactProblem, f: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64]:
