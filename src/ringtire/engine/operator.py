@@ -28,7 +28,7 @@ from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 from ..model.ring import UR, compliance
 from .laws import FoundationLaw
 
-__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "SetCache", "static_operator", "static_slopes", "spectra"]
+__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "SetCache", "static_operator"]
 
 #: Factorisations kept per operator and per kind of set (rolling runs and stiffness curves revisit sets).
 FACTOR_CACHE_SIZE = 64
@@ -85,12 +85,11 @@ class GridOperator:
         # Complex always, real or not: the compiled routines then exist in one specialisation.
         self.transfer = np.ascontiguousarray(self.transfer, dtype=np.complex128)
         self.m = 2 * (self.transfer.size - 1)
-        sp = spectra(self.transfer, self.alpha, self.gamma)
+        sp = _spectra(self.transfer, self.alpha, self.gamma)
         self.slope_spectrum, self.slope_transfer, self.kernel, self.slope_kernel = sp[:4]
         self.gain, self.contraction, self.symmetric = sp[4:]
         self.derivative_spectrum = 1j * _wave_numbers(self.transfer.size)
-        # Each kernel twice over: h[i − j + m] needs no modulo (6× faster than the modulo for a block).
-        self._doubled = {False: np.concatenate([self.kernel] * 2), True: np.concatenate([self.slope_kernel] * 2)}
+        self._doubled: dict[bool, NDArray[np.float64]] = {}
 
     def reduced(self, w: NDArray[np.float64]) -> NDArray[np.bool_]:
         """The reduced (collapsed or slack) set of the springs at displacement ``w``."""
@@ -112,7 +111,10 @@ class GridOperator:
 
     def block(self, rows: NDArray[np.intp], cols: NDArray[np.intp], *, slope: bool = False) -> NDArray[np.float64]:
         """H (or Ĥ = (α + γ∂θ)H) restricted to grid rows × cols."""
-        return np.take(self._doubled[slope], (rows + self.m)[:, None] - cols[None, :])
+        doubled = self._doubled.get(slope)
+        if doubled is None:  # each kernel twice over: h[i − j + m] needs no modulo (6× faster for a block)
+            doubled = self._doubled[slope] = np.concatenate([self.slope_kernel if slope else self.kernel] * 2)
+        return np.take(doubled, (rows + self.m)[:, None] - cols[None, :])
 
     def factor(self, chi: NDArray[np.bool_], idx: NDArray[np.intp]) -> tuple[str, object] | None:
         """Factorisation of I − Ĥ_CC on the set ``idx`` (Cholesky when symmetric, else LU), cached by set.
@@ -169,7 +171,7 @@ class GridOperator:
         return x
 
 
-def spectra(transfer: NDArray[np.complex128], alpha: float, gamma: float) -> tuple[Any, ...]:
+def _spectra(transfer: NDArray[np.complex128], alpha: float, gamma: float) -> tuple[Any, ...]:
     """The grid operator's spectra from its rfft-domain transfer function (length m/2 + 1).
 
     Returns (slope spectrum α + iγk, slope transfer, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖,
@@ -205,14 +207,9 @@ def static_operator(tire: Any, n_max: int, m: int, rotation: Any = None) -> Grid
     """
     transfer = np.zeros(m // 2 + 1, dtype=complex)
     transfer[: n_max + 1] = compliance(tire, n_max, rotation)[:, UR, UR]
-    alpha, gamma = static_slopes(tire, rotation)
-    return GridOperator(
-        transfer=transfer, alpha=alpha, law=tire.foundation.law, u0=tire.foundation.pre_deformation, gamma=gamma
-    )
-
-
-def static_slopes(tire: Any, rotation: Any = None) -> tuple[float, float]:
-    """The slopes (α, γ) of the static compensation force: removed · K_r, and removed · C_Er Ω when rolling."""
     fnd = tire.foundation
-    removed = fnd.law.removed
-    return removed * fnd.k_r, removed * (fnd.c_r * rotation.speed if rotation is not None else 0.0)
+    law = fnd.law
+    gamma = fnd.c_r * rotation.speed if rotation is not None else 0.0
+    return GridOperator(
+        transfer=transfer, alpha=law.removed * fnd.k_r, law=law, u0=fnd.pre_deformation, gamma=law.removed * gamma
+    )

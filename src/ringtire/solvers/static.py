@@ -35,8 +35,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..engine.foundation import DEFAULT_LIMITS, DIRECT_SOLVE_CONTRACTION, METHODS, check_support, solve_foundation
-from ..engine.operator import spectra, static_operator, static_slopes
+from ..engine.foundation import METHODS, check_support, solve_foundation
+from ..engine.operator import static_operator
 from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError
 from ..loads import fourier_sum
@@ -195,15 +195,9 @@ def static_harmonics(
         raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
     c = compliance(tire, n_max, rotation)
     _check_rigid_loads(tire, q)
-    if not fnd.unilateral:
-        return np.einsum("nij,nj->ni", c, q), np.zeros(m, dtype=bool), []
-    if method == "active-set":
-        solved = _compiled_active_set(tire, c, q, m, rtol, max_iter, rotation)
-        if solved is not None:
-            return solved
-    # The general path: the compensation, and the hand-overs of a failed active set (restart, threshold
-    # safeguard, energy descent) with their errors.
     x = np.einsum("nij,nj->ni", c, q)
+    if not fnd.unilateral:
+        return x, np.zeros(m, dtype=bool), []
     w_lin = fourier.synthesize(x[:, UR], m)
     op = static_operator(tire, n_max, m, rotation)
     beta = op.alpha * op.u0  # the reduced springs' pre-load K_r u0, removed-scaled
@@ -230,40 +224,6 @@ def static_harmonics(
     # Response of (w, v, β) to the radial compensation force.
     x = x + c[:, :, UR] * fourier.decompose(f_cp, n_max)[:, None]
     return x, collapsed, history
-
-
-def _compiled_active_set(
-    tire: Tire, c: NDArray[np.complex128], q: NDArray[np.complex128], m: int, rtol: float, max_iter: int | None,
-    rotation: Any,
-) -> tuple[NDArray[np.complex128], NDArray[np.bool_], list[float]] | None:  # fmt: skip
-    """The active set straight on the compiled routines (:func:`ringtire.engine.kernels.active_set`), without the
-    grid operator and its caches; None unless it converged on a set that holds the ring, so that the general
-    path then handles (and reports) the rest."""
-    from ..engine import kernels  # compiled on first use
-
-    fnd = tire.foundation
-    n_max = c.shape[0] - 1
-    limit = int(max_iter or DEFAULT_LIMITS["active-set"])
-    alpha, gamma = static_slopes(tire, rotation)
-    u0, side = fnd.pre_deformation, float(fnd.law.side)
-    transfer = np.zeros(m // 2 + 1, dtype=np.complex128)
-    transfer[: n_max + 1] = c[:, UR, UR]
-    slope_spectrum, _, _, slope_kernel, gain, rho, symmetric = spectra(transfer, alpha, gamma)
-    x = np.einsum("nij,nj->ni", c, q)
-    w_lin = fourier.synthesize(x[:, UR], m)
-    chi0 = fnd.law.reduced(w_lin + u0, max(float(np.abs(w_lin).max()), abs(u0)))
-    hist = np.zeros(limit + 1)
-    status, f, chi, _, n = kernels.active_set(
-        w_lin, np.full(m, alpha * u0), chi0, np.zeros(m), transfer, slope_spectrum, slope_kernel, m, alpha, gamma, u0,
-        side, rtol, limit, rho, gain, rho > DIRECT_SOLVE_CONTRACTION, symmetric, hist,
-    )  # fmt: skip
-    if status != kernels.OK:
-        return None
-    try:
-        check_support(fnd, chi)
-    except EquilibriumError:
-        return None
-    return x + c[:, :, UR] * fourier.decompose(f, n_max)[:, None], chi, hist[:n].tolist()
 
 
 def check_resolvable(tire: Tire) -> None:
