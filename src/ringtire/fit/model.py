@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ModelValidityWarning, ParameterError
-from ..io.case_keys import TIRE_PARTS, case_part, split_key, with_keys
+from ..io.case_keys import TIRE_PARTS, DottedKey, case_part, split_key, with_keys
 from ..io.case_schema import field_specs
 from ..io.units import show_key, show_value
 from .data import DATA_KINDS, DataSet
@@ -41,7 +41,7 @@ PARTS = TIRE_PARTS
 
 
 @dataclass(frozen=True)
-class Parameter:
+class Parameter(DottedKey):
     """A fitted parameter: its dotted ``key``, SI ``unit``, thesis ``symbol``, base value, bounds (SI) and
     whether it is fitted in its logarithm."""
 
@@ -52,14 +52,6 @@ class Parameter:
     lower: float
     upper: float
     log: bool
-
-    @property
-    def section(self) -> str:
-        return split_key(self.key)[0]
-
-    @property
-    def name(self) -> str:
-        return split_key(self.key)[1]
 
     @property
     def width(self) -> float:

@@ -14,7 +14,7 @@ import dataclasses
 from collections.abc import Mapping
 from typing import Any
 
-__all__ = ["TIRE_PARTS", "split_key", "case_part", "with_keys"]
+__all__ = ["TIRE_PARTS", "split_key", "DottedKey", "case_part", "with_keys"]
 
 #: The sections that are parts of the :class:`~ringtire.params.Tire` (the others are fields of the case).
 TIRE_PARTS = ("ring", "foundation", "tread", "inflation")
@@ -24,6 +24,20 @@ def split_key(key: str) -> tuple[str, str]:
     """``"section.name"`` → (section, name); the caller has checked that the key holds one dot."""
     section, name = key.split(".", 1)
     return section, name
+
+
+class DottedKey:
+    """The section and field of a class's dotted ``key`` (fitted parameters, study axes)."""
+
+    key: str
+
+    @property
+    def section(self) -> str:
+        return split_key(self.key)[0]
+
+    @property
+    def name(self) -> str:
+        return split_key(self.key)[1]
 
 
 def case_part(case: Any, section: str) -> Any:

@@ -43,7 +43,7 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ParameterError
-from ..io.case_keys import case_part, split_key, with_keys
+from ..io.case_keys import DottedKey, case_part, split_key, with_keys
 from ..io.case_reading import parse_case
 from ..io.case_schema import SCHEMA, field_specs
 from ..io.units import show_key, show_value, to_si
@@ -70,7 +70,7 @@ _OUTPUT_KEYS = ("keys", "load", "modes")
 
 
 @dataclass(frozen=True)
-class Axis:
+class Axis(DottedKey):
     """One varied case key.
 
     ``key`` is dotted (``"ring.thickness"``); ``unit`` its SI unit (``""`` for a choice). A list axis has
@@ -86,14 +86,6 @@ class Axis:
     scale: str = "linear"
     points: int | None = None
     integer: bool = False
-
-    @property
-    def section(self) -> str:
-        return split_key(self.key)[0]
-
-    @property
-    def name(self) -> str:
-        return split_key(self.key)[1]
 
     @property
     def is_range(self) -> bool:
