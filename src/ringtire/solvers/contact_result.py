@@ -15,6 +15,7 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
+from ..model import harmonics
 from ..params import Tire
 from ..schema import Output, derived, output
 from .result_common import ARCS, BETA, SUMMARY, THETA, U_R, U_THETA, XZ
@@ -124,9 +125,10 @@ class ContactResult:
 
         ∫ P (−e_r) dθ with e_r = (sin θ, −cos θ): F_x = −∫ P sin θ dθ, F_z = ∫ P cos θ dθ (docs/model.md §8).
         """
-        th, p = self.theta, self.pressure_force
-        wq = 2 * np.pi / th.size
-        return float(-wq * np.sum(p * np.sin(th))), float(wq * np.sum(p * np.cos(th)))
+        p = self.pressure_force
+        s, c = harmonics.grid_trig(p.size)
+        wq = 2 * np.pi / p.size
+        return float(-wq * np.sum(p * s)), float(wq * np.sum(p * c))
 
     @property
     def hub_force(self) -> tuple[float, float]:

@@ -358,8 +358,7 @@ def _grid_stepper(
     fnd, law_ = tire.foundation, tire.foundation.law
     n_max, dt, omega = state.shape[0] - 1, float(t[1] - t[0]), system.omega
     k_r, c_r, u0 = law_.removed * fnd.k_r, law_.removed * fnd.c_r, fnd.pre_deformation
-    theta = fourier.grid(m)
-    trig = np.stack([np.sin(theta), np.cos(theta)])  # for the resultant of grid forces
+    trig = np.stack(fourier.grid_trig(m))  # for the resultant of grid forces
     x0 = state[:, :3]
     w_g = fourier.synthesize(x0[:, UR], m)
     chi = law_.reduced(w_g + u0) if fnd.unilateral else np.zeros(m, dtype=bool)
