@@ -118,21 +118,29 @@ def _until(page, condition) -> float:
     return 1e3 * (time.perf_counter() - t)
 
 
-#: In the page: the time from the next mouse release or key press to the moment number ``id`` shows a new text,
-#: by requestAnimationFrame (each frame, ~16 ms), the elements found through Panel's shadow roots.
+#: In the page: the time from the next mouse release or key press until every fast view has been redrawn: number
+#: ``id`` shows a new text and the force-deflection line (the last fast view the server sends, its source named
+#: ``rt-curve``) has new data, and the browser has then painted a frame (checked by requestAnimationFrame, every
+#: ~16 ms). The elements are found through Panel's shadow roots. Resolves to [ms to the number, ms to all views].
 _REDRAW_TIMER = """id => {
-  const find = (root) => {
-    const hit = root.getElementById ? root.getElementById(id) : root.querySelector('#' + id);
-    if (hit) return hit;
-    for (const el of root.querySelectorAll('*')) { if (el.shadowRoot) { const f = find(el.shadowRoot); if (f) return f; } }
+  const holder = (root) => {  // the document or shadow root holding the element (its text is replaced, the root stays)
+    if (root.getElementById(id)) return root;
+    for (const el of root.querySelectorAll('*')) { if (el.shadowRoot) { const r = holder(el.shadowRoot); if (r) return r; } }
     return null;
   };
+  const root = holder(document), find = () => root.getElementById(id);
+  const curve = Bokeh.documents[0].get_model_by_name('rt-curve');
   window.__redraw = new Promise(resolve => {
     const start = (e) => {
-      const t0 = performance.now(), old = find(document).innerText;
+      const t0 = performance.now(), old = find().innerText, oldCurve = curve.data;
+      let number = null;
       document.removeEventListener('mouseup', start, true); document.removeEventListener('keydown', start, true);
-      const tick = () => { const el = find(document); if (el && el.innerText !== old) resolve(performance.now() - t0);
-                           else requestAnimationFrame(tick); };
+      const tick = () => {
+        const el = find();
+        if (number === null && el && el.innerText !== old) number = performance.now() - t0;
+        if (number !== null && curve.data !== oldCurve) requestAnimationFrame(() => resolve([number, performance.now() - t0]));
+        else requestAnimationFrame(tick);
+      };
       requestAnimationFrame(tick);
     };
     document.addEventListener('mouseup', start, true); document.addEventListener('keydown', start, true);
@@ -174,7 +182,7 @@ def test_k_r_slider_gives_the_stiffness_of_a_direct_solve(page):
     t = time.perf_counter()
     page.mouse.up()  # the release sets the value
     _wait_change(page, "vertical_stiffness", old)
-    ms = page.evaluate("() => window.__redraw")
+    number_ms, ms = page.evaluate("() => window.__redraw")
     k_r = float(page.locator(".rt-foundation-k-r input").first.input_value())
     assert k_r > 1e5
     demo = Design().case
@@ -184,8 +192,9 @@ def test_k_r_slider_gives_the_stiffness_of_a_direct_solve(page):
     total = 1e3 * (time.perf_counter() - t)
     assert _number(page, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
     server_ms = float(page.locator(".rt-redraw-ms").first.inner_text())
-    print(f"\nredraw after a k_r slider move: the new number {ms:.0f} ms after the release (in the browser) (k_r = {k_r:g} N/m/rad, "
-          f"its stiffness checked {total:.0f} ms after it); server-side change + views {server_ms:.0f} ms")  # fmt: skip
+    print(f"\nredraw after a k_r slider move (in the browser): the new number {number_ms:.0f} ms and every fast view "
+          f"{ms:.0f} ms after the release (k_r = {k_r:g} N/m/rad, its stiffness checked {total:.0f} ms after it); "
+          f"server-side change + views {server_ms:.0f} ms")  # fmt: skip
 
 
 def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
@@ -201,7 +210,11 @@ def test_an_invalid_value_shows_the_error_and_keeps_the_result(page):
     page.evaluate(_REDRAW_TIMER, "rt-num-vertical_stiffness")
     _type(page, "rt-ring-thickness", "22 mm")  # a good value clears the error
     _wait_change(page, "vertical_stiffness", kept)
-    print(f"redraw after a typed value: {page.evaluate('() => window.__redraw'):.0f} ms from Enter (in the browser)")
+    number_ms, ms = page.evaluate("() => window.__redraw")
+    print(
+        f"redraw after a typed value (in the browser): the new number {number_ms:.0f} ms, every fast view {ms:.0f} ms "
+        "after Enter"
+    )
     _until(page, lambda: text.count() == 0)
 
 

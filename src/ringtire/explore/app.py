@@ -13,15 +13,19 @@ from __future__ import annotations
 import html
 import io
 import math
+import threading
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import panel as pn
-from bokeh.models import ColumnDataSource, Span
+from bokeh.models import Column as BkColumn
+from bokeh.models import ColumnDataSource, Select, Slider, Span, TextInput
 from bokeh.plotting import figure
+from panel.models import HTML as HTMLModel
 
+from ..io.units import unit_registry
 from .design import INPUTS, Input
 from .session import Session
 from .views import NUMBERS, ContactView, RollingView
@@ -31,6 +35,9 @@ __all__ = ["build_page", "serve", "css_class"]
 GREY = "#9a9a9a"
 #: Delay between a redraw and the start of the slow views' background run [ms].
 SLOW_DELAY_MS = 150
+#: The figures' tools: pan and zoom to read a footprint, reset, save (fewer models per figure than Bokeh's default
+#: set, which a new page builds and the browser draws).
+TOOLS = "pan,wheel_zoom,reset,save"
 COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2")
 #: Display units of the key numbers: name -> (factor from SI, unit shown).
 SHOWN = {"contact_length": (1e3, "mm"), "deflection": (1e3, "mm"), "peak_pressure": (1e-3, "kPa"),
@@ -46,6 +53,27 @@ def _fmt(value: float | None) -> str:
     if value is None or not math.isfinite(value):
         return "—" if value is None or math.isnan(value) else "none below the search bound"
     return f"{value:.6g}"
+
+
+class TextBox:
+    """A box of HTML that changes with the design, as Panel's own HTML model (``.model``, placed in the layout)
+    without its pane: a pane's first change after the page is drawn sends its stylesheets anew, and Bokeh then
+    re-collects every model of the document (0.1-0.2 s on the server and in the browser on a page's first
+    change); Bokeh's own ``Div`` re-lays out the whole page on every change of its text (~0.15 s in the browser).
+    The model's text is HTML-escaped, as the pane sends it (the browser side decodes it)."""
+
+    def __init__(self, text: str, *css_classes: str, **kwargs: Any) -> None:
+        self.model = HTMLModel(text=html.escape(text), css_classes=list(css_classes), **kwargs)
+
+    @property
+    def text(self) -> str:
+        return html.unescape(self.model.text)
+
+    @text.setter
+    def text(self, value: str) -> None:
+        escaped = html.escape(value)
+        if escaped != self.model.text:  # an unchanged text is no message to the browser
+            self.model.text = escaped
 
 
 def _error_html(message: str | None) -> str:
@@ -77,38 +105,51 @@ class Page:
         self.session = session
         self.doc = pn.state.curdoc
         self._syncing = False
+        self._drawn_reference: Any = None  # the Snapshot whose grey lines the sources hold
+        self._drawn_rolling_reference: Any = None  # the RollingView whose grey Campbell lines they hold
         self.widgets: dict[str, Any] = {}
-        self.errors: dict[str, pn.pane.HTML] = {}
-        self.sliders: dict[str, pn.widgets.FloatSlider] = {}
-        self.notice = pn.pane.HTML(self._notice_html(), css_classes=["rt-notice"], sizing_mode="stretch_width")
-        self.status = pn.pane.HTML("", css_classes=["rt-status"], width=90, height=24)  # fixed sizes: no re-layout
-        self.spinner = pn.indicators.LoadingSpinner(value=False, size=24, name="rolling views")
-        self.numbers = pn.pane.HTML("", css_classes=["rt-numbers-pane"], width=460, height=420)
+        self.errors: dict[str, TextBox] = {}
+        self.sliders: dict[str, Slider] = {}
+        self.notice = TextBox(self._notice_html(), "rt-notice", sizing_mode="stretch_width")
+        self.status = TextBox("<span class='rt-redraw-ms'>–</span> ms", "rt-status", width=90, height=24)
+        # The busy indicator is a line of text in a pane of fixed size: a text change costs the browser ~10 ms,
+        # where toggling a LoadingSpinner's CSS classes re-styled the whole page (120-160 ms each way).
+        self.busy = False
+        self.busy_pane = TextBox("", "rt-busy", width=170, height=24)
+        self.numbers = TextBox("", "rt-numbers-pane", width=460, height=420)
         self._make_figures()
-        self.controls = pn.Column(*[self._input(spec) for spec in INPUTS], width=300, scroll=True, height=900)
+        # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each on
+        # every new page), scrolled within the page's height.
+        self.controls = BkColumn(children=[w for spec in INPUTS for w in self._input(spec)], width=300, height=900,
+                                 styles={"overflow-y": "auto"})  # fmt: skip
         self.draw_contact()
+        self.draw_curve()
         self.start_rolling()
 
     # ---------------------------------------------------------------- inputs
-    def _input(self, spec: Input) -> pn.Column:
+    def _input(self, spec: Input) -> list[Any]:
+        """The widgets of one input: Bokeh's own, whose callbacks run as soon as the browser's change arrives
+        (Panel's widgets hold every change from the browser back for 50 ms)."""
         value = self.session.design.value(spec.key)
         cls = css_class(spec.key)
-        error = pn.pane.HTML("", css_classes=["rt-error", f"{cls}-error"], styles={"color": "#c00"}, width=290)
+        error = TextBox("", "rt-error", f"{cls}-error", styles={"color": "#c00"}, width=290)
         self.errors[spec.key] = error
         if spec.choices is not None:
-            widget = pn.widgets.Select(name=spec.label, options=list(spec.choices), value=value, css_classes=[cls])
-            widget.param.watch(lambda e, k=spec.key: self.change(k, e.new), "value")
+            widget = Select(title=spec.label, options=list(spec.choices), value=value, css_classes=[cls], width=280)
+            widget.on_change("value", lambda _attr, _old, new, k=spec.key: self.change(k, new))
             self.widgets[spec.key] = widget
-            return pn.Column(widget, error)
-        text = pn.widgets.TextInput(name=f"{spec.label} [{spec.unit}]", value=self._text(value), css_classes=[cls])
-        text.param.watch(lambda e, k=spec.key: self.change(k, e.new), "value")
-        slider = pn.widgets.FloatSlider(
+            return [widget, error.model]
+        off = self._disabled(spec.key)  # as _sync_inputs keeps it: the first change must not re-style the inputs
+        text = TextInput(title=f"{spec.label} [{spec.unit}]", value=self._text(value), css_classes=[cls],
+                         disabled=off, width=280)  # fmt: skip
+        text.on_change("value", lambda _attr, _old, new, k=spec.key: self.change(k, new))
+        slider = Slider(
             start=spec.start, end=spec.end, step=spec.step, value=self._clip(spec, value), show_value=False,
-            css_classes=[f"{cls}-slider"], width=280,
+            title="", css_classes=[f"{cls}-slider"], width=280, disabled=off,
         )  # fmt: skip
-        slider.param.watch(lambda e, k=spec.key: self._slid(k, e.new), "value_throttled")
+        slider.on_change("value_throttled", lambda _attr, _old, new, k=spec.key: self._slid(k, new))
         self.widgets[spec.key], self.sliders[spec.key] = text, slider
-        return pn.Column(text, slider, error)
+        return [text, slider, error.model]
 
     @staticmethod
     def _text(value: Any) -> str:
@@ -120,33 +161,45 @@ class Page:
         return min(max(v, spec.start), spec.end)
 
     def _slid(self, key: str, value: float) -> None:
+        """A slider released: the change, its text box following in the change's patch (one message to the
+        browser, not a second one before the solve)."""
         if not self._syncing:
-            self.widgets[key].value = self._text(float(value))  # its watcher makes the change
+            self.change(key, float(value))
 
     def change(self, key: str, value: Any) -> None:
         if self._syncing:
             return
         started = time.perf_counter()
         message = self.session.change(key, value)
-        self._on_doc(lambda: self._show_change(key, message, started))
+        self._on_doc(lambda: self._show_change(key, value, message, started))
 
-    def _show_change(self, key: str, message: str | None, started: float) -> None:
+    def _show_change(self, key: str, value: Any, message: str | None, started: float) -> None:
         """Every widget and source the change touches, sent to the browser as one patch (``pn.io.hold``)."""
         with pn.io.hold(self.doc):
             if key in self.errors:
-                self.errors[key].object = _error_html(message)
+                self.errors[key].text = _error_html(message)
             if message is None:
                 self._sync_inputs()
-                self._redraw()
-            self.notice.object = self._notice_html()
-            ms = 1e3 * (time.perf_counter() - started)
-            self.status.object = f"<span class='rt-redraw-ms'>{ms:.0f}</span> ms"
+                self._redraw(started)
+            elif key in self.sliders:  # a refused slider value stays in its text box, next to the message
+                self._syncing = True
+                try:
+                    self.widgets[key].value = self._text(value)
+                finally:
+                    self._syncing = False
+            self.notice.text = self._notice_html()
+            self._show_time(started)
 
-    def _redraw(self) -> None:
+    def _show_time(self, started: float) -> None:
+        """The server's time for the change so far (its solve and the fast views) [ms]."""
+        self.status.text = f"<span class='rt-redraw-ms'>{1e3 * (time.perf_counter() - started):.0f}</span> ms"
+
+    def _redraw(self, started: float) -> None:
         """Redraw the contact views now and start the slow ones a moment later: the background run holds
         Python's lock for much of its time, and the redraw must first be on its way to the browser (a slider
         dragged on starts each run anew anyway, cancelling the last)."""
         self.draw_contact()
+        self._on_doc(lambda: self.draw_curve(started))  # its solves start once the views above are on their way
         self._mark_busy()
         if self.doc is not None and self.doc.session_context is not None:
             self.doc.add_timeout_callback(self.start_rolling, SLOW_DELAY_MS)
@@ -177,7 +230,7 @@ class Page:
                 else:
                     changes.append((widget, "value", value))
                 if spec.key not in design.errors:
-                    changes.append((self.errors[spec.key], "object", ""))
+                    changes.append((self.errors[spec.key], "text", ""))
                 for target, name, new in changes:  # only what changed: each change is a message to the browser
                     if getattr(target, name) != new:
                         setattr(target, name, new)
@@ -201,19 +254,19 @@ class Page:
 
     # ---------------------------------------------------------------- figures
     def _make_figures(self) -> None:
-        def src() -> ColumnDataSource:
-            return ColumnDataSource({"x": [], "y": []})
+        def src(name: str) -> ColumnDataSource:  # named: the browser tests find a view's source by its name
+            return ColumnDataSource({"x": [], "y": []}, name=f"rt-{name}")
 
         def multi() -> ColumnDataSource:
             return ColumnDataSource({"xs": [], "ys": []})
 
-        self.src = {k: src() for k in ("tread", "inner", "outer", "undeformed", "road", "pressure", "curve", "point",
+        self.src = {k: src(k) for k in ("tread", "inner", "outer", "undeformed", "road", "pressure", "curve", "point",
                                        "ref_tread", "ref_pressure", "ref_curve", "ref_point")}  # fmt: skip
         self.src.update({k: multi() for k in ("collapsed", "footprint", "forward", "backward", "ref_forward")})
         self.src["forward"].data = {"xs": [], "ys": [], "color": []}
         self.src["backward"].data = {"xs": [], "ys": [], "color": []}
-        ring = figure(title="deformed ring (true scale)", match_aspect=True, width=480, height=480, x_axis_label="x [m]",
-                      y_axis_label="z [m]")  # fmt: skip
+        ring = figure(tools=TOOLS, title="deformed ring (true scale)", match_aspect=True, width=480, height=480,
+                      x_axis_label="x [m]", y_axis_label="z [m]")  # fmt: skip
         ring.line("x", "y", source=self.src["undeformed"], color=GREY, line_dash="dashed")
         ring.line("x", "y", source=self.src["ref_tread"], color=GREY, line_width=2)
         ring.line("x", "y", source=self.src["road"], color="black")
@@ -223,16 +276,17 @@ class Page:
         ring.multi_line("xs", "ys", source=self.src["collapsed"], color="red", line_width=4,
                         legend_label="collapsed arc")  # fmt: skip
         ring.multi_line("xs", "ys", source=self.src["footprint"], color="green", line_width=6, legend_label="footprint")
-        pressure = figure(title="contact pressure", width=480, height=300, x_axis_label="road x [mm]",
+        pressure = figure(tools=TOOLS, title="contact pressure", width=480, height=300, x_axis_label="road x [mm]",
                           y_axis_label="p [kPa]")  # fmt: skip
         pressure.line("x", "y", source=self.src["ref_pressure"], color=GREY, line_width=2)
         pressure.line("x", "y", source=self.src["pressure"], color=COLORS[0], line_width=2)
-        curve = figure(title="force-deflection", width=480, height=300, x_axis_label="δ [mm]", y_axis_label="F_z [N]")
+        curve = figure(tools=TOOLS, title="force-deflection", width=480, height=300, x_axis_label="δ [mm]",
+                       y_axis_label="F_z [N]")  # fmt: skip
         curve.line("x", "y", source=self.src["ref_curve"], color=GREY, line_width=2)
         curve.scatter("x", "y", source=self.src["ref_point"], color=GREY, size=9)
         curve.line("x", "y", source=self.src["curve"], color=COLORS[0], line_width=2)
         curve.scatter("x", "y", source=self.src["point"], color="red", size=10)
-        camp = figure(title="Campbell diagram (flexural pairs; solid forward, dashed backward)", width=480, height=360,
+        camp = figure(tools=TOOLS, title="Campbell diagram (flexural pairs; solid forward, dashed backward)", width=480, height=360,
                       x_axis_label="road speed [km/h]", y_axis_label="frequency [Hz]")  # fmt: skip
         camp.multi_line("xs", "ys", source=self.src["ref_forward"], color=GREY)
         camp.multi_line("xs", "ys", source=self.src["forward"], color="color")
@@ -251,39 +305,57 @@ class Page:
         a, b = view.footprint
         ok = math.isfinite(a) and math.isfinite(b)
         self.src["footprint"].data = {"xs": [[a, b]] if ok else [], "ys": [[z_road, z_road]] if ok else []}
-        self._contact_lines(view, "")
-        if ref is not None:
-            self._contact_lines(ref.contact, "ref_")
-            self.src["ref_tread"].data = {"x": ref.contact.ring["tread"][:, 0], "y": ref.contact.ring["tread"][:, 1]}
-        else:
-            for k in ("ref_tread", "ref_pressure", "ref_curve", "ref_point"):
-                self.src[k].data = {"x": [], "y": []}
+        self._contact_lines(view, "", curve=False)
+        if ref is not self._drawn_reference:  # the grey lines change only with the pin: no repaint otherwise
+            self._drawn_reference = ref
+            if ref is not None:
+                self._contact_lines(ref.contact, "ref_")
+                tread = ref.contact.ring["tread"]
+                self.src["ref_tread"].data = {"x": tread[:, 0], "y": tread[:, 1]}
+            else:
+                for k in ("ref_tread", "ref_pressure", "ref_curve", "ref_point"):
+                    self.src[k].data = {"x": [], "y": []}
         self._numbers()
 
-    def _contact_lines(self, view: ContactView, prefix: str) -> None:
+    def _contact_lines(self, view: ContactView, prefix: str, curve: bool = True) -> None:
         x, p = view.pressure
         self.src[prefix + "pressure"].data = {"x": 1e3 * np.asarray(x), "y": 1e-3 * np.asarray(p)}
+        if curve:
+            self._curve_lines(view, prefix)
+
+    def _curve_lines(self, view: ContactView, prefix: str) -> None:
         self.src[prefix + "curve"].data = {"x": 1e3 * view.curve[0], "y": view.curve[1]}
         self.src[prefix + "point"].data = {"x": [1e3 * view.point[0]], "y": [view.point[1]]}
+
+    def draw_curve(self, started: float | None = None) -> None:
+        """The force-deflection view of the present design, its line and its point together (one repaint of the
+        figure); with ``started``, the change's server time shown includes it."""
+        with pn.io.hold(self.doc):
+            self._curve_lines(self.session.contact, "")
+            if started is not None:
+                self._show_time(started)
 
     def _numbers(self) -> None:
         ref = self.session.reference
         ref_numbers = None
         if ref is not None:
             ref_numbers = dict(ref.contact.numbers, **(ref.rolling.numbers if ref.rolling else {}))
-        busy = self.spinner.value
-        self.numbers.object = (
+        busy = self.busy
+        self.numbers.text = (
             _numbers_html(self.session.numbers(), ref_numbers, busy)
             + (f"<p class='rt-rolling-note'>{self.session.rolling_error}</p>" if self.session.rolling_error else "")
             + "".join(f"<p>{n}</p>" for n in (self.session.rolling.notes if self.session.rolling else ()))
         )
 
     # ---------------------------------------------------------------- slow views
+    def _set_busy(self, busy: bool) -> None:
+        self.busy = busy
+        self.busy_pane.text = "<span class='rt-busy-text'>⏳ rolling views…</span>" if busy else ""
+
     def _mark_busy(self) -> None:
-        self.spinner.value = True
-        self.src["forward"].data = {"xs": [], "ys": [], "color": []}
-        self.src["backward"].data = {"xs": [], "ys": [], "color": []}
-        self.critical.visible = False
+        """The slow views are stale: say so (the Campbell diagram keeps its lines until the new ones come, as
+        clearing and redrawing it would cost the browser two repaints of a figure per change)."""
+        self._set_busy(True)
 
     def start_rolling(self) -> None:
         self._mark_busy()
@@ -295,32 +367,37 @@ class Page:
         self.session.start_rolling(done)
 
     def draw_rolling(self, view: RollingView | None) -> None:
-        self.spinner.value = False
-        if view is not None:
-            for name, data in (("forward", view.forward), ("backward", view.backward)):
-                n = data.shape[1]
-                self.src[name].data = {
-                    "xs": [3.6 * view.speeds] * (n - 2), "ys": [data[:, k] for k in range(2, n)],
-                    "color": [COLORS[k % len(COLORS)] for k in range(2, n)],
-                }  # fmt: skip
-            v = view.numbers.get("critical_speed", math.inf)
-            self.critical.location = 3.6 * v if math.isfinite(v) else 0.0
-            self.critical.visible = math.isfinite(v) and v <= view.speeds[-1]
+        """The slow views of ``view`` (None: they failed, the diagram is emptied and the numbers say why)."""
+        self._set_busy(False)
+        for name in ("forward", "backward"):
+            data = None if view is None else getattr(view, name)
+            n = 2 if data is None else data.shape[1]
+            self.src[name].data = {
+                "xs": [3.6 * view.speeds] * (n - 2) if view is not None else [],
+                "ys": [data[:, k] for k in range(2, n)], "color": [COLORS[k % len(COLORS)] for k in range(2, n)],
+            }  # fmt: skip
+        v = math.inf if view is None else view.numbers.get("critical_speed", math.inf)
+        self.critical.location = 3.6 * v if math.isfinite(v) else 0.0
+        self.critical.visible = view is not None and math.isfinite(v) and v <= view.speeds[-1]
         ref = self.session.reference
-        if ref is not None and ref.rolling is not None:
-            n = ref.rolling.forward.shape[1]
-            self.src["ref_forward"].data = {"xs": [3.6 * ref.rolling.speeds] * (n - 2),
-                                            "ys": [ref.rolling.forward[:, k] for k in range(2, n)]}  # fmt: skip
-        else:
-            self.src["ref_forward"].data = {"xs": [], "ys": []}
+        drawn = None if ref is None else ref.rolling
+        if drawn is not self._drawn_rolling_reference:
+            self._drawn_rolling_reference = drawn
+            if drawn is not None:
+                n = drawn.forward.shape[1]
+                self.src["ref_forward"].data = {"xs": [3.6 * drawn.speeds] * (n - 2),
+                                                "ys": [drawn.forward[:, k] for k in range(2, n)]}  # fmt: skip
+            else:
+                self.src["ref_forward"].data = {"xs": [], "ys": []}
         self._numbers()
 
     # ---------------------------------------------------------------- compare, files
     def pin(self, _event: Any = None) -> None:
         self.session.pin()
         self.draw_contact()
+        self.draw_curve()
         self.draw_rolling(self.session.rolling)
-        self.spinner.value = self.session.rolling is None and self.session.rolling_error is None
+        self._set_busy(self.session.rolling is None and self.session.rolling_error is None)
 
     def unpin(self, _event: Any = None) -> None:
         self.session.unpin()
@@ -328,16 +405,17 @@ class Page:
 
     def pin_free(self) -> None:
         self.draw_contact()
+        self.draw_curve()
         self.draw_rolling(self.session.rolling)
 
     def upload(self, event: Any) -> None:
         if not event.new:
             return
         message = self.session.upload(event.new, self.upload_widget.filename or "upload.toml")
-        self.upload_error.object = _error_html(message)
+        self.upload_error.text = _error_html(message)
         if message is None:
-            self._on_doc(lambda: self._show_change("upload", None, time.perf_counter()))
-        self.notice.object = self._notice_html()
+            self._on_doc(lambda: self._show_change("upload", None, None, time.perf_counter()))
+        self.notice.text = self._notice_html()
 
     def layout(self) -> pn.viewable.Viewable:
         pin = pn.widgets.Button(name="pin as reference", button_type="primary", css_classes=["rt-pin"])
@@ -351,15 +429,17 @@ class Page:
                                           css_classes=["rt-download-results"])  # fmt: skip
         self.upload_widget = pn.widgets.FileInput(accept=".toml", css_classes=["rt-upload"])
         self.upload_widget.param.watch(self.upload, "value")
-        self.upload_error = pn.pane.HTML("", css_classes=["rt-upload-error"], styles={"color": "#c00"})
-        bar = pn.Row(pin, unpin, case, results, pn.Column("upload a case file", self.upload_widget, self.upload_error))
+        self.upload_error = TextBox("", "rt-upload-error", styles={"color": "#c00"})
+        bar = pn.Row(
+            pin, unpin, case, results, pn.Column("upload a case file", self.upload_widget, self.upload_error.model)
+        )
         views = pn.Column(
             pn.Row(self.figures["ring"], pn.Column(self.figures["pressure"], self.figures["curve"])),
-            pn.Row(self.figures["campbell"], pn.Column(pn.Row("**key numbers**", self.spinner, self.status),
-                                                       self.numbers)),
+            pn.Row(self.figures["campbell"], pn.Column(pn.Row("**key numbers**", self.busy_pane.model,
+                                                              self.status.model), self.numbers.model)),
         )  # fmt: skip
         title = pn.pane.HTML(f"<h2>ringtire explore</h2><span class='rt-source'>{self.session.design.source}</span>")
-        return pn.Column(title, self.notice, bar, pn.Row(self.controls, views))
+        return pn.Column(title, self.notice.model, bar, pn.Row(self.controls, views))
 
 
 def build_page(case_path: str | Path | None = None) -> pn.viewable.Viewable:
@@ -373,6 +453,9 @@ def serve(case_path: str | Path | None, *, host: str, port: int, show: bool) -> 
     """Serve the page until interrupted (Ctrl-C)."""
     pn.extension(notifications=False)
     Session(case_path).close()  # loads the compiled kernels and computes the first views before the first page
+    # The unit parser, built while the server starts and the browser loads: else the first typed "22 mm" waits
+    # for it (0.4-1.1 s).
+    threading.Thread(target=unit_registry, name="ringtire-units", daemon=True).start()
     pn.serve(
         {"/": lambda: build_page(case_path)}, address=host, port=port, show=show, title="ringtire explore",
         websocket_origin=[f"{host}:{port}", f"localhost:{port}", f"127.0.0.1:{port}"], print_url=False,

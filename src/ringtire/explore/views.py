@@ -2,8 +2,10 @@
 
 * :func:`contact_view` (fast, on every change): the road contact at the operating point (``[contact]``
   deflection or load, the case's road), the deformed ring with its footprint and collapsed arcs, the
-  contact pressure along the road, the force-deflection curve through the operating point and the key
-  numbers of the contact and of the ring's modes.
+  contact pressure along the road and the key numbers of the contact and of the ring's modes; its
+  :attr:`ContactView.curve`, the force-deflection curve through the operating point (:func:`force_deflection`,
+  :data:`CURVE_POINTS` more contact solves), is computed on first use, so that the page can send the other
+  views to the browser before it.
 * :func:`rolling_view` (slow, in the background): the critical speed, the Campbell diagram up to past it
   (or up to :data:`CAMPBELL_MAX_SPEED`) and the rolling resistance at the ``[roll]`` speed; it checks
   ``cancelled()`` between its steps and gives up (:class:`Cancelled`) as soon as it is true.
@@ -16,6 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -32,6 +35,7 @@ __all__ = [
     "RollingView",
     "Cancelled",
     "contact_view",
+    "force_deflection",
     "rolling_view",
     "NUMBERS",
     "MODES",
@@ -49,8 +53,11 @@ CAMPBELL_MAX_SPEED = 100.0
 CAMPBELL_SPEEDS = 41
 #: Harmonics of the Campbell diagram (the flexural waves n <= 6 are the ones a tire shows).
 CAMPBELL_HARMONICS = 6
-#: Points along the drawn ring.
-RING_POINTS = 721
+#: Points along the drawn ring (1.5° apart: smooth at the page's scale, and each point is evaluated from the
+#: ring's harmonics and drawn by the browser on every change).
+RING_POINTS = 241
+#: Points along the drawn road (1.2 mm apart on a 0.33 m tire: a cleat keeps its edges).
+ROAD_POINTS = 721
 
 #: Key numbers: name -> (unit, label).
 NUMBERS: dict[str, tuple[str, str]] = {
@@ -76,14 +83,19 @@ class Cancelled(Exception):
 class ContactView:
     """The fast views of one design (SI: m, N, Pa, rad)."""
 
+    case: Case  # the design
     contact: Any  # the ContactResult at the operating point
     ring: dict[str, np.ndarray]  # x, z of "inner", "outer", "tread", "undeformed"; "road" x, z
     collapsed: list[np.ndarray]  # per collapsed arc, (points, 2) on the ring's inner edge
     footprint: tuple[float, float]  # road x of the contact's edges
     pressure: tuple[np.ndarray, np.ndarray]  # road x [m], p [Pa]
-    curve: tuple[np.ndarray, np.ndarray]  # deflection [m], F_z [N]
     point: tuple[float, float]  # the operating point (δ, F_z)
     numbers: dict[str, float]
+
+    @cached_property
+    def curve(self) -> tuple[np.ndarray, np.ndarray]:
+        """The force-deflection curve through the operating point: deflection [m], F_z [N]."""
+        return force_deflection(self.case, self.point)
 
 
 @dataclass(frozen=True, eq=False)
@@ -110,7 +122,7 @@ def _ring_geometry(res: Any) -> tuple[dict[str, np.ndarray], list[np.ndarray]]:
     tread = on_ring(tire.outer_radius, np.stack([w_t, outer_u[:, 1]], axis=1), theta, 1.0)
     r_t = tire.outer_radius
     undeformed = np.stack([r_t * np.sin(theta), -r_t * np.cos(theta)], axis=1)
-    x_road = np.linspace(-1.25 * r_t, 1.25 * r_t, RING_POINTS)
+    x_road = np.linspace(-1.25 * r_t, 1.25 * r_t, ROAD_POINTS)
     eta = np.zeros_like(x_road) if res.road is None else np.asarray(res.road.elevation(x_road), dtype=float)
     road = np.stack([x_road, -(r_t - res.deflection) + eta], axis=1)
     collapsed = []
@@ -122,23 +134,15 @@ def _ring_geometry(res: Any) -> tuple[dict[str, np.ndarray], list[np.ndarray]]:
 
 
 def contact_view(case: Case) -> ContactView:
-    """The contact at the operating point, its curve and the key numbers (see the module docstring).
+    """The contact at the operating point and the key numbers; the curve on first use (see the module docstring).
 
     Raises
     ------
     ParameterError, ConvergenceError
         As :func:`~ringtire.contact.solve_contact` (a deflection beyond the rim, a contact that does not converge).
     """
-    kw = case.contact_kwargs()
-    res = solve_contact(case.tire, case.road, **kw)
+    res = solve_contact(case.tire, case.road, **case.contact_kwargs())
     delta, fz = float(res.deflection), float(res.force[1])
-    curve_kw = {k: v for k, v in kw.items() if k not in ("deflection", "load")}
-    try:  # up to 1.5 δ, or up to δ where the ring cannot go that far (through the rim, the axle)
-        deflections = np.linspace(1.5 * delta / CURVE_POINTS, 1.5 * delta, CURVE_POINTS)
-        curve = stiffness_curve(case.tire, case.road, deflections, **curve_kw)
-    except (ParameterError, ConvergenceError):
-        deflections = np.linspace(delta / CURVE_POINTS, delta, CURVE_POINTS)
-        curve = stiffness_curve(case.tire, case.road, deflections, **curve_kw)
     ring, collapsed = _ring_geometry(res)
     numbers = {
         "vertical_stiffness": fz / delta,
@@ -153,15 +157,31 @@ def contact_view(case: Case) -> ContactView:
         low = natural_frequencies(case.tire, MODES).omega[:, 0] / (2 * math.pi)
         numbers.update({f"frequency_n{n}": float(f) for n, f in enumerate(low)})
     return ContactView(
+        case=case,
         contact=res,
         ring=ring,
         collapsed=collapsed,
         footprint=tuple(float(e) for e in res.contact_edges),
         pressure=res.pressure(),
-        curve=(np.r_[0.0, deflections], np.r_[0.0, [r.force[1] for r in curve]]),
         point=(delta, fz),
         numbers=numbers,
     )
+
+
+def force_deflection(case: Case, point: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """The force-deflection curve of ``case`` from 0 through its operating ``point`` (δ [m], F_z [N]):
+    :data:`CURVE_POINTS` contact solves up to 1.5 δ, or up to δ where the ring cannot go that far (through the
+    rim, the axle); just the origin and the point where neither range solves."""
+    delta, fz = point
+    kw = {k: v for k, v in case.contact_kwargs().items() if k not in ("deflection", "load")}
+    for top in (1.5 * delta, delta):
+        deflections = np.linspace(top / CURVE_POINTS, top, CURVE_POINTS)
+        try:
+            curve = stiffness_curve(case.tire, case.road, deflections, **kw)
+        except (ParameterError, ConvergenceError):
+            continue
+        return np.r_[0.0, deflections], np.r_[0.0, [r.force[1] for r in curve]]
+    return np.array([0.0, delta]), np.array([0.0, fz])
 
 
 def rolling_view(case: Case, deflection: float, cancelled: Callable[[], bool] = lambda: False) -> RollingView:

@@ -23,7 +23,17 @@ from typing import Any
 
 from ..exceptions import ParameterError
 
-__all__ = ["to_si", "describe_unit", "show_value", "show_key", "show_section", "printable", "QUANTITY", "SHOWN_LENGTH"]
+__all__ = [
+    "to_si",
+    "unit_registry",
+    "describe_unit",
+    "show_value",
+    "show_key",
+    "show_section",
+    "printable",
+    "QUANTITY",
+    "SHOWN_LENGTH",
+]
 
 #: What a quantity of each SI unit used by the specs is, for error messages.
 UNIT_NAMES = {
@@ -126,8 +136,10 @@ def show_section(key: Any) -> str:
 
 
 @lru_cache(maxsize=1)
-def _registry() -> Any:
-    import pint  # lazy: only when a string quantity is present
+def unit_registry() -> Any:
+    """pint's unit registry, built on first use (0.4-1.1 s with pint's import: pint is imported only when a
+    string quantity is present)."""
+    import pint
 
     return pint.UnitRegistry()
 
@@ -187,7 +199,7 @@ def _convert_unit(number: float, text: str, value: str, unit: str, where: str) -
     """``number`` in the unit ``text`` (pint's syntax, already checked by :data:`QUANTITY`) → ``unit``."""
     import pint
 
-    ureg = _registry()
+    ureg = unit_registry()
     try:
         quantity = ureg.Quantity(number, text or "dimensionless")
     except pint.UndefinedUnitError as err:
