@@ -250,6 +250,24 @@ def test_case_file_and_results_download_and_upload(page, tmp_path):
     assert float(page.locator(".rt-ring-radius input").first.input_value()) == 0.35
 
 
+def test_an_uploaded_ply_layup_gets_inputs_per_ply(page):
+    layup = Path(__file__).resolve().parents[2] / "examples" / "cases" / "layup_cross_ply.toml"
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    page.locator(".rt-upload input[type=file]").first.set_input_files(str(layup))
+    _wait_change(page, "vertical_stiffness", old)
+    angle = page.locator(".rt-ring-plies-1-angle input").first
+    angle.wait_for(timeout=WAIT_MS)
+    assert angle.input_value() == "90" and page.locator(".rt-ring-thickness input").count() == 0
+    old = page.locator("#rt-num-vertical_stiffness").inner_text()
+    _type(page, "rt-ring-plies-1-angle", "45")
+    _wait_change(page, "vertical_stiffness", old)
+    expected = Design(read_case(layup))
+    expected.accept("ring.plies.1.angle", expected.candidate("ring.plies.1.angle", 45.0))
+    case = expected.case
+    res = solve_contact(case.tire, case.road, **case.contact_kwargs())
+    assert _number(page, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
+
+
 def test_screenshots_of_two_designs(page, tmp_path):
     ARTIFACTS.mkdir(exist_ok=True)
     page.wait_for_selector("#rt-num-critical_speed", timeout=WAIT_MS)

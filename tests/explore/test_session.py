@@ -236,3 +236,39 @@ def test_rolling_view_stops_when_cancelled():
     with pytest.raises(Cancelled):
         rolling_view(case, 0.02, lambda: True)
     assert time.perf_counter() - t < 5  # it gave up after its first step (the critical speed, ~1 s)
+
+
+def test_a_ply_layup_has_inputs_per_ply_and_a_change_gives_that_layups_stiffness():
+    import dataclasses
+
+    from ringtire.explore.design import LAYUP_REPLACES
+    from ringtire.params import Ply, Ring
+
+    s = Session("examples/cases/layup_cross_ply.toml")
+    keys = [spec.key for spec in s.design.inputs]
+    assert not set(LAYUP_REPLACES) & set(keys)  # the layup gives thickness, moduli and density
+    assert keys[keys.index("ring.width") + 1 : keys.index("ring.width") + 4] == [
+        "ring.plies.0.material", "ring.plies.0.thickness", "ring.plies.0.angle",
+    ]  # fmt: skip
+    assert s.design.value("ring.plies.1.angle") == 90.0 and s.design.value("ring.plies.2.material") == "rubber"
+    assert s.change("ring.plies.1.angle", "45") is None
+    # The same tire built directly from its plies: its own κ (not the file's cross-ply one) and stiffness.
+    case = read_case("examples/cases/layup_cross_ply.toml")
+    old = case.tire.ring
+    plies = tuple(dataclasses.replace(p, angle=45.0) if k == 1 else p for k, p in enumerate(old.plies))
+    ring = Ring.from_plies(plies=plies, radius=old.radius, width=old.width)
+    assert s.design.case.tire.ring.shear_factor == pytest.approx(ring.shear_factor, rel=SAME)
+    assert ring.shear_factor != pytest.approx(old.shear_factor, rel=1e-3)  # the angle changes κ
+    tire = dataclasses.replace(s.design.case.tire, ring=ring)
+    res = solve_contact(tire, s.design.case.road, **s.design.case.contact_kwargs())
+    assert s.numbers()["vertical_stiffness"] == pytest.approx(res.force[1] / res.deflection, rel=SAME)
+    # A ply switched to a material no other ply uses, and back: the material stays on offer.
+    assert s.change("ring.plies.2.material", "cord") is None
+    assert s.design.case.tire.ring.plies[2].material.name == "cord"
+    assert s.change("ring.plies.2.material", "rubber") is None
+    assert s.design.case.tire.ring.plies[2] == old.plies[2]
+    # A bad ply value names the ply; an input the layup replaces is no input of this design.
+    assert "[[ring.plies]] #1" in s.change("ring.plies.0.thickness", "-1 mm")
+    assert "not an input of this design" in s.change("ring.thickness", 0.01)
+    assert isinstance(s.design.case.tire.ring.plies[0], Ply)
+    s.close()

@@ -26,7 +26,7 @@ from bokeh.plotting import figure
 from panel.models import HTML as HTMLModel
 
 from ..io.units import unit_registry
-from .design import INPUTS, Input
+from .design import Input
 from .session import Session
 from .views import NUMBERS, ContactView, RollingView
 
@@ -120,13 +120,22 @@ class Page:
         self._make_figures()
         # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each on
         # every new page), scrolled within the page's height.
-        self.controls = BkColumn(children=[w for spec in INPUTS for w in self._input(spec)], width=300, height=900,
-                                 styles={"overflow-y": "auto"})  # fmt: skip
+        self.controls = BkColumn(children=self._inputs(), width=300, height=900, styles={"overflow-y": "auto"})
         self.draw_contact()
         self.draw_curve()
-        self.start_rolling()
+        if self.doc is not None and self.doc.session_context is not None:
+            self._mark_busy()
+            pn.state.onload(self.start_rolling)  # once the page is in the browser: its result has a page to go to
+        else:
+            self.start_rolling()
 
     # ---------------------------------------------------------------- inputs
+    def _inputs(self) -> list[Any]:
+        """The widgets of every input of the present design (a ply layup has inputs per ply)."""
+        self.widgets, self.sliders, self.errors = {}, {}, {}
+        self._shown_inputs = tuple(spec.key for spec in self.session.design.inputs)
+        return [w for spec in self.session.design.inputs for w in self._input(spec)]
+
     def _input(self, spec: Input) -> list[Any]:
         """The widgets of one input: Bokeh's own, whose callbacks run as soon as the browser's change arrives
         (Panel's widgets hold every change from the browser back for 50 ms)."""
@@ -219,7 +228,7 @@ class Page:
         self._syncing = True
         try:
             design = self.session.design
-            for spec in INPUTS:
+            for spec in design.inputs:
                 value = design.value(spec.key)
                 widget = self.widgets[spec.key]
                 changes: list[tuple[Any, str, Any]] = []
@@ -349,8 +358,10 @@ class Page:
 
     # ---------------------------------------------------------------- slow views
     def _set_busy(self, busy: bool) -> None:
+        """The busy indicator and the numbers' "computing…" marks, always together."""
         self.busy = busy
         self.busy_pane.text = "<span class='rt-busy-text'>⏳ rolling views…</span>" if busy else ""
+        self._numbers()
 
     def _mark_busy(self) -> None:
         """The slow views are stale: say so (the Campbell diagram keeps its lines until the new ones come, as
@@ -414,8 +425,14 @@ class Page:
         message = self.session.upload(event.new, self.upload_widget.filename or "upload.toml")
         self.upload_error.text = _error_html(message)
         if message is None:
-            self._on_doc(lambda: self._show_change("upload", None, None, time.perf_counter()))
+            self._on_doc(self._show_upload)
         self.notice.text = self._notice_html()
+
+    def _show_upload(self) -> None:
+        """An uploaded design: new inputs where it has others (a ply layup, other plies), then the change."""
+        if tuple(spec.key for spec in self.session.design.inputs) != self._shown_inputs:
+            self.controls.children = self._inputs()
+        self._show_change("upload", None, None, time.perf_counter())
 
     def layout(self) -> pn.viewable.Viewable:
         pin = pn.widgets.Button(name="pin as reference", button_type="primary", css_classes=["rt-pin"])

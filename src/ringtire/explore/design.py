@@ -8,7 +8,9 @@ units or a string with a unit (``"20 mm"``, ``"2 GPa"``). A change the reader re
 was and returns the library's one-line message.
 
 The inputs (:data:`INPUTS`) are addressed by their case-file key, ``"ring.radius"``, ``"foundation.k_r"``,
-``"contact.deflection"``, ...; their unit is the one of the parameter's spec.
+``"contact.deflection"``, ...; their unit is the one of the parameter's spec. A ring given by a ply layup
+(``[[ring.plies]]``) has, in place of the homogeneous ring's thickness, moduli and density, the thickness,
+angle and material of each ply, ``"ring.plies.0.angle"`` (innermost first): :attr:`Design.inputs`.
 """
 
 from __future__ import annotations
@@ -26,10 +28,21 @@ from ..io.case import Case
 from ..io.case_reading import default_contact_case, parse_case, read_case
 from ..io.case_toml import case_to_toml
 from ..io.case_writing import case_to_dict
-from ..params import FOUNDATION_KINDS, Foundation, Ring, Tread
+from ..params import FOUNDATION_KINDS, Foundation, Ply, Ring, Tread
 from ..roads import Cleat
 
-__all__ = ["Input", "INPUTS", "Design", "parse_upload", "ROADS", "OPERATING_MODES", "HOOP_TENSIONS", "DEMO_SOURCE"]
+__all__ = [
+    "Input",
+    "INPUTS",
+    "LAYUP_REPLACES",
+    "ply_inputs",
+    "Design",
+    "parse_upload",
+    "ROADS",
+    "OPERATING_MODES",
+    "HOOP_TENSIONS",
+    "DEMO_SOURCE",
+]
 
 #: The source name of the built-in demo tire (the contact case of ``ringtire demo``).
 DEMO_SOURCE = "demo tire"
@@ -72,7 +85,7 @@ class Input:
 
 
 def _number(cls: type, key: str, label: str, start: float, end: float, step: float) -> Input:
-    return Input(key, label, _unit(cls, key.split(".")[1]), start, end, step)
+    return Input(key, label, _unit(cls, key.split(".")[-1]), start, end, step)
 
 
 #: Every input of the page, in its order.
@@ -100,7 +113,27 @@ INPUTS: tuple[Input, ...] = (
     _number(Cleat, "road.height", "cleat height", 0.002, 0.03, 0.001),
     _number(Cleat, "road.width", "cleat width", 0.005, 0.1, 0.001),
 )
-_BY_KEY = {i.key: i for i in INPUTS}
+#: The homogeneous ring's inputs that a ply layup replaces (the section comes from the plies).
+LAYUP_REPLACES = ("ring.thickness", "ring.E_theta", "ring.G", "ring.density")
+
+
+def ply_inputs(index: int, materials: tuple[str, ...]) -> tuple[Input, ...]:
+    """The inputs of ply ``index`` (0 = innermost) of a layup whose materials are ``materials``."""
+    where = f"ring.plies.{index}"
+    label = f"ply {index + 1}"
+    return (
+        Input(f"{where}.material", f"{label} material", "-", choices=materials),
+        _number(Ply, f"{where}.thickness", f"{label} thickness t", 0.0005, 0.02, 0.0005),
+        _number(Ply, f"{where}.angle", f"{label} fibre angle α", -90.0, 90.0, 5.0),
+    )
+
+
+def _ply_key(key: str) -> tuple[int, str] | None:
+    """(ply index, field) of a ply input's key ``ring.plies.<i>.<field>``, else None."""
+    parts = key.split(".")
+    if len(parts) == 4 and parts[:2] == ["ring", "plies"] and parts[2].isdigit():
+        return int(parts[2]), parts[3]
+    return None
 
 
 def _value(text: Any) -> Any:
@@ -144,6 +177,12 @@ class Design:
         self.errors: dict[str, str] = {}
 
     @classmethod
+    def of(cls, case: Case) -> Design:
+        """The design of ``case`` (a case file's, an upload's), with the demo tire's tread, road and operating
+        point where it has none, as :meth:`from_file` reads one."""
+        return cls(parse_case(_completed(case), case.source))
+
+    @classmethod
     def from_file(cls, path: str | Path | None) -> tuple[Design, str | None]:
         """The design of a case file, or the demo tire and the reason the file did not load."""
         if path is None:
@@ -155,9 +194,23 @@ class Design:
         except (ParameterError, OSError) as err:
             return cls(), f"{path}: could not be loaded, the demo tire is shown instead: {err}"
 
-    def _set_case(self, case: Case) -> None:
+    def _set_case(self, case: Case, *, keep_materials: bool = True) -> None:
+        """``case`` as the design; a layup keeps every material it had (a case file lists only those its plies
+        use, and a ply may be switched back to a material no other ply uses)."""
         self.case = case
+        kept = getattr(self, "_data", {}).get("materials", {}) if keep_materials else {}
         self._data = _completed(case)
+        plies = self._data["ring"].get("plies")
+        if plies is None:
+            self.inputs = INPUTS
+        else:
+            self._data["materials"] = {**kept, **self._data.get("materials", {})}
+            materials = tuple(self._data["materials"])
+            layup = tuple(spec for k in range(len(plies)) for spec in ply_inputs(k, materials))
+            at = next(i for i, spec in enumerate(INPUTS) if spec.key == "ring.width") + 1
+            kept = tuple(spec for spec in INPUTS if spec.key not in LAYUP_REPLACES)
+            self.inputs = kept[: at - 1] + layup + kept[at - 1 :]
+        self._by_key = {spec.key: spec for spec in self.inputs}
 
     @property
     def source(self) -> str:
@@ -165,6 +218,9 @@ class Design:
 
     def value(self, key: str) -> Any:
         """The current value of input ``key`` (SI; None where the case has none, e.g. the load in deflection mode)."""
+        ply = _ply_key(key)
+        if ply is not None:
+            return self._data["ring"]["plies"][ply[0]].get(ply[1], 0.0 if ply[1] == "angle" else None)
         section, name = key.split(".", 1)
         if key == "contact.mode":
             return "load" if self._data["contact"].get("load") is not None else "deflection"
@@ -186,12 +242,15 @@ class Design:
         ParameterError
             The case reader's message for the value (an unknown key too).
         """
-        if key not in _BY_KEY:
-            raise ParameterError(f"{key}: not an input of the explorer (inputs: {', '.join(_BY_KEY)})")
+        if key not in self._by_key:
+            raise ParameterError(f"{key}: not an input of this design (inputs: {', '.join(self._by_key)})")
         data = self.tables()
         section, name = key.split(".", 1)
         value = _value(value)
-        if key == "contact.mode":
+        ply = _ply_key(key)
+        if ply is not None:
+            data["ring"]["plies"][ply[0]][ply[1]] = value
+        elif key == "contact.mode":
             if value not in OPERATING_MODES:
                 raise ParameterError(f"operating point = {value!r}: must be one of {', '.join(OPERATING_MODES)}")
             if value != self.value(key):  # switch at the present deflection or load
@@ -245,7 +304,7 @@ class Design:
 
     def replace(self, case: Case) -> None:
         """A new design altogether (an uploaded case): every refusal is forgotten."""
-        self._set_case(parse_case(_completed(case), case.source))
+        self._set_case(Design.of(case).case, keep_materials=False)
         self.errors.clear()
 
     def to_toml(self) -> str:

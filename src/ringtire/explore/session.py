@@ -154,7 +154,7 @@ class Session:
         """Replace the design by an uploaded case file: None, or the message why it was refused."""
         try:
             case = parse_upload(content, name)
-            probe = Design(case)
+            probe = Design.of(case)  # completed where the file has no tread, road or operating point
             view, self.warnings = _warned(contact_view, probe.case)
         except REFUSED as err:
             return " ".join(str(err).split())

@@ -100,7 +100,8 @@ def ring_tables(ring: Ring) -> dict[str, Any]:
     """``{"ring": table}``, and for a laminated ring also ``"materials"``, as a case file has them (SI numbers).
 
     A homogeneous ring's table has every field (None where unset) but the layup's; a laminated ring's
-    leaves out the keys the layup gives (:data:`~ringtire.params.LAYUP_KEYS`) and names each ply's material.
+    leaves out the keys the layup gives (:data:`~ringtire.params.LAYUP_KEYS`, and the shear factor where it is
+    the layup's own) and names each ply's material.
     """
     table = {f.name: getattr(ring, f.name) for f in dataclasses.fields(ring)}
     if ring.plies is None:
@@ -113,5 +114,7 @@ def ring_tables(ring: Ring) -> dict[str, Any]:
                 f"Ring.plies: two different materials are named {ply.material.name!r}; give each its own name"
             )
     table = {k: v for k, v in table.items() if k not in LAYUP_KEYS and v is not None}
+    if ring.shear_factor == layup_fields(ring.plies, ring.ply_reduction)["shear_factor"]:
+        del table["shear_factor"]  # the layup's own κ: a file with other plies must get theirs, not this one
     table["plies"] = [{"material": p.material.name, "thickness": p.thickness, "angle": p.angle} for p in ring.plies]
     return {"ring": table, MATERIALS: {name: _material_table(m) for name, m in materials.items()}}

@@ -1,0 +1,149 @@
+"""Benchmark of the design explorer in a real browser (issue 15 targets): page ready and redraw times.
+
+Run:  python benchmarks/bench_explore.py [--moves 8] [--port 5199]
+
+Starts ``ringtire explore --no-browser`` and drives Debian's Chromium (``/usr/bin/chromium``) with Playwright,
+as the browser tests do (``pip install -e ".[app,test]"``; no browser download). It prints
+
+* the time from the command to the first page showing its numbers (the server's start included), and from a
+  new page's request to its numbers: target 5 s from the command, here < 2.5 s (the figure must hold on a
+  machine up to 2x slower);
+* the redraw after ``--moves`` releases of the K_r slider, 2.5 s apart (the background views of the last
+  change done): timers in the page, from the mouse release to the new vertical stiffness on the page and to
+  the redrawn force-deflection line (the last fast view the server sends), each followed by one painted
+  frame: target 200 ms, here < 100 ms.
+
+Medians over the moves; the browser is headless and software-rendered (no GPU), and shares the 2 cores with
+the server.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from playwright.sync_api import sync_playwright
+
+CHROMIUM = "/usr/bin/chromium"
+SRC = Path(__file__).resolve().parents[1] / "src"
+#: The issue's targets halved: they must hold on a machine up to 2x slower.
+READY_TARGET_S = 2.5
+REDRAW_TARGET_MS = 100.0
+WAIT_MS = 20_000
+
+#: From the next mouse release: [ms to the new number, ms to the redrawn force-deflection line], each after
+#: one painted frame (requestAnimationFrame).
+TIMER = """id => {
+  const holder = (root) => { if (root.getElementById(id)) return root;
+    for (const el of root.querySelectorAll('*')) { if (el.shadowRoot) { const r = holder(el.shadowRoot); if (r) return r; } }
+    return null; };
+  const root = holder(document), find = () => root.getElementById(id);
+  const curve = Bokeh.documents[0].get_model_by_name('rt-curve');
+  window.__redraw = new Promise(resolve => {
+    const start = () => {
+      const t0 = performance.now(), old = find().innerText, oldCurve = curve.data;
+      let number = null;
+      document.removeEventListener('mouseup', start, true);
+      const tick = () => {
+        if (number === null && find() && find().innerText !== old) number = performance.now() - t0;
+        if (number !== null && curve.data !== oldCurve) requestAnimationFrame(() => resolve([number, performance.now() - t0]));
+        else requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    };
+    document.addEventListener('mouseup', start, true);
+  });
+}"""
+
+
+def verdict(ok: bool) -> str:
+    return "PASS" if ok else "FAIL"
+
+
+def start_server(port: int) -> subprocess.Popen:
+    env = dict(os.environ, PYTHONPATH=str(SRC))
+    cmd = [sys.executable, "-m", "ringtire", "explore", "--no-browser", "--port", str(port)]
+    return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+
+
+def wait_listening(port: int) -> None:
+    for _ in range(1500):
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=1).close()
+            return
+        except OSError:
+            time.sleep(0.02)
+    raise RuntimeError(f"the server did not listen on port {port}")
+
+
+def open_page(browser, url: str):
+    ctx = browser.new_context(viewport={"width": 1500, "height": 1150})
+    page = ctx.new_page()
+    page.goto(url)
+    page.wait_for_selector("#rt-num-vertical_stiffness", timeout=WAIT_MS)
+    return ctx, page
+
+
+def slider_move(page, step_px: int) -> tuple[float, float]:
+    handle = page.locator(".rt-foundation-k-r-slider .noUi-handle").first
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + step_px, y, steps=3)
+    page.evaluate(TIMER, "rt-num-vertical_stiffness")
+    page.mouse.up()
+    number, every = page.evaluate("() => window.__redraw")
+    return number, every
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--moves", type=int, default=8)
+    ap.add_argument("--port", type=int, default=5199)
+    args = ap.parse_args()
+    url = f"http://127.0.0.1:{args.port}/"
+    t_cmd = time.perf_counter()
+    server = start_server(args.port)
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+            wait_listening(args.port)
+            t_listen = time.perf_counter()
+            ctx, page = open_page(browser, url)
+            first = time.perf_counter() - t_cmd
+            ctx.close()
+            t = time.perf_counter()
+            ctx, page = open_page(browser, url)
+            again = time.perf_counter() - t
+            page.wait_for_selector(".rt-foundation-k-r-slider .noUi-handle", timeout=WAIT_MS)
+            page.wait_for_timeout(3000)  # the page's background views done
+            times = []
+            for k in range(args.moves):
+                times.append(slider_move(page, 12 if k % 2 == 0 else -12))
+                page.wait_for_timeout(2500)
+            ctx.close()
+            browser.close()
+    finally:
+        server.terminate()
+        server.wait(10)
+    numbers, every = [t[0] for t in times], [t[1] for t in times]
+    print(f"server listening {t_listen - t_cmd:.2f} s after the command")
+    print(f"first page ready {first:.2f} s after the command          (target {READY_TARGET_S:g} s here) "
+          f"{verdict(first < READY_TARGET_S)}")  # fmt: skip
+    print(f"a new page ready {again:.2f} s after its request")
+    print(f"redraw after a K_r slider move, median of {args.moves}: new number {statistics.median(numbers):.0f} ms "
+          f"(range {min(numbers):.0f}-{max(numbers):.0f})")  # fmt: skip
+    med = statistics.median(every)
+    print(f"  every fast view {med:.0f} ms (range {min(every):.0f}-{max(every):.0f})   "
+          f"(target {REDRAW_TARGET_MS:g} ms here) {verdict(med < REDRAW_TARGET_MS)}")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
