@@ -139,8 +139,9 @@ def test_cleat_rigid_ring_against_the_flexible_ring(rigs):
     every speed (measured −2, +5, +5 %): dropping the flexural modes costs <= 5 %. The non-pneumatic tire's is
     −4, −14, −13 % there: its spokes buckle and re-engage as the belt moves, which a linear belt spring does not
     do (the same tire on a linear foundation is within 4.3 %, measured). On the two-cam road the car tire is +4,
-    +17, +13 % (the two-cam form's double hump on a narrow cleat: the known miss of docs/model.md §22.7), the
-    non-pneumatic tire +3, −6, −8 % (the cams' overshoot offsets the foundation's loss)."""
+    +18, +14 % (the two-cam form's double hump on a narrow cleat: the known miss of docs/model.md §22.7), the
+    non-pneumatic tire −4, −13, −14 %: the foundation's miss again (a least-squares quadratic, 12 % too stiff
+    at FNOMIN, gave +3, −6, −8 %: the wrong stiffness offset the missing spokes)."""
     name, case, red, env = rigs
     cleat = default_obstacles(case.tire)[1]
     test = cleat_test(case.tire, cleat, load=4000.0, harmonics=HARMONICS, hoop_tension=case.hoop_tension,
@@ -148,7 +149,7 @@ def test_cleat_rigid_ring_against_the_flexible_ring(rigs):
     ratios = {}
     for run in test.runs:
         assert run.force_z[0] == pytest.approx(4000.0, rel=3e-3)  # rolling's centrifugal terms: 0.2 % at 60 km/h
-        assert run.rigid_force_z[0] == pytest.approx(4000.0, rel=0.035)
+        assert run.rigid_force_z[0] == pytest.approx(4000.0, rel=0.01)  # the quadratic is the ring's at 4 kN
         assert run.measured_road_force_z[0] == pytest.approx(4000.0, rel=1e-9)  # the road's definition
         peaks = run.peaks()
         assert peaks["force_z_max"] > 5000.0  # the cleat is felt
@@ -159,11 +160,31 @@ def test_cleat_rigid_ring_against_the_flexible_ring(rigs):
     if name == "car_205_55R16":
         assert all(abs(r[1]) < PEAK_RTOL for r in ratios.values())
         assert all(r[0] > PEAK_RTOL for kmh, r in ratios.items() if kmh > 20)  # the two-cam form's miss
-    else:
-        assert all(abs(r[0]) < PEAK_RTOL for r in ratios.values())
-        assert all(r[1] < -PEAK_RTOL for kmh, r in ratios.items() if kmh > 20)  # the foundation's, see above
+    else:  # the foundation's miss, see above, on both roads
+        assert all(r[0] < -PEAK_RTOL and r[1] < -PEAK_RTOL for kmh, r in ratios.items() if kmh > 20)
     with pytest.raises(ParameterError, match="envelope"):
         cleat_test(case.tire, cleat, load=4000.0, rigid=red.model)
+
+
+def test_vertical_stiffness_of_the_written_tir_is_the_rings_at_fnomin(rigs):
+    """The rigid ring of the written .tir has the ring's own tangent stiffness at FNOMIN within the 1 % target,
+    against central differences of two contacts 0.1 mm either side of the contact carrying 4 kN (the export's
+    step is 0.2 mm: the force is piecewise linear in δ, a grid point of the footprint entering at a time, so the
+    two steps differ by 0.1-0.3 %, measured). A least-squares quadratic missed it by 0.6 % (car) and 12 %
+    (non-pneumatic)."""
+    from ringtire.contact import solve_contact
+    from ringtire.io.tir import parse_tir, render_tir
+    from ringtire.rig.export import rigid_ring_from_tir, tir_entries
+
+    _, case, red, env = rigs
+    model = rigid_ring_from_tir(parse_tir(render_tir(tir_entries(red, env), comments=["test"], provenance="test")))
+    c1, c2 = model.vertical_c1, model.vertical_c2
+    d_fit = (-c1 + np.sqrt(c1**2 + 4 * c2 * 4000.0)) / (2 * c2)
+    d0 = solve_contact(case.tire, None, load=4000.0, harmonics=HARMONICS).deflection
+    force = [solve_contact(case.tire, None, deflection=d0 + h, harmonics=HARMONICS).force[1] for h in (-1e-4, 1e-4)]
+    ring = (force[1] - force[0]) / 2e-4
+    assert c1 + 2 * c2 * d_fit == pytest.approx(ring, rel=0.01)
+    assert d_fit == pytest.approx(d0, rel=1e-6)  # and the ring's deflection there (the .tir's round-off)
 
 
 def test_rigid_ring_and_cams_from_the_written_tir(rigs):

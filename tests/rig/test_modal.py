@@ -57,14 +57,14 @@ def test_belt_modes_match_the_rigid_body_closed_forms(rigid_tire):
 def car():
     """The 205/55 R16 example's reduction at 4 kN (linear foundation, inflated)."""
     case = read_case("examples/cases/car_205_55R16.toml")
-    vertical = vertical_test(case.tire, 8000.0, harmonics=64)
+    vertical = vertical_test(case.tire, 8000.0, harmonics=64, nominal_load=4000.0)
     footprint = footprint_test(case.tire, 8000.0, fnomin=4000.0, vertical=vertical)
     return case, reduce(vertical, footprint, modal_test(case.tire), fnomin=4000.0)
 
 
 def test_rigid_ring_reproduces_the_vertical_curve(car):
     """The belt spring in series with the residual spring gives the flexible ring's force within 1 % from a
-    quarter of the maximum load up (the target; the quadratic fit's residual, measured 0.2 %)."""
+    quarter of the maximum load up (the target; the quadratic's error there, measured 0.34 %)."""
     case, red = car
     sweep = red.vertical.sweep
     big = sweep.force > 0.25 * sweep.max_load
@@ -73,8 +73,8 @@ def test_rigid_ring_reproduces_the_vertical_curve(car):
     # The residual stiffness in series with the belt's gives the tangent stiffness at the nominal load.
     series = 1 / (1 / red.model.belt_stiffness + 1 / red.residual_stiffness)
     assert series == pytest.approx(red.nominal_stiffness, rel=1e-10)
-    # VERTICAL_STIFFNESS (the fit's tangent at FNOMIN) against the ring's own tangent there, by central
-    # differences of two contacts 0.2 mm apart (error O(h^2) ~ 1e-6): the 1 % target (measured 0.6 %).
+    # VERTICAL_STIFFNESS (the quadratic's tangent at FNOMIN) against the ring's own tangent there, by central
+    # differences of two contacts 0.2 mm apart (error O(h^2) ~ 1e-5): the 1 % target (measured < 1e-4).
     from ringtire.contact import solve_contact
 
     d0 = solve_contact(case.tire, None, load=4000.0, harmonics=64).deflection

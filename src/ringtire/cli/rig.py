@@ -111,11 +111,11 @@ def _flat_plate(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
 
     fnomin, max_load = _loads(case, args)
     contact = _contact(case, args)
-    vertical = rig.vertical_test(case.tire, max_load, points=args.points, **contact)
+    vertical = rig.vertical_test(case.tire, max_load, points=args.points, nominal_load=fnomin, **contact)
     if args.test == "vertical":
         lines = [
-            f"F = c1 d + c2 d^2: c1 = {vertical.c1:.6g} N/m, c2 = {vertical.c2:.6g} N/m^2 "
-            f"(RMS {vertical.fit_rms:.2%} of the maximum load)",
+            f"F = c1 d + c2 d^2 through the ring's force and tangent at {fnomin:g} N: c1 = {vertical.c1:.6g} N/m, "
+            f"c2 = {vertical.c2:.6g} N/m^2 (RMS {vertical.fit_rms:.2%} of the maximum load)",
             f"tangent stiffness at {fnomin:g} N: {vertical.stiffness_at(fnomin):.6g} N/m; deflection at "
             f"{max_load:g} N: {vertical.sweep.deflection[-1] * 1e3:.4g} mm",
         ]
@@ -147,7 +147,7 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     fnomin, max_load = _loads(case, args)
     contact = _contact(case, args)
     if args.test == "envelope":
-        vertical = rig.vertical_test(case.tire, max_load, points=args.points, **contact)
+        vertical = rig.vertical_test(case.tire, max_load, points=args.points, nominal_load=fnomin, **contact)
         footprint = rig.footprint_test(case.tire, max_load, fnomin=fnomin, vertical=vertical)
         loads = [f * fnomin for f in ENVELOPE_LOADS if f * fnomin <= max_load]
         env = rig.envelope_test(case.tire, loads, footprint=footprint, c1=vertical.c1, c2=vertical.c2, **contact)

@@ -125,7 +125,7 @@ UNITS = {
     "vertical_stiffness": "N/m", "frequency_hz": "Hz", "damping_ratio": "-", "rigidity": "-", "belt_mass": "kg",
     "belt_inertia": "kg m^2", "unloaded_radius": "m", "belt_stiffness": "N/m", "belt_damping": "N s/m",
     "rotation_stiffness": "N m/rad", "rotation_damping": "N m s/rad", "vertical_c1": "N/m", "vertical_c2": "N/m^2",
-    "fnomin": "N", "nominal_vertical_stiffness": "N/m", "residual_vertical_stiffness": "N/m",
+    "fnomin": "N", "nominal_load": "N", "nominal_vertical_stiffness": "N/m", "residual_vertical_stiffness": "N/m",
     "vertical_damping": "N s/m", "translation_frequency_hz": "Hz", "translation_damping_ratio": "-",
     "rotation_frequency_hz": "Hz", "rotation_damping_ratio": "-", "ellips_length": "-", "ellips_height": "-",
     "ellips_order": "-", "ellips_shift": "-", "load": "N", "position": "m", "force_x": "N", "model_force_x": "N",
@@ -152,7 +152,7 @@ def run_rigs(
     """The vertical (at rest and at speed, hoop tension ``hoop_tension``), footprint, modal and envelope tests
     of ``tire`` (contact options ``contact`` as for :func:`~ringtire.rig.vertical.load_sweep`), the reduction
     at ``fnomin`` [N] and the envelope fit (at :data:`ENVELOPE_LOADS` × fnomin, those within ``max_load``)."""
-    vertical = vertical_test(tire, max_load, points=points, **contact)
+    vertical = vertical_test(tire, max_load, points=points, nominal_load=fnomin, **contact)
     footprint = footprint_test(tire, max_load, fnomin=fnomin, vertical=vertical)
     red = reduce(vertical, footprint, modal_test(tire, modal_harmonics), fnomin=fnomin)
     speeds = speed_test(tire, vertical.deflection_at(fnomin), tangent_stiffness=red.nominal_stiffness,

@@ -2,8 +2,11 @@
 
 The tire on a fixed hub is pressed onto a flat plate (:func:`~ringtire.contact.solve_contact` on a flat
 road) from first contact to a maximum load, at evenly spaced axle deflections. The ``vertical`` test reports
-the force F_z(δ), its secant F/δ and tangent dF/dδ stiffness and the least-squares fit F = c1 δ + c2 δ²
-(the Magic Formula's vertical form, Q_FZ1 and Q_FZ2); the ``footprint`` test reports the contact length
+the force F_z(δ), its secant F/δ and tangent dF/dδ stiffness and the quadratic F = c1 δ + c2 δ² (the Magic
+Formula's vertical form, Q_FZ1 and Q_FZ2): given a nominal load, the one through the origin with the ring's
+own force and tangent stiffness there (the .tir's VERTICAL_STIFFNESS is the stiffness at FNOMIN, and a
+non-pneumatic tire's S-shaped curve makes a least-squares quadratic's tangent there 12 % too stiff), else the
+least-squares fit over the sweep; the ``footprint`` test reports the contact length
 2a(F_z) and the fit a/R0 = Q_RA2 ρ/R0 + Q_RA1 √(ρ/R0), ρ = F_z/C_z with C_z the tangent stiffness at the
 nominal load (the MF-Swift contact-patch form).
 """
@@ -89,6 +92,37 @@ def load_sweep(tire: Tire, max_load: float, *, points: int = SWEEP_POINTS, **con
     return LoadSweep(tire=tire, max_load=float(max_load), deflection=deflections, contacts=(*contacts, top))
 
 
+#: Half step [m] of the central difference that gives the ring's tangent stiffness at the nominal load: its
+#: truncation error, O(h²), is ~1e-4 of the stiffness on the example tires' curves (0.1 mm gives the same to 1e-4).
+NOMINAL_STEP = 2e-4
+
+
+def nominal_quadratic(tire: Tire, load: float, **contact: Any) -> tuple[float, float]:
+    """(c1, c2) of the quadratic F = c1 δ + c2 δ² through the origin with the ring's own force and tangent
+    stiffness at ``load`` [N]: the contact carrying ``load`` (deflection δ_n) and the central difference of two
+    contacts δ_n ± :data:`NOMINAL_STEP` give k_t, then c2 = (k_t δ_n − F)/δ_n², c1 = 2F/δ_n − k_t.
+
+    Raises
+    ------
+    ParameterError
+        A load the tire cannot carry, or a tangent above twice the secant there (no such quadratic with c1 > 0,
+        as the Magic Formula's q_Fz1 must be).
+    """
+    options = {k: v for k, v in contact.items() if k not in ("deflection", "load")}
+    with warnings.catch_warnings():  # the root search's trial deflections may warn many times over
+        warnings.simplefilter("ignore", ModelValidityWarning)
+        delta = float(solve_contact(tire, None, load=float(load), **options).deflection)
+    side = stiffness_curve(tire, None, [delta - NOMINAL_STEP, delta + NOMINAL_STEP], **options)
+    tangent = (side[1].force[1] - side[0].force[1]) / (2 * NOMINAL_STEP)
+    c1, c2 = 2 * load / delta - tangent, (tangent * delta - load) / delta**2
+    if not c1 > 0:
+        raise ParameterError(
+            f"nominal load {load:g} N: tangent stiffness {tangent:.6g} N/m is more than twice the secant "
+            f"{load / delta:.6g} N/m: no quadratic F = c1 d + c2 d^2 with c1 > 0 has both (docs/model.md §22.1)"
+        )
+    return float(c1), float(c2)
+
+
 def quadratic_fit(x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[float, float]:
     """(c1, c2) of the least-squares y ≈ c1 x + c2 x² through the origin."""
     a = np.stack([x, x**2], axis=1)
@@ -98,13 +132,15 @@ def quadratic_fit(x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[float
 
 @dataclass(frozen=True, eq=False)
 class VerticalTest:
-    """Load-deflection of a flat-plate test: ``c1`` [N/m] and ``c2`` [N/m²] of F = c1 δ + c2 δ²; ``speed``: the
-    same at speed (:class:`SpeedTest`) when run."""
+    """Load-deflection of a flat-plate test: ``c1`` [N/m] and ``c2`` [N/m²] of F = c1 δ + c2 δ², through the
+    ring's force and tangent at ``nominal_load`` [N] when given, else fitted by least squares (see the module
+    docstring); ``speed``: the same at speed (:class:`SpeedTest`) when run."""
 
     sweep: LoadSweep
     c1: float
     c2: float
     speed: Any = None
+    nominal_load: float | None = None
 
     @property
     def secant(self) -> NDArray[np.float64]:
@@ -149,16 +185,34 @@ class VerticalTest:
             "force_z": s.force.tolist(),
             "secant_stiffness": self.secant.tolist(),
             "tangent_stiffness": self.tangent.tolist(),
-            "fit": {"c1": self.c1, "c2": self.c2, "rms_relative": self.fit_rms},
+            "fit": {
+                "c1": self.c1,
+                "c2": self.c2,
+                "rms_relative": self.fit_rms,
+                **({"nominal_load": self.nominal_load} if self.nominal_load is not None else {}),
+            },  # fmt: skip
             **({"speed": self.speed.to_dict()} if self.speed is not None else {}),
         }
 
 
-def vertical_test(tire: Tire, max_load: float, **kw: Any) -> VerticalTest:
-    """The flat-plate load-deflection test to ``max_load`` [N] (options as :func:`load_sweep`)."""
+def vertical_test(tire: Tire, max_load: float, *, nominal_load: float | None = None, **kw: Any) -> VerticalTest:
+    """The flat-plate load-deflection test to ``max_load`` [N] (options as :func:`load_sweep`); its quadratic
+    through the ring's force and tangent at ``nominal_load`` [N] (:func:`nominal_quadratic`), else the
+    least-squares fit over the sweep.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`load_sweep`; ``nominal_load`` not in (0, ``max_load``], or as :func:`nominal_quadratic`.
+    """
     sweep = load_sweep(tire, max_load, **kw)
-    c1, c2 = quadratic_fit(sweep.deflection, sweep.force)
-    return VerticalTest(sweep=sweep, c1=c1, c2=c2)
+    if nominal_load is None:
+        c1, c2 = quadratic_fit(sweep.deflection, sweep.force)
+    elif not (isinstance(nominal_load, (int, float)) and 0 < nominal_load <= sweep.max_load):
+        raise ParameterError(f"nominal_load = {nominal_load!r} N: must be > 0 and <= max_load = {sweep.max_load:g} N")
+    else:
+        c1, c2 = nominal_quadratic(tire, nominal_load, **{k: v for k, v in kw.items() if k != "points"})
+    return VerticalTest(sweep=sweep, c1=c1, c2=c2, nominal_load=None if nominal_load is None else float(nominal_load))
 
 
 @dataclass(frozen=True, eq=False)
