@@ -37,29 +37,9 @@ READY_TARGET_S = 2.5
 REDRAW_TARGET_MS = 100.0
 WAIT_MS = 20_000
 
-#: From the next mouse release: [ms to the new number, ms to the redrawn force-deflection line], each after
-#: one painted frame (requestAnimationFrame).
-TIMER = """id => {
-  const holder = (root) => { if (root.getElementById(id)) return root;
-    for (const el of root.querySelectorAll('*')) { if (el.shadowRoot) { const r = holder(el.shadowRoot); if (r) return r; } }
-    return null; };
-  const root = holder(document), find = () => root.getElementById(id);
-  const curve = Bokeh.documents[0].get_model_by_name('rt-curve');
-  window.__redraw = new Promise(resolve => {
-    const start = () => {
-      const t0 = performance.now(), old = find().innerText, oldCurve = curve.data;
-      let number = null;
-      document.removeEventListener('mouseup', start, true);
-      const tick = () => {
-        if (number === null && find() && find().innerText !== old) number = performance.now() - t0;
-        if (number !== null && curve.data !== oldCurve) requestAnimationFrame(() => resolve([number, performance.now() - t0]));
-        else requestAnimationFrame(tick);
-      };
-      requestAnimationFrame(tick);
-    };
-    document.addEventListener('mouseup', start, true);
-  });
-}"""
+#: The page's redraw timer (the browser tests' own): from the next mouse release, [ms to the new number, ms to
+#: the redrawn force-deflection line], each after one painted frame.
+TIMER = (Path(__file__).resolve().parents[1] / "tests" / "explore" / "redraw_timer.js").read_text(encoding="utf-8")
 
 
 def verdict(ok: bool) -> str:

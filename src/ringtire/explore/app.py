@@ -133,7 +133,6 @@ class Page:
     def _inputs(self) -> list[Any]:
         """The widgets of every input of the present design (a ply layup has inputs per ply)."""
         self.widgets, self.sliders, self.errors = {}, {}, {}
-        self._shown_inputs = tuple(spec.key for spec in self.session.design.inputs)
         return [w for spec in self.session.design.inputs for w in self._input(spec)]
 
     def _input(self, spec: Input) -> list[Any]:
@@ -172,8 +171,7 @@ class Page:
     def _slid(self, key: str, value: float) -> None:
         """A slider released: the change, its text box following in the change's patch (one message to the
         browser, not a second one before the solve)."""
-        if not self._syncing:
-            self.change(key, float(value))
+        self.change(key, float(value))
 
     def change(self, key: str, value: Any) -> None:
         if self._syncing:
@@ -314,11 +312,12 @@ class Page:
         a, b = view.footprint
         ok = math.isfinite(a) and math.isfinite(b)
         self.src["footprint"].data = {"xs": [[a, b]] if ok else [], "ys": [[z_road, z_road]] if ok else []}
-        self._contact_lines(view, "", curve=False)
+        self._pressure_line(view, "")
         if ref is not self._drawn_reference:  # the grey lines change only with the pin: no repaint otherwise
             self._drawn_reference = ref
             if ref is not None:
-                self._contact_lines(ref.contact, "ref_")
+                self._pressure_line(ref.contact, "ref_")
+                self._curve_lines(ref.contact, "ref_")
                 tread = ref.contact.ring["tread"]
                 self.src["ref_tread"].data = {"x": tread[:, 0], "y": tread[:, 1]}
             else:
@@ -326,11 +325,9 @@ class Page:
                     self.src[k].data = {"x": [], "y": []}
         self._numbers()
 
-    def _contact_lines(self, view: ContactView, prefix: str, curve: bool = True) -> None:
+    def _pressure_line(self, view: ContactView, prefix: str) -> None:
         x, p = view.pressure
         self.src[prefix + "pressure"].data = {"x": 1e3 * np.asarray(x), "y": 1e-3 * np.asarray(p)}
-        if curve:
-            self._curve_lines(view, prefix)
 
     def _curve_lines(self, view: ContactView, prefix: str) -> None:
         self.src[prefix + "curve"].data = {"x": 1e3 * view.curve[0], "y": view.curve[1]}
@@ -379,13 +376,12 @@ class Page:
 
     def draw_rolling(self, view: RollingView | None) -> None:
         """The slow views of ``view`` (None: they failed, the diagram is emptied and the numbers say why)."""
-        self._set_busy(False)
         for name in ("forward", "backward"):
             data = None if view is None else getattr(view, name)
-            n = 2 if data is None else data.shape[1]
+            waves = range(0) if data is None else range(2, data.shape[1])  # the flexural n >= 2
             self.src[name].data = {
-                "xs": [3.6 * view.speeds] * (n - 2) if view is not None else [],
-                "ys": [data[:, k] for k in range(2, n)], "color": [COLORS[k % len(COLORS)] for k in range(2, n)],
+                "xs": [3.6 * view.speeds for _ in waves], "ys": [data[:, k] for k in waves],
+                "color": [COLORS[k % len(COLORS)] for k in waves],
             }  # fmt: skip
         v = math.inf if view is None else view.numbers.get("critical_speed", math.inf)
         self.critical.location = 3.6 * v if math.isfinite(v) else 0.0
@@ -400,7 +396,7 @@ class Page:
                                                 "ys": [drawn.forward[:, k] for k in range(2, n)]}  # fmt: skip
             else:
                 self.src["ref_forward"].data = {"xs": [], "ys": []}
-        self._numbers()
+        self._set_busy(False)  # and the numbers
 
     # ---------------------------------------------------------------- compare, files
     def pin(self, _event: Any = None) -> None:
@@ -430,7 +426,7 @@ class Page:
 
     def _show_upload(self) -> None:
         """An uploaded design: new inputs where it has others (a ply layup, other plies), then the change."""
-        if tuple(spec.key for spec in self.session.design.inputs) != self._shown_inputs:
+        if [spec.key for spec in self.session.design.inputs] != list(self.widgets):
             self.controls.children = self._inputs()
         self._show_change("upload", None, None, time.perf_counter())
 

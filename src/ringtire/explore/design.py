@@ -205,11 +205,12 @@ class Design:
             self.inputs = INPUTS
         else:
             self._data["materials"] = {**kept, **self._data.get("materials", {})}
-            materials = tuple(self._data["materials"])
-            layup = tuple(spec for k in range(len(plies)) for spec in ply_inputs(k, materials))
-            at = next(i for i, spec in enumerate(INPUTS) if spec.key == "ring.width") + 1
-            kept = tuple(spec for spec in INPUTS if spec.key not in LAYUP_REPLACES)
-            self.inputs = kept[: at - 1] + layup + kept[at - 1 :]
+            layup = [spec for k in range(len(plies)) for spec in ply_inputs(k, tuple(self._data["materials"]))]
+            inputs: list[Input] = []
+            for spec in INPUTS:  # the plies' inputs after the ring's width, in place of those the layup gives
+                if spec.key not in LAYUP_REPLACES:
+                    inputs += [spec, *layup] if spec.key == "ring.width" else [spec]
+            self.inputs = tuple(inputs)
         self._by_key = {spec.key: spec for spec in self.inputs}
 
     @property
@@ -302,9 +303,9 @@ class Design:
         """Record the refusal of a value of ``key``: the case stays as it was."""
         self.errors[key] = " ".join(message.split())
 
-    def replace(self, case: Case) -> None:
-        """A new design altogether (an uploaded case): every refusal is forgotten."""
-        self._set_case(Design.of(case).case, keep_materials=False)
+    def replace(self, other: Design) -> None:
+        """``other``'s design in place of this one (an uploaded case, :meth:`of`): every refusal is forgotten."""
+        self._set_case(other.case, keep_materials=False)
         self.errors.clear()
 
     def to_toml(self) -> str:

@@ -158,7 +158,7 @@ class Session:
             view, self.warnings = _warned(contact_view, probe.case)
         except REFUSED as err:
             return " ".join(str(err).split())
-        self.design.replace(probe.case)
+        self.design.replace(probe)
         self.contact = view
         self.rolling = None
         self.rolling_error = None

@@ -60,6 +60,19 @@ class LoadSweep:
         return np.array([c.contact_length for c in self.contacts])
 
 
+def _plate_options(contact: dict[str, Any]) -> dict[str, Any]:
+    """The contact options of a plate test: a deflection or load among them is the test's own to set."""
+    return {k: v for k, v in contact.items() if k not in ("deflection", "load")}
+
+
+def _carrying(tire: Tire, load: float, options: dict[str, Any]) -> Any:
+    """The flat-plate contact carrying ``load`` [N], its root search's warnings hidden (its trial deflections
+    may warn many times over; the test's own contacts warn for themselves)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ModelValidityWarning)
+        return solve_contact(tire, None, load=float(load), **options)
+
+
 def load_sweep(tire: Tire, max_load: float, *, points: int = SWEEP_POINTS, **contact: Any) -> LoadSweep:
     """Contacts on a flat plate at ``points`` deflections δ_max/points .. δ_max, δ_max carrying ``max_load``.
 
@@ -76,15 +89,13 @@ def load_sweep(tire: Tire, max_load: float, *, points: int = SWEEP_POINTS, **con
         raise ParameterError(f"max_load = {max_load!r} N: must be a finite vertical load > 0")
     if not (isinstance(points, int) and points >= 3):
         raise ParameterError(f"points = {points!r}: a load sweep needs an integer >= 3 (the fits have 2 coefficients)")
-    options = {k: v for k, v in contact.items() if k not in ("deflection", "load")}
-    with warnings.catch_warnings():  # the root search's trial deflections may warn many times over
-        warnings.simplefilter("ignore", ModelValidityWarning)
-        try:
-            top = solve_contact(tire, None, load=float(max_load), **options)
-        except ParameterError as err:
-            raise ParameterError(
-                f"max_load = {max_load:g} N: the tire cannot carry it before it reaches the rim or its axle ({err})"
-            ) from None
+    options = _plate_options(contact)
+    try:
+        top = _carrying(tire, max_load, options)
+    except ParameterError as err:
+        raise ParameterError(
+            f"max_load = {max_load:g} N: the tire cannot carry it before it reaches the rim or its axle ({err})"
+        ) from None
     deflections = top.deflection * np.arange(1, points + 1) / points
     contacts = stiffness_curve(tire, None, deflections, **options)  # the warnings of the points themselves
     top = dataclasses.replace(contacts[-1], iterations=top.iterations, timings=top.timings)
@@ -108,10 +119,8 @@ def nominal_quadratic(tire: Tire, load: float, **contact: Any) -> tuple[float, f
         A load the tire cannot carry, or a tangent above twice the secant there (no such quadratic with c1 > 0,
         as the Magic Formula's q_Fz1 must be).
     """
-    options = {k: v for k, v in contact.items() if k not in ("deflection", "load")}
-    with warnings.catch_warnings():  # the root search's trial deflections may warn many times over
-        warnings.simplefilter("ignore", ModelValidityWarning)
-        delta = float(solve_contact(tire, None, load=float(load), **options).deflection)
+    options = _plate_options(contact)
+    delta = float(_carrying(tire, load, options).deflection)
     side = stiffness_curve(tire, None, [delta - NOMINAL_STEP, delta + NOMINAL_STEP], **options)
     tangent = (side[1].force[1] - side[0].force[1]) / (2 * NOMINAL_STEP)
     c1, c2 = 2 * load / delta - tangent, (tangent * delta - load) / delta**2
