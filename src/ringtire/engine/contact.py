@@ -103,9 +103,8 @@ def _factor_block(a: NDArray[np.float64], symmetric: bool) -> tuple[str, Any]:
         c, info = dpotrf(a, lower=True, clean=False)
         fac = ("cholesky", c)
     else:
-        lu, piv, info = dgetrf(a)
+        lu, piv, info = dgetrf(a)  # info > 0: an exactly zero pivot of U
         fac = ("lu", (lu, piv))
-        info = info or int(not np.all(np.diag(lu) != 0))
     if info != 0:
         raise EquilibriumError(
             f"contact: the {a.shape[0]} contact points' matrix (H_II + I/K_t + coupling) is not positive definite: "
