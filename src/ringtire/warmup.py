@@ -1,14 +1,21 @@
-"""Compile the rolling kernels in a background process on a first run, while the caller does other work.
+"""Compile the numba kernels ahead of their use: at install time, or in a background process on a first run.
 
-The compiled kernels are cached on disk by numba, but the first run on a machine compiles them: about half
-of that time goes to the rolling steps (:func:`ringtire.engine.steps.contact_steps` and what it calls), which
-a job such as ``ringtire demo`` or ``ringtire roll`` needs only after its static and contact solves. Those
-solves compile the other half. :func:`start` runs a two-step roll of a small ring in a second process, which
-compiles the rolling steps into the same cache on the second core; :meth:`Background.wait` is called before
-the roll, which then loads them. Nothing is started when the cache already holds them, and a failure of the
-background process costs nothing but the time: the roll then compiles them itself.
+The compiled kernels are cached on disk by numba, but the first run on a machine compiles them: on a two-core
+machine about 45 s of CPU for the static and contact kernels with the rigid ring's (:func:`compile_solvers`),
+25-30 s for the rolling steps (:func:`compile_rolling`) and 15 s for the unilateral Newmark steps
+(:func:`compile_newmark`).
 
-``python -m ringtire.warmup`` runs the two-step roll in the current process.
+* At install time: ``pip install -e .`` runs :func:`compile_all` (the build hook ``hatch_build.py``), which
+  compiles the solvers here and the rolling and Newmark steps in a second process, into the source tree's
+  cache that the editable install then loads. ``RINGTIRE_NO_PRECOMPILE=1`` skips it.
+* On a first run without that cache: a job such as ``ringtire demo`` or ``ringtire roll`` needs the rolling
+  steps only after its static and contact solves, which compile the other kernels. :func:`start` runs
+  :func:`compile_rolling` in a second process meanwhile; :meth:`Background.wait` is called before the roll,
+  which then loads them. Nothing is started when the cache already holds them, and a failure of the
+  background process costs nothing but the time: the roll then compiles them itself.
+
+``python -m ringtire.warmup [NAME ...]`` runs the named :data:`JOBS` in the current process (default: the
+rolling steps); ``all`` compiles everything, on two processes.
 """
 
 from __future__ import annotations
@@ -18,10 +25,79 @@ import subprocess
 import sys
 from dataclasses import dataclass
 
-__all__ = ["Background", "start", "compile_rolling", "rolling_cached", "WAIT_LIMIT"]
+import numpy as np
+
+__all__ = [
+    "Background",
+    "start",
+    "compile_all",
+    "compile_solvers",
+    "compile_newmark",
+    "compile_rolling",
+    "rolling_cached",
+    "JOBS",
+    "WAIT_LIMIT",
+]
 
 #: Longest wait for the background compilation [s] (it takes ~30-60 s on a two-core machine).
 WAIT_LIMIT = 300.0
+
+
+def _ring():
+    import ringtire as rt
+
+    return rt.Ring(radius=0.30, thickness=0.02, width=0.10, E_theta=2.0e9, G=7.7e8, density=1100.0)
+
+
+def compile_solvers() -> None:
+    """Small runs of the static and contact solvers, the rigid ring's time loop and the two-cam effective road,
+    with the types their commands use: statics by both methods (a set small enough to factorise, and one for
+    conjugate gradients), contact on a treaded ring."""
+    import ringtire as rt
+    from ringtire.contact import solve_contact
+    from ringtire.enveloping import TwoCam
+    from ringtire.params import Tread
+    from ringtire.rigidring import RigidRing
+    from ringtire.roads import Cleat
+
+    foundation = rt.Foundation(k_r=1e5, kind="collapsible")
+    load = rt.GaussianLoad(radial=-1000.0, sigma=0.02)
+    for method in ("active-set", "compensation"):
+        for harmonics in (16, 50):
+            rt.solve_static(rt.Tire(ring=_ring(), foundation=foundation), load, harmonics=harmonics, method=method)
+    treaded = rt.Tire(ring=_ring(), foundation=foundation, tread=Tread(thickness=0.01, modulus=1.0e7))
+    solve_contact(treaded, deflection=0.01, harmonics=16)
+    belt = RigidRing(
+        unloaded_radius=0.31, belt_mass=5.0, belt_inertia=0.5, belt_stiffness=1e6, belt_damping=100.0,
+        rotation_stiffness=1e4, rotation_damping=1.0, vertical_c1=2e5, vertical_c2=1e6,
+    )  # fmt: skip
+    t = np.linspace(0.0, 0.01, 11)
+    belt.simulate(t, np.zeros_like(t), deflection=0.01)
+    cams = TwoCam(half_length=0.05, height=0.02, order=2.0, spacing=0.03)
+    cams.effective(Cleat(shape="rectangular", height=0.01, width=0.02), t)
+
+
+def compile_newmark() -> None:
+    """Newmark steps on a damped collapsible foundation by both methods (the unilateral steps of a pulse)."""
+    import ringtire as rt
+    from ringtire.excitations import Forcing, HalfSine
+    from ringtire.solvers.dynamic import solve_dynamic
+
+    tire = rt.Tire(ring=_ring(), foundation=rt.Foundation(k_r=1e5, kind="collapsible", c_r=5.0))
+    pulse = Forcing(rt.GaussianLoad(radial=-1000.0, sigma=0.02), HalfSine(duration=0.005))
+    for method in ("active-set", "compensation"):
+        solve_dynamic(tire, pulse, t_end=2e-3, dt=5e-4, harmonics=8, method=method, progress=False)
+
+
+def compile_all() -> None:
+    """Compile every kernel into numba's cache, on two cores where there are two: the rolling and Newmark steps
+    (:data:`JOBS`, about 40 % of the CPU) in a second process while this one runs :func:`compile_solvers`."""
+    second = [] if len(os.sched_getaffinity(0)) < 2 else ["rolling", "newmark"]
+    background = Background(_spawn(*second)) if second else Background(None)
+    compile_solvers()
+    background.wait()
+    for name in ("rolling", "newmark"):
+        JOBS[name]()  # loads what the second process compiled, or compiles what it did not
 
 
 def compile_rolling() -> None:
@@ -85,14 +161,21 @@ def start() -> Background:
     """Start compiling the rolling kernels in a second process, if they are not cached and a second core exists."""
     if rolling_cached() or len(os.sched_getaffinity(0)) < 2 or os.environ.get("NUMBA_DISABLE_JIT") == "1":
         return Background(None)
-    process = subprocess.Popen(
-        [sys.executable, "-m", "ringtire.warmup"],
+    return Background(_spawn("rolling"))
+
+
+def _spawn(*jobs: str) -> subprocess.Popen[bytes]:
+    return subprocess.Popen(
+        [sys.executable, "-m", "ringtire.warmup", *jobs],
         stdin=subprocess.DEVNULL,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
-    return Background(process)
 
+
+#: What ``python -m ringtire.warmup NAME...`` runs (no name: the rolling steps).
+JOBS = {"solvers": compile_solvers, "newmark": compile_newmark, "rolling": compile_rolling, "all": compile_all}
 
 if __name__ == "__main__":
-    compile_rolling()
+    for job in sys.argv[1:] or ["rolling"]:
+        JOBS[job]()
