@@ -7,12 +7,13 @@ give r = ψ(w): f = χ(w) (α w + β) on the reduced springs, P = K_t (w − g0)
 
 Semi-smooth Newton with an exact line search: on the sets of the current w the equations r = a w + b are
 linear; they are solved in the Fourier coordinates of H = F Λ Fᵀ, (Λ⁻¹ − Fᵀ diag(a) F) z = Λ⁻¹ z_lin + Fᵀ b,
-which is the energy's Hessian on those sets (k <= 2N + 1 unknowns whatever the size of the sets, O(M N²) a
-step). Along the step the energy's slope Σ Δw (r − ψ(w)) is piecewise linear and nondecreasing, so its root
-is found exactly. Where a trial set's Hessian is not positive definite (the set does not hold the ring) a
-fraction of the removed springs is restored in the step only, which keeps it a descent direction. This
-converges from any start when an equilibrium exists, where the plain active set may cycle, or stop at a trial
-set that leaves the ring unsupported. It is the fallback of :func:`~ringtire.engine.foundation.solve_foundation`
+which is the energy's Hessian on those sets (k <= 2N + 1 unknowns whatever the size of the sets; Fᵀ diag(a) F
+from one FFT of a, :meth:`GridOperator.gram`, so a step costs the k³/3 of its Cholesky). Along the step the
+energy's slope Σ Δw (r − ψ(w)) is piecewise linear and nondecreasing, so its root is found exactly. Where a
+trial set's Hessian is not positive definite (the set does not hold the ring) a fraction of the removed
+springs is restored in the step only, which keeps it a descent direction. This converges from any start when
+an equilibrium exists, where the plain active set may cycle, or stop at a trial set that leaves the ring
+unsupported. It is the fallback of :func:`~ringtire.engine.foundation.solve_foundation`
 and :func:`~ringtire.engine.contact.lcp`.
 
 References
@@ -64,12 +65,9 @@ def _laws(op: GridOperator, w: NDArray[np.float64], beta: float, k_t: float, g: 
 def _newton(op: GridOperator, a: NDArray[np.float64], b: NDArray[np.float64], z_lin: NDArray[np.float64]):
     """z of the Newton point on fixed sets (r = a w + b where a ≠ 0), and whether springs had to be restored."""
     basis, lam = op.basis()
-    s = np.flatnonzero(a)
-    fs = basis[s]
-    rhs = z_lin / lam + fs.T @ b[s]
+    rhs = z_lin / lam + basis.T @ b
     for restore in (0.0, *RESTORE):
-        a_s = np.where(a[s] > 0, (1 - restore) * a[s], a[s])
-        hess = -(fs.T @ (a_s[:, None] * fs))
+        hess = -op.gram(np.where(a > 0, (1 - restore) * a, a))
         hess[np.diag_indices_from(hess)] += 1.0 / lam
         try:
             fac = cho_factor(hess, lower=True, check_finite=False)

@@ -160,6 +160,37 @@ class GridOperator:
             self._basis = (np.hstack(cols), np.concatenate(lam))
         return self._basis
 
+    def gram(self, d: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Fᵀ diag(d) F (k, k) in the basis of :meth:`basis`, from one FFT of d: O(m log m + k²), not O(m k²).
+
+        With A(p) − i B(p) = Σ_j d_j e^{−2πi p j/m}, products of the Fourier columns are sums and differences of
+        A and B at k ± l: Σ d cos_k cos_l = (A(k−l) + A(k+l))/2, Σ d sin_k sin_l = (A(k−l) − A(k+l))/2,
+        Σ d cos_k sin_l = (B(k+l) − B(k−l))/2 (the constant column is cos_0 with its own norm).
+        """
+        if getattr(self, "_gram_index", None) is None:
+            carried = np.flatnonzero(self.transfer.real[: self.m // 2] > 0)
+            harm = np.concatenate([[k] if k == 0 else [k, k] for k in carried])
+            is_sin = np.concatenate([[False] if k == 0 else [False, True] for k in carried])
+            norm = np.where(harm == 0, 1 / np.sqrt(self.m), np.sqrt(2 / self.m))
+            kk, ll = harm[:, None], harm[None, :]
+            row_sin, col_sin = is_sin[:, None], is_sin[None, :]
+            diff, total, sign = np.abs(kk - ll), (kk + ll) % self.m, np.sign(kk - ll)
+            scale = 0.5 * norm[:, None] * norm[None, :]
+            # out = c1 v[i1] + c2 v[i2] with v = (A, B): the four cases of cos/sin rows and columns.
+            mixed = row_sin != col_sin
+            i1 = np.where(mixed, self.m + diff, diff)
+            i2 = np.where(mixed, self.m + total, total)
+            c1 = scale * np.where(mixed, np.where(row_sin, sign, -sign), 1.0)
+            c2 = scale * np.where(row_sin & col_sin, -1.0, 1.0)
+            self._gram_index = (i1.ravel(), i2.ravel(), c1.ravel(), c2.ravel(), harm.size)
+        i1, i2, c1, c2, k = self._gram_index
+        spec = np.fft.fft(d)
+        v = np.concatenate([spec.real, -spec.imag])
+        out = np.take(v, i1)
+        out *= c1
+        out += c2 * np.take(v, i2)
+        return out.reshape(k, k)
+
     @staticmethod
     def solve(fac: tuple[str, Any], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
         """(I − Ĥ_CC)⁻¹ rhs (rhs: vector or matrix) with a factorisation from :meth:`factor`."""
