@@ -13,8 +13,10 @@ energy's slope Σ Δw (r − ψ(w)) is piecewise linear and nondecreasing, so it
 trial set's Hessian is not positive definite (the set does not hold the ring) a fraction of the removed
 springs is restored in the step only, which keeps it a descent direction. This converges from any start when
 an equilibrium exists, where the plain active set may cycle, or stop at a trial set that leaves the ring
-unsupported. It is the fallback of :func:`~ringtire.engine.foundation.solve_foundation`
-and :func:`~ringtire.engine.contact.lcp`.
+unsupported. Where it crawls (much of the ring held at the threshold by a foundation far stiffer than the
+ring's bending, its sets swinging by hundreds of points a step), it follows a smoothing path instead
+(:func:`_smoothed`) and ends with the exact solve on the sets it reaches. It is the fallback of
+:func:`~ringtire.engine.foundation.solve_foundation` and :func:`~ringtire.engine.contact.lcp`.
 
 References
 ----------
@@ -40,6 +42,20 @@ DESCENT_RTOL = 1e-11
 #: Newton points whose residual, steady within 10 % and below STALL_RTOL, end the descent (:func:`_stalled`):
 #: the round-off floor of an ill-conditioned set problem (1e-9 seen at foundations 10^8 times the ring's bending).
 STALL_STEPS, STALL_RTOL = 5, 1e-8
+#: Semi-smooth Newton steps after which the descent follows the smoothed path instead (:func:`_smoothed`):
+#: where much of the ring sits within a fraction of its deflection of the threshold (a foundation 10^7-10^9
+#: times the ring's bending holds it at d ≈ 0 with the series' grid-scale ripple), the sets of the plain
+#: Newton points swing by hundreds of points per step and the exact line search crawls (300 steps, 1e-4 left).
+SMOOTH_AFTER = 25
+#: The smoothed path: first smoothing width (relative to the scale of the deformation), its reduction per
+#: stage, the last width, and Newton steps per stage.
+SMOOTH_START, SMOOTH_FACTOR, SMOOTH_END, SMOOTH_STEPS = 1e-2, 0.1, 1e-14, 12
+#: Smoothing width (relative) below which each stage tries the exact solve on the sets of its point.
+SMOOTH_POLISH = 1e-4
+#: Largest |d| (springs) or |w − g0| (tread) of a point whose state disagrees with the exact solve on the
+#: smoothed point's sets, relative to the deformation's scale, for that solve to be accepted: points at the
+#: threshold to ~1e-10 of the deflection carry forces ~1e-10 of the peak (the checks allow 1e-9 to 1e-6).
+POLISH_TOL = 1e-10
 #: Fractions of the removed springs restored in a step whose Hessian is not positive definite.
 RESTORE = (1e-9, 1e-6, 1e-3, 0.1, 0.5)
 #: Displacement, relative to the start's scale, beyond which the energy is taken as unbounded (no equilibrium).
@@ -113,6 +129,107 @@ def _line_search(w, r, dw, dr, op, beta, k_t, g, unilateral) -> float:
     return lo + (hi - lo) * (-s_lo) / (s_hi - s_lo)  # linear on the last piece
 
 
+def _smooth_terms(op, w, mu, k_t, g, unilateral, contact):
+    """Gradient (in w) and curvature of the smoothed law energy Σ c Φ_μ(x), Φ_μ' = (x + √(x² + 4μ²))/2:
+    the springs' α Φ(side (w + u0)) on the reduced side and the tread's K_t Φ(w − g0)."""
+    force = np.zeros(op.m)
+    curv = np.zeros(op.m)
+    if unilateral:
+        side = float(op.law.side)
+        x = side * (w + op.u0)
+        root = np.sqrt(x * x + 4 * mu * mu)
+        force += op.alpha * side * 0.5 * (x + root)
+        curv += op.alpha * 0.5 * (1 + x / root)
+    if contact.any():
+        x = w[contact] - g[contact]
+        root = np.sqrt(x * x + 4 * mu * mu)
+        force[contact] += k_t * 0.5 * (x + root)
+        curv[contact] += k_t * 0.5 * (1 + x / root)
+    return force, curv
+
+
+def _smooth_slope(t, op, w, dw, c0, c1, mu, k_t, g, unilateral, contact) -> float:
+    """The smoothed energy's slope at w + t Δw along a step: c0 + c1 t from the quadratic part, and the laws'."""
+    return c0 + c1 * t + float(dw @ _smooth_terms(op, w + t * dw, mu, k_t, g, unilateral, contact)[0])
+
+
+def _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral):
+    """The Newton point on the sets of ``w``: (w_n, r_n, χ, I, χ_n, I_n, restored), χ_n and I_n the sets of w_n."""
+    basis, _ = op.basis()
+    chi, act, _, _ = _laws(op, w, beta, k_t, g, unilateral)
+    a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
+    b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
+    z, restored = _newton(op, a, b, z_lin)
+    r_n = a * (basis @ z) + b
+    w_n = w_lin + op.apply(r_n)
+    chi_n, act_n, _, _ = _laws(op, w_n, beta, k_t, g, unilateral)
+    return w_n, r_n, chi, act, chi_n, act_n, restored
+
+
+def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
+    """Minimise the energy along a smoothing path, and return the exact solution on the sets it ends on.
+
+    The energy is written as a sum of convex terms, ½ zᵀ S z − cᵀz + Σ c Φ(x) with S = Λ⁻¹ − α I the ring's (and
+    the retained springs') stiffness in the Fourier coordinates and Φ(x) = ½ max(x, 0)² the reduced springs and
+    the tread; Φ is replaced by the smooth Φ_μ (its derivative the CHKS function (x + √(x² + 4μ²))/2) and μ
+    lowered by :data:`SMOOTH_FACTOR` per stage, a few Newton steps each (a strictly convex, smooth problem:
+    the steps do not swing with the sets). Once μ <= :data:`SMOOTH_POLISH`, each stage tries the exact solve on
+    the sets of its point. Returns (f, P, χ, I) or, if no stage's sets pass, the last smoothed w.
+    """
+    basis, lam = op.basis()
+    alpha = op.alpha if unilateral else 0.0
+    stiff = 1.0 / lam - alpha
+    lin = z_lin / lam
+    if unilateral:
+        lin = lin + alpha * op.u0 * (basis.T @ np.ones(op.m))
+    contact = np.isfinite(g) & np.isfinite(k_t)
+    z = basis.T @ w
+    w = basis @ z
+    scale = max(start, float(np.abs(w).max()))
+    mu = SMOOTH_START * scale
+    while mu >= SMOOTH_END * scale:
+        for _ in range(SMOOTH_STEPS):
+            force, curv = _smooth_terms(op, w, mu, k_t, g, unilateral, contact)
+            grad = stiff * z - lin + basis.T @ force
+            hess = op.gram(curv)
+            hess[np.diag_indices_from(hess)] += stiff
+            try:
+                step = cho_solve(cho_factor(hess, lower=True, check_finite=False), -grad, check_finite=False)
+            except LinAlgError:
+                return w
+            dw = basis @ step
+
+            # The energy's slope along the step, c0 + c1 t + Δw · force(w + t Δw), increasing in t.
+            args = (op, w, dw, step @ (stiff * z - lin), step @ (stiff * step), mu, k_t, g, unilateral, contact)
+            t = 1.0
+            if _smooth_slope(1.0, *args) > 0:
+                lo, hi = 0.0, 1.0
+                for _ in range(40):
+                    t = 0.5 * (lo + hi)
+                    lo, hi = (t, hi) if _smooth_slope(t, *args) <= 0 else (lo, t)
+                t = lo if lo > 0 else hi
+            z = z + t * step
+            w = w + t * dw
+            if not np.isfinite(w).all() or np.abs(w).max() > UNBOUNDED * start:
+                raise EquilibriumError("energy descent: the displacement grows without bound (no equilibrium)", history)
+            history.append(float(t * np.abs(dw).max()) / scale)
+            if t * np.abs(dw).max() <= mu:
+                break
+        scale = max(start, float(np.abs(w).max()))
+        if mu <= SMOOTH_POLISH * scale:
+            w_n, r_n, chi, act, chi_n, act_n, restored = _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral)
+            ref = max(scale, float(np.abs(w_n).max()), abs(op.u0))
+            off = np.zeros(op.m, dtype=bool)
+            if unilateral:
+                off |= (chi_n != chi) & (np.abs(w_n + op.u0) > POLISH_TOL * ref)
+            off |= (act_n != act) & (np.abs(np.where(contact, w_n - g, 0.0)) > POLISH_TOL * ref)
+            if not restored and not off.any():
+                p = np.where(act, k_t * (w_n - np.where(act, g, 0.0)), 0.0) if act.any() else np.zeros(op.m)
+                return np.where(chi, op.alpha * w_n + beta, 0.0), p, chi, act
+        mu *= SMOOTH_FACTOR
+    return w
+
+
 def descend(
     op: GridOperator,
     w_lin: NDArray[np.float64],
@@ -126,7 +243,8 @@ def descend(
 ):
     """Minimise the energy; ``g`` is the tread's gap g0 where contact is possible (inf elsewhere).
 
-    Returns (f, P, χ, I, history); the history receives |r − ψ(w)| relative to the forces, per step.
+    Returns (f, P, χ, I, history); the history receives |r − ψ(w)| relative to the forces, per step (on the
+    smoothed path of :func:`_smoothed`, the step's max|Δw| relative to the deformation's scale).
     """
     m = op.m
     history = [] if history is None else history
@@ -135,7 +253,15 @@ def descend(
     z_lin = basis.T @ w_lin
     w, r = w_lin.copy(), np.zeros(m)
     start = max(float(np.abs(w_lin).max()), abs(op.u0), float(np.abs(np.where(np.isfinite(g), g, 0)).max()), 1e-300)
-    for _ in range(max_iter):
+    for step in range(max_iter):
+        if step == SMOOTH_AFTER:
+            out = _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history)
+            if isinstance(out, tuple):
+                return (*out, history)
+            # Go on from the smoothed point, with its net force r = F Λ⁻¹ Fᵀ (w − w_lin) (w = w_lin + H r on the span).
+            _, lam = op.basis()
+            w = out
+            r = basis @ ((basis.T @ (w - w_lin)) / lam)
         chi, act, f, p = _laws(op, w, beta, k_t, g, unilateral)
         a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
         b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
