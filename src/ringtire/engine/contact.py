@@ -30,6 +30,17 @@ from . import energy
 from .foundation import CYCLE_TOL, off_threshold, solve_foundation, threshold_system
 from .operator import GridOperator
 
+#: Set updates of the joint active set after which a static problem goes to the energy descent, or earlier, from
+#: DESCENT_MIN updates on, once the set factorisations, Σ (|C| + |I|)³, exceed DESCENT_BUDGET descent steps (k³,
+#: k = 2N + 1 its unknowns) and DESCENT_FLOOR (~40 ms of factorisations): on a foundation 10^6-10^8 times the
+#: ring's bending the sets swing by hundreds of points an update, each a new factorisation of up to ~1000 points
+#: (~40 ms), where a descent step costs one k × k Cholesky. Of 600 random contact designs (seed 8) ~90 % end
+#: within 10 updates.
+DESCENT_AFTER, DESCENT_MIN, DESCENT_BUDGET, DESCENT_FLOOR = 20, 5, 40, 1e9
+#: Newton steps of that early descent: where it fails (a ring whose translation the foundation barely
+#: restrains, too ill-conditioned for the displacement form), the set updates go on after ~0.1 s, not 1 s.
+EARLY_DESCENT_LIMIT = 50
+
 __all__ = ["ContactProblem", "solve_sets", "lcp", "threshold_sets", "projected", "feedback", "contact_state", "refine"]
 
 
@@ -149,14 +160,27 @@ def lcp(
     """Joint primal-dual active set over the collapsed set and the contact set.
 
     Where the problem is an energy minimisation (statics: :func:`ringtire.engine.energy.applies`), a cycle,
-    a trial set that does not hold the ring or the iteration limit hands over to the energy descent, which
-    converges whenever an equilibrium exists; otherwise (damped or rolling) the threshold safeguard settles
-    a cycle.
+    a trial set that does not hold the ring or the iteration limit hand over to the energy descent, which
+    converges whenever an equilibrium exists; otherwise (damped or rolling) the threshold safeguard settles a
+    cycle. Sets that keep changing (:data:`DESCENT_AFTER`, :data:`DESCENT_BUDGET`) are handed over early; if that
+    descent fails (a ring whose translation the foundation barely restrains is too ill-conditioned for it), the
+    set updates go on.
     """
     history: list[float] = []
     seen: set[bytes] = set()
     descent = energy.applies(pb.op, pb.beta)
-    for _ in range(max_iter):
+    step_cost = (2.0 * np.count_nonzero(pb.op.transfer) - 1) ** 3  # a descent step's Cholesky
+    spent, early = 0.0, descent
+    for it in range(max_iter):
+        if early and (
+            it == DESCENT_AFTER or (it >= DESCENT_MIN and spent > max(DESCENT_BUDGET * step_cost, DESCENT_FLOOR))
+        ):
+            early = False
+            try:
+                return _descend(pb, window, list(history), EARLY_DESCENT_LIMIT)
+            except ConvergenceError:  # (EquilibriumError included: the set updates have the last word)
+                pass
+        spent += float(np.count_nonzero(chi) * pb.unilateral + np.count_nonzero(act)) ** 3
         try:
             f, p = solve_sets(pb, chi, np.flatnonzero(act))
         except EquilibriumError:
@@ -188,7 +212,7 @@ def lcp(
 
 
 def _descend(
-    pb: ContactProblem, window: NDArray[np.intp], history: list[float]
+    pb: ContactProblem, window: NDArray[np.intp], history: list[float], max_iter: int = energy.DESCENT_LIMIT
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], list[float]]:
     """The joint problem by the energy descent (history: a 0 marks the hand-over, then its residuals)."""
     g = np.full(pb.m, np.inf)
@@ -196,8 +220,9 @@ def _descend(
     history.append(0.0)
     try:
         f, p, chi, act, history = energy.descend(
-            pb.op, pb.w_lin, float(pb.beta), k_t=pb.k_t, g=g, unilateral=pb.unilateral, history=history
-        )
+            pb.op, pb.w_lin, float(pb.beta), k_t=pb.k_t, g=g, unilateral=pb.unilateral, history=history,
+            max_iter=max_iter,
+        )  # fmt: skip
     except EquilibriumError as exc:
         raise EquilibriumError(f"contact: {exc.message}", history) from None
     except ConvergenceError as exc:
