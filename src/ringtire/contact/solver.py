@@ -196,11 +196,11 @@ def solve_contact(
     )
     depth = float(-pb.g0.min())
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
+    if pb.unilateral:
+        check_support(tire.foundation, chi)  # first, before refining on its sets: an unsupported state means nothing
     if method == "lcp":
         f, p, w, g = _refined(pb, f, p, chi, act, w, g, window_mask, tol)
     worst = float(np.min(np.where(window_mask, g, np.inf)))
-    if pb.unilateral:
-        check_support(tire.foundation, chi)  # first: an unsupported ring's state means nothing
     _check_touches(tire, p, worst, delta)
     if worst < -tol:
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
