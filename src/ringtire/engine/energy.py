@@ -174,7 +174,10 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
     the tread; Φ is replaced by the smooth Φ_μ (its derivative the CHKS function (x + √(x² + 4μ²))/2) and μ
     lowered by :data:`SMOOTH_FACTOR` per stage, a few Newton steps each (a strictly convex, smooth problem:
     the steps do not swing with the sets). Once μ <= :data:`SMOOTH_POLISH`, each stage tries the exact solve on
-    the sets of its point. Returns (f, P, χ, I) or, if no stage's sets pass, the last smoothed w.
+    the sets of its point. Returns (f, P, χ, I), or None when no stage's sets pass or a step runs away: where
+    the ring's translation is held only by the springs the smoothing reduces (k_θ = 0, most springs collapsed),
+    the smoothed Hessian's least eigenvalue is ~α μ²/d² and its steps drown in the round-off of a gradient of
+    size α|w| (seed 11, #503). The caller then goes on with the semi-smooth steps from where it stood.
     """
     basis, lam = op.basis()
     alpha = op.alpha if unilateral else 0.0
@@ -196,7 +199,7 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
             try:
                 step = cho_solve(cho_factor(hess, lower=True, check_finite=False), -grad, check_finite=False)
             except LinAlgError:
-                return w
+                return None
             dw = basis @ step
 
             # The energy's slope along the step, c0 + c1 t + Δw · force(w + t Δw), increasing in t.
@@ -211,7 +214,7 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
             z = z + t * step
             w = w + t * dw
             if not np.isfinite(w).all() or np.abs(w).max() > UNBOUNDED * start:
-                raise EquilibriumError("energy descent: the displacement grows without bound (no equilibrium)", history)
+                return None  # (no equilibrium, or a step lost in round-off: the semi-smooth steps decide)
             history.append(float(t * np.abs(dw).max()) / scale)
             if t * np.abs(dw).max() <= mu:
                 break
@@ -227,7 +230,7 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
                 p = np.where(act, k_t * (w_n - np.where(act, g, 0.0)), 0.0) if act.any() else np.zeros(op.m)
                 return np.where(chi, op.alpha * w_n + beta, 0.0), p, chi, act
         mu *= SMOOTH_FACTOR
-    return w
+    return None
 
 
 def descend(
@@ -256,12 +259,8 @@ def descend(
     for step in range(max_iter):
         if step == SMOOTH_AFTER:
             out = _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history)
-            if isinstance(out, tuple):
+            if out is not None:
                 return (*out, history)
-            # Go on from the smoothed point, with its net force r = F Λ⁻¹ Fᵀ (w − w_lin) (w = w_lin + H r on the span).
-            _, lam = op.basis()
-            w = out
-            r = basis @ ((basis.T @ (w - w_lin)) / lam)
         chi, act, f, p = _laws(op, w, beta, k_t, g, unilateral)
         a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
         b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
