@@ -55,6 +55,12 @@ CYCLE_TOL = 1e-6
 #: Translation stiffness of the active foundation, relative to the fully supported K_r π, below which
 #: the supported region no longer restrains a rigid translation (no unique equilibrium).
 SUPPORT_TOL = 1e-9
+#: Work of the active set's conjugate gradients, over all its sets, after which a static solve (an energy
+#: minimisation, default iteration limit) hands over to the energy descent: the larger of ACTIVE_SET_BUDGET
+#: descent steps (a (2N + 1)² Cholesky, k³/3 flops) and ACTIVE_SET_FLOOR flops (~0.1 s), at 5 M log2 M flops
+#: a product. On foundations 10^7-10^8 times the ring's bending the sets of ~800 of 1600 points keep changing
+#: and each takes ~1600 products (1/(1 − ρ) ~ 1e7): 100 iterations took 3 s (seed 11, #265).
+ACTIVE_SET_BUDGET, ACTIVE_SET_FLOOR = 40, 1e9
 #: Default iteration limits per method.
 DEFAULT_LIMITS = {"active-set": 100, "compensation": 10_000}
 
@@ -131,10 +137,11 @@ def solve_foundation(
         )  # fmt: skip
     else:
         chi = op.reduced(w_lin) if chi0 is None else np.ascontiguousarray(chi0, dtype=bool)
+        budget = _active_set_budget(op) if max_iter is None and energy.applies(op, beta) else np.inf
         status, f, chi, other, n = kernels.active_set(
             w_lin, beta_arr, chi, f, op.transfer, op.slope_spectrum, op.slope_kernel, op.m, op.alpha, op.gamma,
             op.u0, side, rtol, limit, op.contraction, op.gain, op.contraction > DIRECT_SOLVE_CONTRACTION,
-            op.symmetric, hist,
+            op.symmetric, budget, hist,
         )  # fmt: skip
     history = hist[: n + (status in (kernels.INNER_FAIL, kernels.UNSUPPORTED))].tolist()
     if status == kernels.OK:
@@ -150,6 +157,12 @@ def solve_foundation(
     if max_iter is not None or not energy.applies(op, beta):
         raise failure  # an explicit limit is the caller's; a damped step has no energy to descend
     return _descend(op, w_lin, float(beta_arr[0]), failure)
+
+
+def _active_set_budget(op: GridOperator) -> float:
+    """Conjugate-gradient products the active set may spend before the energy descent takes over."""
+    k = 2.0 * np.count_nonzero(op.transfer) - 1  # the descent's unknowns
+    return max(ACTIVE_SET_BUDGET * k**3 / 3, ACTIVE_SET_FLOOR) / (5 * op.m * np.log2(op.m))
 
 
 def _compensation_hopeless(op: GridOperator, rtol: float, limit: int) -> ConvergenceError | None:

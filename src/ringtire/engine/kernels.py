@@ -125,28 +125,28 @@ def _set_product(p, idx, slope_transfer, m):
 def _conjugate_gradients(idx, rhs, x, slope_transfer, m):
     """Solve (I − Ĥ_CC) x = rhs matrix-free (symmetric Ĥ); its condition number is at most 1/(1 − ρ).
 
-    Returns (status, x, relative residual): UNSUPPORTED when a curvature is not positive (the set does not
-    hold the ring).
+    Returns (status, x, relative residual, products): UNSUPPORTED when a curvature is not positive (the set
+    does not hold the ring); ``products`` counts the matrix-vector products (two FFTs each).
     """
     r = rhs - _set_product(x, idx, slope_transfer, m)
     p = r.copy()
     rr = r @ r
     norm = max(rhs @ rhs, 1e-300)
     stop = CG_RTOL**2 * norm
-    for _ in range(max(50, 2 * idx.size)):
+    for k in range(max(50, 2 * idx.size)):
         if rr <= stop:
-            return OK, x, np.sqrt(rr / norm)
+            return OK, x, np.sqrt(rr / norm), k + 1
         ap = _set_product(p, idx, slope_transfer, m)
         curvature = p @ ap
         if not curvature > 0:
-            return UNSUPPORTED, x, np.sqrt(rr / norm)
+            return UNSUPPORTED, x, np.sqrt(rr / norm), k + 2
         step = rr / curvature
         x = x + step * p
         r = r - step * ap
         rr_new = r @ r
         p = r + (rr_new / rr) * p
         rr = rr_new
-    return INNER_FAIL, x, np.sqrt(rr / norm)
+    return INNER_FAIL, x, np.sqrt(rr / norm), max(50, 2 * idx.size) + 1
 
 
 @njit(cache=True, inline="always")
@@ -228,13 +228,14 @@ def _lu_solve(a, b):
 def _direct_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, symmetric):
     """(I − Ĥ_CC) f_C = ((α + γ∂θ) w_lin + β)_C exactly (statics: ‖Ĥ‖ close to 1).
 
-    Returns (status, f, w, residual): the conjugate gradients' relative residual (inf where a factorisation
-    finds the set's matrix not positive definite, 0 for an exact solve).
+    Returns (status, f, w, residual, products): the conjugate gradients' relative residual (inf where a
+    factorisation finds the set's matrix not positive definite, 0 for an exact solve) and their products.
     """
     idx = np.flatnonzero(chi)
     rhs = gather(slope(w_lin, alpha, gamma, slope_spectrum, m), idx) + gather(beta, idx)
+    products = 0
     if symmetric and idx.size > DENSE_MAX_POINTS:
-        status, f_c, residual = _conjugate_gradients(idx, rhs, gather(f, idx), slope_spectrum * transfer, m)
+        status, f_c, residual, products = _conjugate_gradients(idx, rhs, gather(f, idx), slope_spectrum * transfer, m)
     elif symmetric:
         ok, f_c = _cholesky_solve(_set_matrix(idx, slope_kernel, m), rhs)
         status = OK if ok else UNSUPPORTED
@@ -245,12 +246,12 @@ def _direct_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, slope_kernel, 
         residual = 0.0 if status == OK else np.inf
     f = np.zeros(m)
     scatter(f, idx, f_c)
-    return status, f, w_lin + apply(f, transfer, m), residual
+    return status, f, w_lin + apply(f, transfer, m), residual, products
 
 
 @njit(cache=True)
 def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, u0, side, rtol,
-               limit, rho, gain, direct, symmetric, history):  # fmt: skip
+               limit, rho, gain, direct, symmetric, budget, history):  # fmt: skip
     """Semi-smooth Newton on the reduced set (docs/model.md §6.3): solve on a trial set C, update C from the
     sign of d = w + u0, until C repeats.
 
@@ -258,7 +259,8 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
     step, ρ = ‖Ĥ‖ small), stopped where the next iterate would change w by less than rtol · max|w|: the
     iterate is within ρ/(1 − ρ) ‖Δf‖₂ of the fixed point and its w within ‖H‖₂ times that.
     ``history`` (>= limit) receives the points switched per iteration and, where the solve on a set fails,
-    its residual in the entry of that iteration.
+    its residual in the entry of that iteration. ``budget`` bounds the conjugate gradients' products over all
+    sets (inf: none): past it the iteration stops with NO_CONVERGENCE (the caller's energy descent is cheaper).
 
     Returns (status, f, chi, new, iterations): on CYCLE, ``chi`` and ``new`` are the two sets that alternate.
     """
@@ -269,14 +271,18 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
     n_seen = 1
     scale = max(np.abs(w_lin).max(), abs(u0), 1e-300)
     tol = (rtol * scale * (1 - rho) / (rho * gain)) ** 2 if rho > 0 else np.inf
+    spent = 0.0
     for it in range(limit):
+        if spent > budget:
+            return NO_CONVERGENCE, f, chi, chi, it
         if not chi.any():
             f = np.zeros(m)
             w = w_lin.copy()
         elif direct:
-            status, f, w, residual = _direct_on_set(
+            status, f, w, residual, products = _direct_on_set(
                 w_lin, beta, chi, f, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, symmetric
             )
+            spent += products
             if status != OK:
                 history[it] = residual  # the set solve's relative residual
                 return status, f, chi, chi, it

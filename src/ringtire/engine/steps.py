@@ -141,7 +141,7 @@ def solve_set(w_lin, beta, chi, guess, fx, law, history):
         )  # fmt: skip
     return kernels.active_set(
         w_lin, beta, chi, guess, fx.transfer, fx.slope_spectrum, fx.slope_kernel, m, law.alpha, law.gamma, law.u0,
-        law.side, law.rtol, law.limit, law.rho, law.gain, law.direct, law.symmetric, history,
+        law.side, law.rtol, law.limit, law.rho, law.gain, law.direct, law.symmetric, np.inf, history,
     )  # fmt: skip
 
 
