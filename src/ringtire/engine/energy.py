@@ -53,8 +53,8 @@ SMOOTH_START, SMOOTH_FACTOR, SMOOTH_END, SMOOTH_STEPS = 1e-2, 0.1, 1e-14, 12
 #: Smoothing width (relative) below which each stage tries the exact solve on the sets of its point.
 SMOOTH_POLISH = 1e-4
 #: Largest |d| (springs) or |w − g0| (tread) of a point whose state disagrees with the exact solve on the
-#: smoothed point's sets, relative to the deformation's scale, for that solve to be accepted: points at the
-#: threshold to ~1e-10 of the deflection carry forces ~1e-10 of the peak (the checks allow 1e-9 to 1e-6).
+#: smoothed point's sets, relative to max(|w|, |u0|) (and the deepest penetration, for the tread), for that
+#: solve to be accepted: such points carry forces ~1e-10 of the peak (the checks allow 1e-9 to 1e-6).
 POLISH_TOL = 1e-10
 #: Fractions of the removed springs restored in a step whose Hessian is not positive definite.
 RESTORE = (1e-9, 1e-6, 1e-3, 0.1, 0.5)
@@ -154,16 +154,22 @@ def _smooth_slope(t, op, w, dw, c0, c1, mu, k_t, g, unilateral, contact) -> floa
 
 
 def _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral):
-    """The Newton point on the sets of ``w``: (w_n, r_n, χ, I, χ_n, I_n, restored), χ_n and I_n the sets of w_n."""
+    """The Newton point on the sets of ``w``: (w_n, f, P, χ, I, χ_n, I_n, restored), χ_n and I_n the sets of w_n.
+
+    f and P are the sets' laws at the point's own w = F z, so that w_n = w_lin + H (f − P) exactly: the law
+    at w_n instead would differ by α (w_n − F z), which a contraction close to 1 amplifies (a 8 % error of
+    the state rebuilt from f and P on a foundation 8e7 times the ring's bending, seed 12, contact #40)."""
     basis, _ = op.basis()
     chi, act, _, _ = _laws(op, w, beta, k_t, g, unilateral)
     a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
     b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
     z, restored = _newton(op, a, b, z_lin)
-    r_n = a * (basis @ z) + b
-    w_n = w_lin + op.apply(r_n)
+    w_z = basis @ z
+    f = np.where(chi, op.alpha * w_z + beta, 0.0)
+    p = np.where(act, k_t * (w_z - np.where(act, g, 0.0)), 0.0) if act.any() else np.zeros(op.m)
+    w_n = w_lin + op.apply(f - p)
     chi_n, act_n, _, _ = _laws(op, w_n, beta, k_t, g, unilateral)
-    return w_n, r_n, chi, act, chi_n, act_n, restored
+    return w_n, f, p, chi, act, chi_n, act_n, restored
 
 
 def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
@@ -220,15 +226,17 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
                 break
         scale = max(start, float(np.abs(w).max()))
         if mu <= SMOOTH_POLISH * scale:
-            w_n, r_n, chi, act, chi_n, act_n, restored = _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral)
-            ref = max(scale, float(np.abs(w_n).max()), abs(op.u0))
+            w_n, f, p, chi, act, chi_n, act_n, restored = _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral)
+            # Relative to the checks' scales: max(|w|, |u0|) for the springs, and the deepest penetration too
+            # for the tread (not the window's gaps: a soft tread may leave the ring's w 1e-8 of the deflection).
+            ref = max(float(np.abs(w_n).max()), abs(op.u0))
+            depth = max(-float(np.min(g[contact])), 0.0) if contact.any() else 0.0
             off = np.zeros(op.m, dtype=bool)
             if unilateral:
                 off |= (chi_n != chi) & (np.abs(w_n + op.u0) > POLISH_TOL * ref)
-            off |= (act_n != act) & (np.abs(np.where(contact, w_n - g, 0.0)) > POLISH_TOL * ref)
+            off |= (act_n != act) & (np.abs(np.where(contact, w_n - g, 0.0)) > POLISH_TOL * max(ref, depth))
             if not restored and not off.any():
-                p = np.where(act, k_t * (w_n - np.where(act, g, 0.0)), 0.0) if act.any() else np.zeros(op.m)
-                return np.where(chi, op.alpha * w_n + beta, 0.0), p, chi, act
+                return f, p, chi, act
         mu *= SMOOTH_FACTOR
     return None
 
