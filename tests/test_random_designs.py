@@ -21,7 +21,7 @@ from ringtire.exceptions import ConvergenceError, EquilibriumError, ModelValidit
 #: Hub force against load resultant (static) or road force (contact), relative to the larger: the solvers'
 #: own check is 1e-8 of the total force, which bounds this for loads that do not cancel.
 BALANCE_RTOL = 1e-6
-#: Designs in the fast run (< 60 s) and behind the slow marker (1,500 in a one-off run; see MANY_GAP).
+#: Designs in the fast run (< 60 s) and behind the slow marker (1,500 in a one-off run: the figures below).
 FAST, SLOW = 40, 200
 #: Failures (numerical, not physical refusals) tolerated per design: the target is 99.9 % solved or refused.
 FAILURE_RATE = 1e-3
@@ -59,8 +59,9 @@ def _sample(generator, count: int, seed: int, contact: bool) -> dict[str, int]:
 #: Measured on 600 contact designs (seed 8, 2026-12-17): 576 solved, 24 refused with a reason, none failed (3, 0.5 %,
 #: before the lcp's one refinement step on its converged sets: rings on foundations of k_r <= 16 N/m/rad
 #: without k_theta, pre-compressed, that the foundation barely holds, ended ~1e-7 of the deflection off the gap
-#: checks); 5 took 1.6-3.1 s (collapsible and tensionless foundations 10^8 times the ring's bending at
-#: N = 149-186): the issue's "no solve over 1 s" is not met yet.
+#: checks); none over 1 s, the slowest 0.77 s (5 took 1.0-2.8 s, collapsible and tensionless foundations 10^7-10^8
+#: times the ring's bending at N = 149-186, before the lcp handed sets that keep swinging to the energy descent
+#: and the descent followed a smoothing path). Seed 12: 588 solved, 12 refused, none failed, the slowest 0.48 s.
 
 
 @pytest.mark.parametrize("contact", [False, True], ids=["static", "contact"])
@@ -69,22 +70,17 @@ def test_random_designs_solve_or_refuse_with_a_reason(contact):
     assert counts["failed"] == 0, counts
 
 
-#: Measured on 1,500 designs (seed 7, 2026-12-17, with the bilinear law drawn too): static 1,493 solved, 4 refused
-#: with a reason, 3 failed (0.2 %: foundations 10^7-10^9 times stiffer than the ring's bending, k_r R³/(E_θ I),
-#: where the active set wanders between sets of 100 and 540 collapsed points and the energy descent stalls at a
-#: relative residual of 1e-7..1e-4), and 8 took over 1 s (re-measured on an idle machine; 14 under load; was 40
-#: failed, 2.7 %, before the static solver ran its dense fallbacks on one BLAS thread). The target of the issue
-#: (99.9 %, none over 1 s) is not met yet.
-MANY_GAP = pytest.mark.xfail(
-    reason="random designs: the 99.9 % target is open for statics (on larger samples 0.2 % of static designs, "
-    "foundations 10^7-10^9 times the ring's bending where the active set wanders and the energy descent stalls, "
-    "still fail; some static and contact solves take over 1 s)",
-    strict=False,
-)
+#: Measured on 1,500 designs (seed 7, 2026-12-17, with the bilinear law drawn too): static 1,496 solved, 4 refused
+#: with a reason (displacements beyond 1e4 ring radii), none failed, none over 1 s (the slowest 0.52 s). Before the
+#: energy descent's smoothing path 3 failed (0.2 %: foundations 10^7-10^9 times stiffer than the ring's bending,
+#: k_r R³/(E_θ I), where much of the ring sits at the threshold with the series' ripple, the active set wandered
+#: between sets of 100 and 540 collapsed points and the semi-smooth descent crawled to a relative residual of
+#: 1e-7..1e-4) and 8 took over 1 s; was 40 failed, 2.7 %, before the static solver ran its dense fallbacks on one
+#: BLAS thread. Seed 11: 1,498 solved, 2 refused, none failed, the slowest 0.78 s (was 2 failed, 4 over 1 s).
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("contact", [pytest.param(False, marks=MANY_GAP), True], ids=["static", "contact"])
+@pytest.mark.parametrize("contact", [False, True], ids=["static", "contact"])
 def test_many_random_designs(contact):
     counts = _sample(random_contact if contact else random_static, SLOW, 7 + contact, contact)
     assert counts["failed"] <= FAILURE_RATE * SLOW, counts
