@@ -59,9 +59,10 @@ def _sample(generator, count: int, seed: int, contact: bool) -> dict[str, int]:
 #: Measured on 600 contact designs (seed 8, 2026-12-17): 576 solved, 24 refused with a reason, none failed (3, 0.5 %,
 #: before the lcp's one refinement step on its converged sets: rings on foundations of k_r <= 16 N/m/rad
 #: without k_theta, pre-compressed, that the foundation barely holds, ended ~1e-7 of the deflection off the gap
-#: checks); none over 1 s, the slowest 0.77 s (5 took 1.0-2.8 s, collapsible and tensionless foundations 10^7-10^8
-#: times the ring's bending at N = 149-186, before the lcp handed sets that keep swinging to the energy descent
-#: and the descent followed a smoothing path). Seed 12: 588 solved, 12 refused, none failed, the slowest 0.48 s.
+#: checks); none over 1 s, the slowest 0.44 s (0.77 s while the hand-over to the descent waited for the 5th set
+#: update; 5 took 1.0-2.8 s, collapsible and tensionless foundations 10^7-10^8 times the ring's bending at
+#: N = 149-186, before the lcp handed sets that keep swinging to the energy descent and the descent followed a
+#: smoothing path). Seed 12: 588 solved, 12 refused, none failed, the slowest 0.44 s.
 
 
 @pytest.mark.parametrize("contact", [False, True], ids=["static", "contact"])

@@ -31,12 +31,14 @@ from .foundation import CYCLE_TOL, off_threshold, solve_foundation, threshold_sy
 from .operator import GridOperator
 
 #: Set updates of the joint active set after which a static problem goes to the energy descent, or earlier, from
-#: DESCENT_MIN updates on, once the set factorisations, Σ (|C| + |I|)³, exceed DESCENT_BUDGET descent steps (k³,
-#: k = 2N + 1 its unknowns) and DESCENT_FLOOR (~40 ms of factorisations): on a foundation 10^6-10^8 times the
-#: ring's bending the sets swing by hundreds of points an update, each a new factorisation of up to ~1000 points
-#: (~40 ms), where a descent step costs one k × k Cholesky. Of 600 random contact designs (seed 8) ~90 % end
-#: within 10 updates.
-DESCENT_AFTER, DESCENT_MIN, DESCENT_BUDGET, DESCENT_FLOOR = 20, 5, 40, 1e9
+#: DESCENT_MIN updates on, once the set factorisations, Σ (|C| + |I|)³ with the next update's, would exceed
+#: DESCENT_BUDGET descent steps (k³, k = 2N + 1 its unknowns) and DESCENT_FLOOR (~40 ms of factorisations): on a
+#: foundation 10^6-10^8 times the ring's bending the sets swing by hundreds of points an update, each a new
+#: factorisation of up to ~1000 points with its Schur solves (~40-90 ms), where a descent step costs one k × k
+#: Cholesky. Of 600 random contact designs (seed 8) ~90 % end within 10 updates, none of them near the floor;
+#: from the first update (DESCENT_MIN = 0, not 5) the slowest of seeds 8 and 12 took 0.44 s instead of 0.69 s and
+#: the 13 slowest 3.5 s of CPU instead of 5.7 s, with the same outcomes.
+DESCENT_AFTER, DESCENT_MIN, DESCENT_BUDGET, DESCENT_FLOOR = 20, 0, 40, 1e9
 #: Newton steps of that early descent: where it fails (a ring whose translation the foundation barely
 #: restrains, too ill-conditioned for the displacement form), the set updates go on after ~0.1 s, not 1 s.
 EARLY_DESCENT_LIMIT = 50
@@ -172,6 +174,7 @@ def lcp(
     step_cost = (2.0 * np.count_nonzero(pb.op.transfer) - 1) ** 3  # a descent step's Cholesky
     spent, early = 0.0, descent
     for it in range(max_iter):
+        spent += float(np.count_nonzero(chi) * pb.unilateral + np.count_nonzero(act)) ** 3  # with this update's
         if early and (
             it == DESCENT_AFTER or (it >= DESCENT_MIN and spent > max(DESCENT_BUDGET * step_cost, DESCENT_FLOOR))
         ):
@@ -180,7 +183,6 @@ def lcp(
                 return _descend(pb, window, list(history), EARLY_DESCENT_LIMIT)
             except ConvergenceError:  # (EquilibriumError included: the set updates have the last word)
                 pass
-        spent += float(np.count_nonzero(chi) * pb.unilateral + np.count_nonzero(act)) ** 3
         try:
             f, p = solve_sets(pb, chi, np.flatnonzero(act))
         except EquilibriumError:
