@@ -59,10 +59,10 @@ def _sample(generator, count: int, seed: int, contact: bool) -> dict[str, int]:
 #: Measured on 600 contact designs (seed 8, 2026-12-17): 576 solved, 24 refused with a reason, none failed (3, 0.5 %,
 #: before the lcp's one refinement step on its converged sets: rings on foundations of k_r <= 16 N/m/rad
 #: without k_theta, pre-compressed, that the foundation barely holds, ended ~1e-7 of the deflection off the gap
-#: checks); none over 1 s, the slowest 0.44 s (0.77 s while the hand-over to the descent waited for the 5th set
+#: checks); none over 1 s, the slowest 0.37-0.51 s over runs (0.77 s while the hand-over to the descent waited for the 5th set
 #: update; 5 took 1.0-2.8 s, collapsible and tensionless foundations 10^7-10^8 times the ring's bending at
 #: N = 149-186, before the lcp handed sets that keep swinging to the energy descent and the descent followed a
-#: smoothing path). Seed 12: 588 solved, 12 refused, none failed, the slowest 0.44 s.
+#: smoothing path). Seed 12: 588 solved, 12 refused, none failed, the slowest 0.44-0.63 s.
 
 
 @pytest.mark.parametrize("contact", [False, True], ids=["static", "contact"])
@@ -72,12 +72,12 @@ def test_random_designs_solve_or_refuse_with_a_reason(contact):
 
 
 #: Measured on 1,500 designs (seed 7, 2026-12-17, with the bilinear law drawn too): static 1,496 solved, 4 refused
-#: with a reason (displacements beyond 1e4 ring radii), none failed, none over 1 s (the slowest 0.52 s). Before the
+#: with a reason (displacements beyond 1e4 ring radii), none failed, none over 1 s (the slowest 0.43-0.54 s over runs). Before the
 #: energy descent's smoothing path 3 failed (0.2 %: foundations 10^7-10^9 times stiffer than the ring's bending,
 #: k_r R³/(E_θ I), where much of the ring sits at the threshold with the series' ripple, the active set wandered
 #: between sets of 100 and 540 collapsed points and the semi-smooth descent crawled to a relative residual of
 #: 1e-7..1e-4) and 8 took over 1 s; was 40 failed, 2.7 %, before the static solver ran its dense fallbacks on one
-#: BLAS thread. Seed 11: 1,498 solved, 2 refused, none failed, the slowest 0.78 s (was 2 failed, 4 over 1 s).
+#: BLAS thread. Seed 11: 1,498 solved, 2 refused, none failed, the slowest 0.52-0.65 s (was 2 failed, 4 over 1 s).
 
 
 @pytest.mark.slow

@@ -26,6 +26,9 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import partial
+
 import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import LinAlgError, cho_factor, cho_solve
@@ -58,6 +61,9 @@ SMOOTH_POLISH = 1e-4
 POLISH_TOL = 1e-10
 #: Fractions of the removed springs restored in a step whose Hessian is not positive definite.
 RESTORE = (1e-9, 1e-6, 1e-3, 0.1, 0.5)
+#: The line searches' root: a slope within ROOT_RTOL of its larger end is zero, a bracket of ROOT_RTOL in t is the root;
+#: at most ROOT_STEPS evaluations.
+ROOT_RTOL, ROOT_STEPS = 1e-12, 60
 #: Displacement, relative to the start's scale, beyond which the energy is taken as unbounded (no equilibrium).
 UNBOUNDED = 1e8
 
@@ -116,16 +122,38 @@ def _line_search(w, r, dw, dr, op, beta, k_t, g, unilateral) -> float:
     s1 = _slope(w, r, dw, dr, 1.0, *args)
     if s1 <= 0:
         return 1.0
-    lo, hi, s_lo, s_hi = 0.0, 1.0, _slope(w, r, dw, dr, 0.0, *args), s1
-    if s_lo >= 0:
+    s0 = _slope(w, r, dw, dr, 0.0, *args)
+    if s0 >= 0:
         return 1.0  # no descent left along the step: a stationary point (the residual decides)
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        s = _slope(w, r, dw, dr, mid, *args)
-        if s <= 0:
-            lo, s_lo = mid, s
+    return _increasing_root(lambda t: _slope(w, r, dw, dr, t, *args), s0, s1)
+
+
+def _increasing_root(slope: Callable[[float], float], s0: float, s1: float) -> float:
+    """The root in (0, 1) of a nondecreasing slope with slope(0) = s0 < 0 < s1 = slope(1), by false position
+    with the Illinois weights (on a piecewise linear slope it lands on the root once its bracket is one piece:
+    2-8 evaluations against the 60 a bisection to round-off takes). Ends at round-off of the slope or of t, and
+    returns the root of the chord of the final bracket."""
+    lo, hi, s_lo, s_hi = 0.0, 1.0, s0, s1
+    w_lo, w_hi = s0, s1  # the weighted ends that pick the next point
+    small = ROOT_RTOL * max(-s0, s1)
+    last = 0
+    for _ in range(ROOT_STEPS):
+        t = lo + (hi - lo) * (-w_lo) / (w_hi - w_lo)
+        if not lo < t < hi:
+            t = 0.5 * (lo + hi)
+        s = slope(t)
+        if abs(s) <= small:
+            return t
+        if s < 0:
+            lo, s_lo, w_lo = t, s, s
+            w_hi = 0.5 * w_hi if last < 0 else s_hi
+            last = -1
         else:
-            hi, s_hi = mid, s
+            hi, s_hi, w_hi = t, s, s
+            w_lo = 0.5 * w_lo if last > 0 else s_lo
+            last = 1
+        if hi - lo <= ROOT_RTOL:
+            break
     return lo + (hi - lo) * (-s_lo) / (s_hi - s_lo)  # linear on the last piece
 
 
@@ -151,6 +179,10 @@ def _smooth_terms(op, w, mu, k_t, g, unilateral, contact):
 def _smooth_slope(t, op, w, dw, c0, c1, mu, k_t, g, unilateral, contact) -> float:
     """The smoothed energy's slope at w + t Δw along a step: c0 + c1 t from the quadratic part, and the laws'."""
     return c0 + c1 * t + float(dw @ _smooth_terms(op, w + t * dw, mu, k_t, g, unilateral, contact)[0])
+
+
+def _smooth_slope_at(args: tuple, t: float) -> float:
+    return _smooth_slope(t, *args)
 
 
 def _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral):
@@ -211,12 +243,10 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
             # The energy's slope along the step, c0 + c1 t + Δw · force(w + t Δw), increasing in t.
             args = (op, w, dw, step @ (stiff * z - lin), step @ (stiff * step), mu, k_t, g, unilateral, contact)
             t = 1.0
-            if _smooth_slope(1.0, *args) > 0:
-                lo, hi = 0.0, 1.0
-                for _ in range(40):
-                    t = 0.5 * (lo + hi)
-                    lo, hi = (t, hi) if _smooth_slope(t, *args) <= 0 else (lo, t)
-                t = lo if lo > 0 else hi
+            s1 = _smooth_slope(1.0, *args)
+            if s1 > 0:
+                s0 = _smooth_slope(0.0, *args)
+                t = _increasing_root(partial(_smooth_slope_at, args), s0, s1) if s0 < 0 else 0.0  # no descent
             z = z + t * step
             w = w + t * dw
             if not np.isfinite(w).all() or np.abs(w).max() > UNBOUNDED * start:

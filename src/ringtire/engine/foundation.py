@@ -57,10 +57,18 @@ CYCLE_TOL = 1e-6
 SUPPORT_TOL = 1e-9
 #: Work of the active set's conjugate gradients, over all its sets, after which a static solve (an energy
 #: minimisation, default iteration limit) hands over to the energy descent: the larger of ACTIVE_SET_BUDGET
-#: descent steps (a (2N + 1)² Cholesky, k³/3 flops) and ACTIVE_SET_FLOOR flops (~0.1 s), at 5 M log2 M flops
-#: a product. On foundations 10^7-10^8 times the ring's bending the sets of ~800 of 1600 points keep changing
-#: and each takes ~1600 products (1/(1 − ρ) ~ 1e7): 100 iterations took 3 s (seed 11, #265).
-ACTIVE_SET_BUDGET, ACTIVE_SET_FLOOR = 40, 1e9
+#: descent steps (a (2N + 1)² Cholesky, k³/3 flops) and ACTIVE_SET_FLOOR flops, at 5 M log2 M flops a product
+#: (~2 Gflop/s measured: 2e8 is ~0.1 s). On foundations 10^7-10^8 times the ring's bending the sets of ~800 of
+#: 1600 points keep changing and each takes ~1600 products (1/(1 − ρ) ~ 1e7): 100 iterations took 3 s (seed 11,
+#: #265). A floor of 1e9 spent up to 0.5 s there; 2e8 took the 7 slowest such designs of seeds 7 and 11 from
+#: 0.48 to 0.40 s at the most.
+ACTIVE_SET_BUDGET, ACTIVE_SET_FLOOR = 40, 2e8
+#: Iterations over which a static compensation iteration (an energy minimisation, default limit) measures the
+#: decay of its change, to hand over to the energy descent as soon as that decay cannot reach rtol within the
+#: limit (:func:`ringtire.engine.kernels.compensation`). A foundation 10^7-10^8 times the ring's bending has
+#: ρ = 1 to round-off; its changes decayed like 1/iteration and were 1e-4..1e-9 short of rtol after the 10,000
+#: iterations (0.2-0.35 s; 6 of 3,000 random static designs, seeds 7 and 11).
+COMPENSATION_WINDOW = 500
 #: Default iteration limits per method.
 DEFAULT_LIMITS = {"active-set": 100, "compensation": 10_000}
 
@@ -131,9 +139,10 @@ def solve_foundation(
     if hopeless is not None and max_iter is None and energy.applies(op, beta):
         return _descend(op, w_lin, float(beta_arr[0]), hopeless)  # its iterations could not reach rtol
     if method == "compensation":
+        window = COMPENSATION_WINDOW if max_iter is None and energy.applies(op, beta) else 0
         status, f, chi, other, n = kernels.compensation(
             w_lin, beta_arr, f, op.transfer, op.slope_spectrum, op.m, op.alpha, op.gamma, op.u0, side, rtol,
-            limit, hist,
+            limit, window, hist,
         )  # fmt: skip
     else:
         chi = op.reduced(w_lin) if chi0 is None else np.ascontiguousarray(chi0, dtype=bool)

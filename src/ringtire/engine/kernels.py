@@ -308,10 +308,13 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
 
 
 @njit(cache=True)
-def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0, side, rtol, limit, history):
+def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0, side, rtol, limit, window, history):
     """The thesis's compensation iteration, Eqs. (2.21)-(2.27): f ← χ(w)((α + γ∂θ) w + β), w ← w_lin + H f.
 
     ``history`` (>= limit) receives the largest change of w relative to max|w| per iteration.
+    ``window`` > 0: every ``window`` iterations from the second window on, the change's decay over the last
+    window predicts the iterations left to rtol; when that exceeds ``limit`` (or the change stopped
+    decreasing) the iteration ends at once with NO_CONVERGENCE (a caller with a fallback; 0 never predicts).
     Returns (status, f, chi, other, iterations): on CYCLE (two sets alternate), ``chi`` and ``other``.
     """
     f = f0.copy()
@@ -331,6 +334,10 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
         chi_old = chi
         if change <= rtol:
             return OK, f, reduced_set(side, w + u0, max(np.abs(w).max(), abs(u0))), chi_old, it + 1
+        if window > 0 and it >= 2 * window and it % window == 0:
+            past = history[it - window]
+            if not change < past or it + window * np.log(rtol / change) / np.log(change / past) > limit:
+                return NO_CONVERGENCE, f, chi_old, chi_old, it + 1
     return NO_CONVERGENCE, f, chi_old, chi_old, limit
 
 

@@ -137,7 +137,7 @@ def solve_set(w_lin, beta, chi, guess, fx, law, history):
     if law.compensation:
         return kernels.compensation(
             w_lin, beta, guess, fx.transfer, fx.slope_spectrum, m, law.alpha, law.gamma, law.u0, law.side,
-            law.rtol, law.limit, history,
+            law.rtol, law.limit, 0, history,
         )  # fmt: skip
     return kernels.active_set(
         w_lin, beta, chi, guess, fx.transfer, fx.slope_spectrum, fx.slope_kernel, m, law.alpha, law.gamma, law.u0,
