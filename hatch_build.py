@@ -43,7 +43,10 @@ def _installed_elsewhere(name: str) -> str | None:
 def _mismatch() -> str | None:
     """Why a cache compiled here would not be loaded by the user's installation, else None."""
     for name in COMPILED_AGAINST:
-        here = metadata.version(name)
+        try:
+            here = metadata.version(name)
+        except metadata.PackageNotFoundError:  # --no-build-isolation before the dependencies are installed
+            return f"{name} is not installed where the build runs"
         there = _installed_elsewhere(name)
         if there is not None and there != here:
             return f"{name} {there} is installed, the build environment has {here}"

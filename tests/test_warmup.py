@@ -120,6 +120,23 @@ def test_the_build_hook_skips_where_the_installed_numba_differs(tmp_path, monkey
     assert calls == [] and messages[-1].startswith("warning: ringtire: kernels not compiled at install (numba 0.0.1")
 
 
+def test_the_build_hook_skips_where_numba_is_missing(tmp_path, monkeypatch):
+    """A build without isolation, before the dependencies are installed: no numba to compile with."""
+    calls = []
+    hatch_build, hook, messages = _hook(tmp_path, monkeypatch, calls)
+    monkeypatch.delenv("RINGTIRE_NO_PRECOMPILE", raising=False)
+    real = hatch_build.metadata.version
+
+    def version(name):
+        if name == "numba":
+            raise hatch_build.metadata.PackageNotFoundError(name)
+        return real(name)
+
+    monkeypatch.setattr(hatch_build.metadata, "version", version)
+    hook.initialize("editable", {})
+    assert calls == [] and "numba is not installed where the build runs" in messages[-1]
+
+
 def test_a_failed_compilation_does_not_fail_the_install(tmp_path, monkeypatch):
     calls = []
     hatch_build, hook, messages = _hook(tmp_path, monkeypatch, calls)
