@@ -92,8 +92,7 @@ def compile_newmark() -> None:
 def compile_all() -> None:
     """Compile every kernel into numba's cache, on two cores where there are two: the rolling and Newmark steps
     (:data:`JOBS`, about 40 % of the CPU) in a second process while this one runs :func:`compile_solvers`."""
-    second = [] if len(os.sched_getaffinity(0)) < 2 else ["rolling", "newmark"]
-    background = Background(_spawn(*second)) if second else Background(None)
+    background = Background(_spawn("rolling", "newmark") if len(os.sched_getaffinity(0)) >= 2 else None)
     compile_solvers()
     background.wait()
     for name in ("rolling", "newmark"):

@@ -27,7 +27,6 @@ References
 from __future__ import annotations
 
 from collections.abc import Callable
-from functools import partial
 
 import numpy as np
 from numpy.typing import NDArray
@@ -82,6 +81,13 @@ def _laws(op: GridOperator, w: NDArray[np.float64], beta: float, k_t: float, g: 
     act = w - g > 0  # g = inf off the window
     p = np.where(act, k_t * (w - g), 0.0) if act.any() else np.zeros(op.m)
     return chi, act, f, p
+
+
+def _set_coefficients(op: GridOperator, chi, act, beta: float, k_t: float, g):
+    """(a, b) of the linear laws r = a w + b on the sets χ (springs) and I (tread)."""
+    a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
+    b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
+    return a, b
 
 
 def _newton(op: GridOperator, a: NDArray[np.float64], b: NDArray[np.float64], z_lin: NDArray[np.float64]):
@@ -181,10 +187,6 @@ def _smooth_slope(t, op, w, dw, c0, c1, mu, k_t, g, unilateral, contact) -> floa
     return c0 + c1 * t + float(dw @ _smooth_terms(op, w + t * dw, mu, k_t, g, unilateral, contact)[0])
 
 
-def _smooth_slope_at(args: tuple, t: float) -> float:
-    return _smooth_slope(t, *args)
-
-
 def _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral):
     """The Newton point on the sets of ``w``: (w_n, f, P, χ, I, χ_n, I_n, restored), χ_n and I_n the sets of w_n.
 
@@ -193,8 +195,7 @@ def _exact_on_sets(op, w, w_lin, z_lin, beta, k_t, g, unilateral):
     the state rebuilt from f and P on a foundation 8e7 times the ring's bending, seed 12, contact #40)."""
     basis, _ = op.basis()
     chi, act, _, _ = _laws(op, w, beta, k_t, g, unilateral)
-    a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
-    b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
+    a, b = _set_coefficients(op, chi, act, beta, k_t, g)
     z, restored = _newton(op, a, b, z_lin)
     w_z = basis @ z
     f = np.where(chi, op.alpha * w_z + beta, 0.0)
@@ -246,7 +247,7 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
             s1 = _smooth_slope(1.0, *args)
             if s1 > 0:
                 s0 = _smooth_slope(0.0, *args)
-                t = _increasing_root(partial(_smooth_slope_at, args), s0, s1) if s0 < 0 else 0.0  # no descent
+                t = _increasing_root(lambda u, a=args: _smooth_slope(u, *a), s0, s1) if s0 < 0 else 0.0  # no descent
             z = z + t * step
             w = w + t * dw
             if not np.isfinite(w).all() or np.abs(w).max() > UNBOUNDED * start:
@@ -300,8 +301,7 @@ def descend(
             if out is not None:
                 return (*out, history)
         chi, act, f, p = _laws(op, w, beta, k_t, g, unilateral)
-        a = np.where(chi, op.alpha, 0.0) - (np.where(act, k_t, 0.0) if act.any() else 0.0)
-        b = np.where(chi, beta, 0.0) + (np.where(act, k_t * np.where(act, g, 0.0), 0.0) if act.any() else 0.0)
+        a, b = _set_coefficients(op, chi, act, beta, k_t, g)
         z, restored = _newton(op, a, b, z_lin)
         w_n = basis @ z
         r_n = a * w_n + b

@@ -136,17 +136,19 @@ def solve_foundation(
     hist = np.zeros(limit + 1)
     side = float(op.law.side)
     hopeless = _compensation_hopeless(op, rtol, limit) if method == "compensation" else None
-    if hopeless is not None and max_iter is None and energy.applies(op, beta):
+    # A static solve on the default limit has the energy descent to fall back on: its set methods may stop early.
+    fallback = max_iter is None and energy.applies(op, beta)
+    if hopeless is not None and fallback:
         return _descend(op, w_lin, float(beta_arr[0]), hopeless)  # its iterations could not reach rtol
     if method == "compensation":
-        window = COMPENSATION_WINDOW if max_iter is None and energy.applies(op, beta) else 0
+        window = COMPENSATION_WINDOW if fallback else 0
         status, f, chi, other, n = kernels.compensation(
             w_lin, beta_arr, f, op.transfer, op.slope_spectrum, op.m, op.alpha, op.gamma, op.u0, side, rtol,
             limit, window, hist,
         )  # fmt: skip
     else:
         chi = op.reduced(w_lin) if chi0 is None else np.ascontiguousarray(chi0, dtype=bool)
-        budget = _active_set_budget(op) if max_iter is None and energy.applies(op, beta) else np.inf
+        budget = _active_set_budget(op) if fallback else np.inf
         status, f, chi, other, n = kernels.active_set(
             w_lin, beta_arr, chi, f, op.transfer, op.slope_spectrum, op.slope_kernel, op.m, op.alpha, op.gamma,
             op.u0, side, rtol, limit, op.contraction, op.gain, op.contraction > DIRECT_SOLVE_CONTRACTION,
@@ -163,7 +165,7 @@ def solve_foundation(
             failure = exc
     else:
         failure = _failure(method, status, int(np.count_nonzero(chi)), op.m, limit, rtol, history)
-    if max_iter is not None or not energy.applies(op, beta):
+    if not fallback:
         raise failure  # an explicit limit is the caller's; a damped step has no energy to descend
     return _descend(op, w_lin, float(beta_arr[0]), failure)
 
