@@ -13,7 +13,8 @@ import pytest
 
 import ringtire as rt
 from ringtire.contact import solve_contact
-from ringtire.engine.operator import static_operator
+from ringtire.engine.laws import law_named
+from ringtire.engine.operator import GridOperator, static_operator
 from ringtire.exceptions import ModelValidityWarning
 from ringtire.params import Tread
 
@@ -32,6 +33,16 @@ def test_the_hessian_from_one_fft_is_the_dense_product():
         d = np.random.default_rng(n_max).standard_normal(m) * (np.arange(m) % 3 != 0)
         dense = basis.T @ (d[:, None] * basis)
         np.testing.assert_allclose(op.gram(d), dense, rtol=0, atol=1e-13 * np.abs(dense).max())
+        assert op.unknowns == basis.shape[1] == 2 * n_max + 1  # the budgets' count, without the columns
+
+
+def test_the_count_of_unknowns_skips_the_harmonics_the_operator_does_not_carry():
+    transfer = np.zeros(33, dtype=complex)
+    transfer[[0, 3, 4]] = 1e-6
+    op = GridOperator(transfer=transfer, alpha=1e5, law=law_named("collapsible"), u0=0.0)
+    assert op.unknowns == op.columns()[0].size == 5  # cos 0; cos, sin 3; cos, sin 4
+    transfer[0] = 0.0  # no mean term (a free ring's n = 0): two columns a harmonic
+    assert GridOperator(transfer=transfer, alpha=1e5, law=law_named("collapsible"), u0=0.0).unknowns == 4
 
 
 #: Static designs (seed 7 #369, #702, seed 11 #503): a foundation 10^8 times the ring's bending, the ring held at

@@ -171,7 +171,7 @@ def lcp(
     history: list[float] = []
     seen: set[bytes] = set()
     descent = energy.applies(pb.op, pb.beta)
-    step_cost = float(pb.op.columns()[0].size) ** 3 if descent else 0.0  # a descent step's Cholesky
+    step_cost = float(pb.op.unknowns) ** 3 if descent else 0.0  # a descent step's Cholesky
     spent, early = 0.0, descent
     for it in range(max_iter):
         spent += float(np.count_nonzero(chi) * pb.unilateral + np.count_nonzero(act)) ** 3  # with this update's

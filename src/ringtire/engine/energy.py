@@ -324,7 +324,7 @@ def descend(
     smoothed path of :func:`_smoothed`, the step's max|Δw| relative to the deformation's scale).
     """
     m = op.m
-    k = op.columns()[0].size
+    k = op.unknowns
     check_memory(8 * (m * k + 3 * k * k), f"harmonics = {op.harmonics}", "the energy descent's basis and Hessian")
     history = [] if history is None else history
     g = np.full(m, np.inf) if g is None else np.where(np.isfinite(g), g, np.inf)

@@ -174,7 +174,7 @@ def solve_foundation(
 
 def _active_set_budget(op: GridOperator) -> float:
     """Conjugate-gradient products the active set may spend before the energy descent takes over."""
-    k = float(op.columns()[0].size)  # the descent's unknowns
+    k = float(op.unknowns)  # the descent's unknowns
     return max(ACTIVE_SET_BUDGET * k**3 / 3, ACTIVE_SET_FLOOR) / (PRODUCT_FLOPS * op.m * np.log2(op.m))
 
 

@@ -90,9 +90,8 @@ class GridOperator:
         self.transfer = np.ascontiguousarray(self.transfer, dtype=np.complex128)
         self.m = 2 * (self.transfer.size - 1)
         sp = _spectra(self.transfer, self.alpha, self.gamma)
-        self.slope_spectrum, self.slope_transfer, self.kernel, self.slope_kernel = sp[:4]
-        self.gain, self.contraction, self.symmetric = sp[4:]
-        self.derivative_spectrum = 1j * _wave_numbers(self.transfer.size)
+        self.slope_spectrum, self.kernel, self.slope_kernel = sp[:3]
+        self.gain, self.contraction, self.symmetric = sp[3:]
         self._doubled: dict[bool, NDArray[np.float64]] = {}
 
     @property
@@ -108,10 +107,6 @@ class GridOperator:
     def apply(self, f: NDArray[np.float64]) -> NDArray[np.float64]:
         """H f on the grid."""
         return np.fft.irfft(np.fft.rfft(f) * self.transfer, self.m)
-
-    def derivative(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
-        """∂w/∂θ on the grid (spectral)."""
-        return np.fft.irfft(np.fft.rfft(w) * self.derivative_spectrum, self.m)
 
     def slope(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
         """(α + γ∂θ) w on the grid."""
@@ -184,6 +179,13 @@ class GridOperator:
 
         return kernels.gram(np.ascontiguousarray(d, dtype=float), *self.columns())
 
+    @property
+    def unknowns(self) -> int:
+        """k, the number of :meth:`columns` (the energy descent's unknowns), counted without building them: a
+        cosine and a sine per carried harmonic, the cosine alone for n = 0 (a solver's work budget asks for it)."""
+        carried = self.transfer.real[: self.m // 2] > 0
+        return 2 * int(np.count_nonzero(carried)) - int(carried[0])
+
     def columns(self) -> tuple[NDArray[np.int64], NDArray[np.bool_], NDArray[np.float64]]:
         """The k columns of :meth:`basis`: each one's harmonic n, whether it is the sine (else the cosine) and
         its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns. Cached; only for
@@ -211,17 +213,20 @@ class GridOperator:
 def _spectra(transfer: NDArray[np.complex128], alpha: float, gamma: float) -> tuple[Any, ...]:
     """The grid operator's spectra from its rfft-domain transfer function (length m/2 + 1).
 
-    Returns (slope spectrum α + iγk, slope transfer, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖,
-    symmetric): h and ĥ are the first columns of the circulants H and Ĥ = (α + γ∂θ)H, H[i, j] = h[(i − j) mod m].
+    Returns (slope spectrum α + iγk, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖, symmetric): h and ĥ
+    are the first columns of the circulants H and Ĥ = (α + γ∂θ)H, H[i, j] = h[(i − j) mod m]. Without γ (every
+    static and Newmark operator) ĥ = α h and ‖Ĥ‖ = |α| ‖H‖: one transform and one norm, not two.
     """
     m = 2 * (transfer.size - 1)
+    kernel = np.fft.irfft(transfer, m)
+    gain = float(np.abs(transfer).max())
+    if gamma == 0:
+        slope_spectrum = np.full(transfer.size, complex(alpha))
+        return slope_spectrum, kernel, alpha * kernel, gain, abs(alpha) * gain, not bool(np.any(transfer.imag))
     slope_spectrum = alpha + 1j * gamma * _wave_numbers(transfer.size)
     slope_transfer = slope_spectrum * transfer
-    kernel = np.fft.irfft(transfer, m)
-    slope_kernel = alpha * kernel if gamma == 0 else np.fft.irfft(slope_transfer, m)
-    symmetric = gamma == 0 and not np.any(transfer.imag)
-    gain, contraction = float(np.abs(transfer).max()), float(np.abs(slope_transfer).max())
-    return slope_spectrum, slope_transfer, kernel, slope_kernel, gain, contraction, bool(symmetric)
+    slope_kernel = np.fft.irfft(slope_transfer, m)
+    return slope_spectrum, kernel, slope_kernel, gain, float(np.abs(slope_transfer).max()), False
 
 
 @lru_cache(maxsize=64)
