@@ -241,11 +241,12 @@ def _load_search(tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], 
     Each solve starts from the last one's contact and collapsed sets, through the contact driver's warm-start
     hook (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
     """
-    kw = {**kw, "_warm": {}}
+    warm: dict[str, Any] = {}
+    kw = {**kw, "_warm": warm}
     r_t = tire.outer_radius
     return deflection_for_load(
         lambda delta: _steady_contact(tire, delta, rotation_at(delta), kw),
-        load, touch=0.0, limit=r_t, scale=r_t, guess=guess, rtol=LOAD_RTOL,
+        load, touch=0.0, limit=r_t, scale=r_t, guess=guess, rtol=LOAD_RTOL, slope=lambda _res: warm.get("slope"),
     )  # fmt: skip
 
 

@@ -15,6 +15,10 @@ from ringtire.roads import Flat
 
 #: A power law is the search's own model: it must land in a handful of solves (a secant on log F, log x).
 FEW_SOLVES = 8
+#: With the slope of each solution (a contact on its sets): the first trial, the power law's step with the
+#: local exponent, and Newton's on the sets' linear piece (the demo tire took 6, 5, 5, 7 solves by secants
+#: on the loads below, 3, 3, 3, 4 with the slope; measured 2026-12-17).
+FEW_SOLVES_WITH_SLOPE = 4
 
 
 def power_law(a: float, p: float, touch: float, calls: list[float]):
@@ -32,6 +36,17 @@ def test_a_power_law_is_solved_in_a_few_steps(p):
     assert res.force[1] == pytest.approx(1500.0, rel=LOAD_RTOL)
     assert res.deflection == pytest.approx(0.003 + (1500.0 / 2e6) ** (1 / p), rel=1e-9)
     assert len(calls) <= FEW_SOLVES
+
+
+@pytest.mark.parametrize("p", [1.0, 1.5, 2.0, 3.0])
+def test_a_power_law_with_its_slope_is_solved_by_the_first_step(p):
+    """The local exponent x F'/F of a power law is its own: the step from the first trial lands on the load."""
+    calls: list[float] = []
+    solve = power_law(2e6, p, 0.003, calls)
+    slope = lambda res: 2e6 * p * (res.deflection - 0.003) ** (p - 1)  # noqa: E731
+    res = deflection_for_load(solve, 1500.0, touch=0.003, limit=0.3, scale=0.3, slope=slope)
+    assert res.force[1] == pytest.approx(1500.0, rel=LOAD_RTOL)
+    assert len(calls) <= 3  # the first trial, the power-law step, and a Newton step for the last digits
 
 
 def test_a_load_beyond_the_limit_is_refused_and_bad_loads_too():
@@ -58,10 +73,30 @@ def test_only_the_solutions_warnings_reach_the_caller():
 def test_a_contact_at_a_load_takes_a_few_contact_solves():
     """The demo tire on a flat road and over its cleat: the bracketing search it replaced took 28-151 solves."""
     case = default_contact_case()
-    for road, load in ((Flat(), 3000.0), (case.road, 1500.0)):
+    for road, load in ((Flat(), 3000.0), (case.road, 1500.0), (Flat(), 500.0)):
         res = solve_contact(case.tire, road, load=load, harmonics=64)
         assert res.force[1] == pytest.approx(load, rel=LOAD_RTOL)
-        assert res.timings["contact_solves"] <= FEW_SOLVES
+        assert res.timings["contact_solves"] <= FEW_SOLVES_WITH_SLOPE
+
+
+@pytest.mark.parametrize("rolling", [False, True], ids=["static", "rolling"])
+@pytest.mark.parametrize("road", ["flat", "cleat"])
+def test_the_contacts_load_slope_is_the_derivative_of_its_force_on_its_sets(road, rolling):
+    """F_z is piecewise linear in δ (linear while the sets hold): the slope a contact reports equals the difference
+    quotient of its force on the side where the sets do not change (a step of 1e-9 m: 1e-7 of the deflection)."""
+    from ringtire.model.rotating import Rotation
+
+    case = default_contact_case()
+    rd = Flat() if road == "flat" else case.road
+    rot = Rotation(speed=-40.0, hoop_tension="consistent") if rolling else None
+    warm: dict = {}
+    delta, h = 0.02, 1e-9
+    f0 = solve_contact(case.tire, rd, deflection=delta, harmonics=64, rotation=rot, _warm=warm).force[1]
+    slope = warm["slope"]
+    quotients = [(solve_contact(case.tire, rd, deflection=delta + s * h, harmonics=64, rotation=rot).force[1] - f0) / (s * h)
+                 for s in (1, -1)]  # fmt: skip
+    assert slope > 0
+    assert min(abs(q / slope - 1) for q in quotients) < 1e-5  # the FD's round-off: 1e-13 F / 1e-9 m over F'
 
 
 def test_a_ring_that_contracts_off_the_road_is_refused_and_a_load_still_found():

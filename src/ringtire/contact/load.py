@@ -2,11 +2,14 @@
 
 The road force F_z(δ) of a contact grows with the deflection δ from the first touch δ_0, about as a power
 of the indentation x = δ − δ_0 (Hertz-like, F ∝ x^p with p between 1 and 2 for a ring on a foundation with
-a tread). :func:`deflection_for_load` takes secant steps in that power law, kept inside the bracket the
-evaluations build (bisection where a step leaves it), until |F_z − W| <= ``rtol`` W: a few contact solves,
-where a bracketing search to a tight tolerance on δ needs tens (the set changes make F_z only piecewise
-smooth). It is generic in the force: :func:`~ringtire.contact.solve_contact` with ``load=``, the design
-studies and the rolling resistance (whose rotation follows δ) all call it.
+a tread). :func:`deflection_for_load` takes steps in that power law, kept inside the bracket the evaluations
+build (bisection where a step leaves it), until |F_z − W| <= ``rtol`` W: a few contact solves, where a
+bracketing search to a tight tolerance on δ needs tens (the set changes make F_z only piecewise smooth).
+Where the solve also gives the slope dF_z/dδ of its solution (a contact on its sets: linear in δ there), the
+exponent is the local one, p = x F'/F, and near the load the step is Newton's, exact while the sets hold;
+otherwise p comes from the secant of the last two points. It is generic in the force:
+:func:`~ringtire.contact.solve_contact` with ``load=``, the design studies and the rolling resistance (whose
+rotation follows δ) all call it.
 """
 
 from __future__ import annotations
@@ -28,6 +31,9 @@ MAX_LOAD_SOLVES = 60
 FIRST_INDENTATION = 0.02
 #: Exponent of the power law assumed while only one point is known (between a line load's 1 and 2).
 FIRST_EXPONENT = 1.5
+#: Relative load error below which a step with the solution's slope is Newton's (the sets' linear piece) rather
+#: than the power law's: F_z is linear in δ while the sets hold, so the step lands on the load unless they change.
+NEWTON_RANGE = 0.1
 
 
 def deflection_for_load(
@@ -39,13 +45,15 @@ def deflection_for_load(
     scale: float,
     guess: float | None = None,
     rtol: float = LOAD_RTOL,
+    slope: Callable[[Any], float | None] | None = None,
 ) -> Any:
     """The result of ``solve(δ)`` whose ``force[1]`` (F_z [N]) carries ``load`` [N].
 
     ``touch`` is the deflection of the first contact [m] (F_z = 0 there), ``limit`` the largest allowed
     (bottoming on the rim) [m], ``scale`` the tread radius [m] for the first step, ``guess`` a first
-    deflection (e.g. a neighbouring load's). Only the solution's warnings are issued: a trial far beyond the
-    root may leave the small-displacement range where the solution does not.
+    deflection (e.g. a neighbouring load's), ``slope`` gives dF_z/dδ [N/m] of a solution (or None). Only the
+    solution's warnings are issued: a trial far beyond the root may leave the small-displacement range where
+    the solution does not.
 
     Raises
     ------
@@ -57,7 +65,7 @@ def deflection_for_load(
     if not (isinstance(load, (int, float)) and math.isfinite(load) and load > 0):
         raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
     lo, hi = 0.0, limit - touch  # indentations with F_z(lo) < W (none at 0), F_z(hi) > W if reached
-    points: list[tuple[float, float]] = []
+    points: list[tuple[float, float, float | None]] = []  # (x, F_z, dF_z/dδ or None)
     x = guess - touch if guess is not None and touch < guess < limit else FIRST_INDENTATION * scale
     x = min(x, 0.5 * hi)
     for _ in range(MAX_LOAD_SOLVES):
@@ -76,7 +84,7 @@ def deflection_for_load(
             lo = x
         else:
             hi = x
-        points.append((x, fz))
+        points.append((x, fz, None if res is None or slope is None else slope(res)))
         x = _next_indentation(points, load, lo, hi, limit - touch)
         if x is None:
             raise ParameterError(
@@ -86,22 +94,29 @@ def deflection_for_load(
     raise ConvergenceError(
         f"load search: no deflection carries {load:g} N within {rtol:g} after {MAX_LOAD_SOLVES} contact solves "
         f"(deflection bracket {touch + lo:.9g} .. {touch + hi:.9g} m)",
-        [f - load for _, f in points],
+        [f - load for _, f, _ in points],
     )
 
 
 def _next_indentation(
-    points: list[tuple[float, float]], load: float, lo: float, hi: float, most: float
+    points: list[tuple[float, float, float | None]], load: float, lo: float, hi: float, most: float
 ) -> float | None:
-    """The power-law secant step from the last two points (one point: :data:`FIRST_EXPONENT`), or bisection
-    where it leaves the bracket (lo, hi); None when the bracket has closed at the limit without the load."""
-    x1, f1 = points[-1]
+    """The next indentation from the last point: Newton's step near the load when its slope is known, else the
+    power-law step (the exponent local from the slope, from the secant of the last two points, or
+    :data:`FIRST_EXPONENT`); bisection where it leaves the bracket (lo, hi); None when the bracket has closed
+    at the limit without the load."""
+    x1, f1, k1 = points[-1]
     p = FIRST_EXPONENT
-    if len(points) >= 2:
-        x0, f0 = points[-2]
+    if k1 is not None and k1 > 0 and f1 > 0:
+        p = min(max(x1 * k1 / f1, 0.25), 8.0)
+    elif len(points) >= 2:
+        x0, f0, _ = points[-2]
         if f0 > 0 and f1 > 0 and f0 != f1 and x0 != x1:
             p = min(max(math.log(f1 / f0) / math.log(x1 / x0), 0.25), 8.0)
-    step = x1 * (load / f1) ** (1 / p) if f1 > 0 else 2 * x1  # no force yet: go deeper
+    if k1 is not None and k1 > 0 and abs(load - f1) <= NEWTON_RANGE * f1:
+        step = x1 + (load - f1) / k1
+    else:
+        step = x1 * (load / f1) ** (1 / p) if f1 > 0 else 2 * x1  # no force yet: go deeper
     if lo < step < hi:
         return step
     if hi >= most and lo >= most * (1 - 1e-6):

@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine.contact import ContactProblem, contact_state, feedback, lcp, refine
+from ..engine.contact import ContactProblem, contact_state, feedback, lcp, refine, solve_sets
 from ..engine.foundation import check_support
 from ..engine.operator import static_operator
 from ..engine.threads import single_threaded
@@ -73,6 +73,8 @@ WINDOW_GAP = 0.05
 GAP_TOL = 1e-9
 #: Set-dependent factorisations kept per operator (rolling runs and stiffness curves revisit sets).
 CONTACT_CACHE_SIZE = 64
+#: Step of the road height, relative to it, by which a contact's load slope differentiates the road (:func:`_load_slope`).
+SLOPE_STEP = 1e-7
 #: Window enlargements before giving up.
 MAX_WINDOW_GROWTH = 6
 #: Largest negative contact force accepted, relative to the peak (round-off of the exact set solves).
@@ -194,7 +196,7 @@ def solve_contact(
     f, p, chi, act, window_mask, history, w, g = _solve_in_window(
         pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method
     )
-    depth = float(-pb.g0.min())
+    depth, r_t = float(-pb.g0.min()), tire.outer_radius
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if pb.unilateral:
         check_support(tire.foundation, chi)  # first, before refining on its sets: an unsupported state means nothing
@@ -211,8 +213,8 @@ def solve_contact(
         check_solution(static, rtol)
     except ConvergenceError as exc:
         raise ConvergenceError(f"contact ({method}): {exc.message}{_resolution(pb.g0, n_max)}", exc.history) from None
-    if _warm is not None:
-        _warm.update(chi=chi.copy(), act=act.copy())
+    if _warm is not None:  # the next solve of a sweep or a load search starts here
+        _warm.update(chi=chi.copy(), act=act.copy(), slope=_load_slope(pb, chi, act, road, r_t - delta, method))
     return ContactResult(
         static=static,
         road=road,
@@ -225,6 +227,26 @@ def solve_contact(
         residual_history=tuple(history),
         timings={"total": time.perf_counter() - t_start},
     )
+
+
+def _load_slope(
+    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float, method: str
+) -> float | None:
+    """dF_z/dδ [N/m] of the solved contact with its sets held (None without contact, or for the P-controller,
+    whose sets are not exact): on fixed sets the
+    equations are linear in δ, which enters through the gap g0(δ) = ρ_road(z0 = R_t − δ) − R_t alone, so the
+    slope is one more solve with the sets' cached factorisation (a load search's Newton step,
+    :func:`~ringtire.contact.load.deflection_for_load`). ∂ρ/∂z0 by a difference of SLOPE_STEP · z0: exact
+    for a flat road (ρ = z0 / cos θ), the slope of the road's piece elsewhere."""
+    idx = np.flatnonzero(act)
+    if method != "lcp" or not idx.size:
+        return None
+    theta = fourier.grid(pb.m)[idx]
+    h = SLOPE_STEP * z0
+    g0 = np.zeros(pb.m)
+    g0[idx] = (road_distance(road, theta, z0 - h) - road_distance(road, theta, z0)) / h
+    _, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
+    return float(2 * np.pi / pb.m * (dp[idx] @ np.cos(theta)))
 
 
 def _check_deflection(tire: Tire, delta: float, rim_radius: float | None) -> float:
@@ -412,7 +434,7 @@ def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactRes
     r_t = tire.outer_radius
     touch = float(np.min(road_distance(road, theta, r_t) - r_t))  # gap at δ = 0
     limit = r_t - _rim_limit(tire, kw.get("rim_radius"))
-    res = deflection_for_load(solve, load, touch=touch, limit=limit, scale=r_t)
+    res = deflection_for_load(solve, load, touch=touch, limit=limit, scale=r_t, slope=lambda _res: warm.get("slope"))
     # Report the whole root search, not only its last (warm-started) contact solve.
     return dataclasses.replace(
         res,

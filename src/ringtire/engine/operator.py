@@ -33,6 +33,12 @@ __all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "BLOCK_BYTES_PER_ENTRY", "SetCac
 
 #: Factorisations kept per operator and per kind of set (rolling runs and stiffness curves revisit sets).
 FACTOR_CACHE_SIZE = 64
+#: A set of more than 1/FOURIER_SET_RATIO times the k Fourier columns its operator carries is factorised in their
+#: basis (a k × k system, :meth:`GridOperator.factor`) rather than on its points (measured crossover: see the
+#: engine tests' benchmark note).
+FOURIER_SET_RATIO = 1.0
+#: Largest table of Fourier columns kept for reuse across operators [bytes] (larger ones are built per operator).
+FOURIER_CACHE_BYTES = 2**23
 #: Bytes a dense set system takes per entry of its block: the block's index (8) and values (8), and the
 #: system or factorisation assembled from it (8).
 BLOCK_BYTES_PER_ENTRY = 24
@@ -130,42 +136,88 @@ class GridOperator:
         return np.take(doubled, (rows + self.m)[:, None] - cols[None, :])
 
     def factor(self, chi: NDArray[np.bool_], idx: NDArray[np.intp]) -> tuple[str, object] | None:
-        """Factorisation of I − Ĥ_CC on the set ``idx`` (Cholesky when symmetric, else LU), cached by set.
+        """Factorisation of S = I − Ĥ_CC on the set ``idx``, cached by set: of S itself (Cholesky when symmetric,
+        else LU), or, on a set of more points than the k Fourier columns Ĥ carries (FOURIER_SET_RATIO), of the
+        k × k matrix of its Woodbury form (:meth:`_fourier_factor`).
 
-        None when it is not positive definite (symmetric) or singular: the set does not hold the ring.
+        None when S is not positive definite (symmetric) or singular: the set does not hold the ring.
         """
         key = chi.tobytes()
         fac = self.factors.get(key)
         if fac is not None:
             return fac
+        k = self.unknowns
+        fac = self._fourier_factor(idx) if 0 < k < FOURIER_SET_RATIO * idx.size else self._dense_factor(idx)
+        return None if fac is None else self.factors.put(key, fac)
+
+    def _dense_factor(self, idx: NDArray[np.intp]) -> tuple[str, object] | None:
         a = self.block(idx, idx, slope=True)
         np.negative(a, out=a)
         a.flat[:: a.shape[0] + 1] += 1.0
         if self.symmetric:
             c, info = dpotrf(a, lower=True, overwrite_a=True, clean=False)
-            if info != 0:
-                return None
-            return self.factors.put(key, ("cholesky", c))
+            return None if info != 0 else ("cholesky", c)
         lu, piv, info = dgetrf(a, overwrite_a=True)
         if info < 0 or not np.all(np.abs(np.diag(lu)) > 1e-13 * np.abs(lu).max()):
             return None
-        return self.factors.put(key, ("lu", (lu, piv)))
+        return ("lu", (lu, piv))
+
+    def _fourier_factor(self, idx: NDArray[np.intp]) -> tuple[str, object] | None:
+        """S = I − F_C B Fᵀ_C in Woodbury form: Ĥ = F B Fᵀ with F the k orthonormal Fourier columns (:meth:`columns`)
+        and B block-diagonal (per harmonic [[t_r, t_i], [−t_i, t_r]] of the slope transfer t̂ = (α + iγn) T_n on
+        (cos, sin)); F_C its rows on the set. Then S⁻¹ = I + F_C B (I − G B)⁻¹ Fᵀ_C with the Gram matrix
+        G = Fᵀ_C F_C from one FFT (:meth:`gram`): a k × k factorisation and O(|C| k) products instead of the
+        |C| × |C| block and its factorisation. Symmetric (γ = 0, real t̂ > 0), with W = F_C B^½ it is
+        S⁻¹ = I + W (I − B^½ G B^½)⁻¹ Wᵀ, positive definite exactly when S is (the same non-unit eigenvalues)."""
+        fc = self.fourier_columns()[idx]
+        indicator = np.zeros(self.m)
+        indicator[idx] = 1.0
+        g = self.gram(indicator)
+        mixing = self._slope_blocks()
+        if mixing is None:  # symmetric: B = diag(t_r) > 0
+            root = np.sqrt((self.slope_spectrum * self.transfer).real[self.columns()[0]])
+            inner = np.negative(root[:, None] * g * root[None, :])
+            inner.flat[:: inner.shape[0] + 1] += 1.0
+            c, info = dpotrf(inner, lower=True, overwrite_a=True, clean=False)
+            return None if info != 0 else ("fourier-cholesky", (c, fc * root))
+        inner = np.negative(_mix_columns(g, mixing))
+        inner.flat[:: inner.shape[0] + 1] += 1.0
+        lu, piv, info = dgetrf(inner, overwrite_a=True)
+        if info < 0 or not np.all(np.abs(np.diag(lu)) > 1e-13 * np.abs(lu).max()):
+            return None
+        return ("fourier-lu", (lu, piv, fc, mixing))
+
+    def _slope_blocks(self) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.intp]] | None:
+        """B of :meth:`_fourier_factor` as (t_r, ∓t_i, partner) per column (X B = X t_r + X[:, partner] (∓t_i), the
+        other column of the same harmonic); None when B = diag(t_r) with t_r > 0 (symmetric). Cached."""
+        if "_blocks" not in self.__dict__:
+            harm, is_sin, _ = self.columns()
+            t = (self.slope_spectrum * self.transfer)[harm]
+            if self.symmetric and np.all(t.real > 0):
+                self._blocks = None
+            else:
+                partner = np.arange(harm.size) + np.where(is_sin, -1, 1) * (harm > 0)
+                self._blocks = (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner)
+        return self._blocks
 
     def basis(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """H = F Λ Fᵀ: orthonormal real Fourier columns F (m, k) of the harmonics H carries and their Λ (k,).
 
-        Only for a symmetric operator (real transfer). Cached: the energy descent
-        (:mod:`ringtire.engine.energy`) solves its sets in these k <= 2N + 1 coordinates.
+        Only for a symmetric operator (real transfer): the energy descent (:mod:`ringtire.engine.energy`)
+        solves its sets in these k <= 2N + 1 coordinates.
         """
-        if getattr(self, "_basis", None) is None:
-            harm, is_sin, norm = self.columns()
-            arg = 2 * np.pi / self.m * np.outer(np.arange(self.m), harm)
-            cols = np.empty(arg.shape)
-            cols[:, ~is_sin] = np.cos(arg[:, ~is_sin])
-            cols[:, is_sin] = np.sin(arg[:, is_sin])
-            cols *= norm
-            self._basis = (cols, self.transfer.real[harm])
-        return self._basis
+        return self.fourier_columns(), self.transfer.real[self.columns()[0]]
+
+    def fourier_columns(self) -> NDArray[np.float64]:
+        """The orthonormal Fourier columns F (m, k) of :meth:`columns` on the grid, read-only; shared by the
+        operators of one grid and harmonics (a rolling resistance search builds one operator a speed)."""
+        if getattr(self, "_fourier", None) is None:
+            harm = self.columns()[0]
+            nbytes = 8 * self.m * harm.size
+            check_memory(nbytes, f"harmonics = {self.harmonics}", f"the {harm.size} Fourier columns on {self.m} points")
+            build = _fourier_columns if nbytes <= FOURIER_CACHE_BYTES else _fourier_columns.__wrapped__
+            self._fourier = build(self.m, tuple(np.flatnonzero(self.transfer[: self.m // 2]).tolist()))
+        return self._fourier
 
     def gram(self, d: NDArray[np.float64]) -> NDArray[np.float64]:
         """Fᵀ diag(d) F (k, k) in the basis of :meth:`basis`, from one FFT of d: O(m log m + k²), not O(m k²).
@@ -183,15 +235,15 @@ class GridOperator:
     def unknowns(self) -> int:
         """k, the number of :meth:`columns` (the energy descent's unknowns), counted without building them: a
         cosine and a sine per carried harmonic, the cosine alone for n = 0 (a solver's work budget asks for it)."""
-        carried = self.transfer.real[: self.m // 2] > 0
+        carried = self.transfer[: self.m // 2] != 0
         return 2 * int(np.count_nonzero(carried)) - int(carried[0])
 
     def columns(self) -> tuple[NDArray[np.int64], NDArray[np.bool_], NDArray[np.float64]]:
         """The k columns of :meth:`basis`: each one's harmonic n, whether it is the sine (else the cosine) and
-        its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns. Cached; only for
-        a symmetric operator (the harmonics carried: a positive real transfer, no Nyquist term)."""
+        its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns. Cached. The
+        harmonics carried are those of a non-zero transfer (no Nyquist term)."""
         if getattr(self, "_columns", None) is None:
-            carried = np.flatnonzero(self.transfer.real[: self.m // 2] > 0)
+            carried = np.flatnonzero(self.transfer[: self.m // 2])
             harm = np.repeat(carried, 2).astype(np.int64)
             is_sin = np.tile([False, True], carried.size)
             keep = ~(is_sin & (harm == 0))  # sin 0 = 0
@@ -206,8 +258,36 @@ class GridOperator:
         if kind == "cholesky":
             x, _ = dpotrs(data, rhs, lower=True)
             return x
-        x, _ = dgetrs(*data, rhs)
-        return x
+        if kind == "lu":
+            x, _ = dgetrs(*data, rhs)
+            return x
+        if kind == "fourier-cholesky":
+            c, w = data
+            return rhs + w @ dpotrs(c, w.T @ rhs, lower=True)[0]
+        lu, piv, fc, mixing = data
+        z = dgetrs(lu, piv, fc.T @ rhs)[0]
+        real, cross, partner = mixing
+        shape = (-1,) + (1,) * (z.ndim - 1)
+        return rhs + fc @ (z * real.reshape(shape) - z[partner] * cross.reshape(shape))  # F_C B z (Bᵀ flips ∓t_i)
+
+
+def _mix_columns(x: NDArray[np.float64], mixing: tuple[NDArray[np.float64], ...]) -> NDArray[np.float64]:
+    """X B for the block-diagonal B of :meth:`GridOperator._slope_blocks` (columns of X on the Fourier columns)."""
+    real, cross, partner = mixing
+    return x * real + x[..., partner] * cross
+
+
+@lru_cache(maxsize=8)
+def _fourier_columns(m: int, carried: tuple[int, ...]) -> NDArray[np.float64]:
+    """Orthonormal cos/sin columns (m, k) of ``carried`` harmonics on the grid of m points, read-only."""
+    harm = np.repeat(carried, 2)
+    is_sin = np.tile([False, True], len(carried))
+    keep = ~(is_sin & (harm == 0))
+    harm, is_sin = harm[keep], is_sin[keep]
+    arg = 2 * np.pi / m * np.outer(np.arange(m), harm)
+    cols = np.where(is_sin, np.sin(arg), np.cos(arg)) * np.where(harm == 0, 1 / np.sqrt(m), np.sqrt(2 / m))
+    cols.flags.writeable = False
+    return cols
 
 
 def _spectra(transfer: NDArray[np.complex128], alpha: float, gamma: float) -> tuple[Any, ...]:
