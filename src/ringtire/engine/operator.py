@@ -33,10 +33,10 @@ __all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "BLOCK_BYTES_PER_ENTRY", "SetCac
 
 #: Factorisations kept per operator and per kind of set (rolling runs and stiffness curves revisit sets).
 FACTOR_CACHE_SIZE = 64
-#: A set of more than 1/FOURIER_SET_RATIO times the k Fourier columns its operator carries is factorised in their
-#: basis (a k × k system, :meth:`GridOperator.factor`) rather than on its points (measured crossover: see the
-#: engine tests' benchmark note).
-FOURIER_SET_RATIO = 1.0
+#: A set of more than FOURIER_SET_RATIO times the k Fourier columns its operator carries is factorised in their
+#: basis (a k × k system, :meth:`GridOperator.factor`) rather than on its points: the two took the same time at
+#: |C| = 1.1-1.3 k (N = 32, 64, static and rolling, one BLAS thread); at 1.5 k the basis is 1.4-1.7x faster.
+FOURIER_SET_RATIO = 1.25
 #: Largest table of Fourier columns kept for reuse across operators [bytes] (larger ones are built per operator).
 FOURIER_CACHE_BYTES = 2**23
 #: Bytes a dense set system takes per entry of its block: the block's index (8) and values (8), and the
@@ -147,7 +147,7 @@ class GridOperator:
         if fac is not None:
             return fac
         k = self.unknowns
-        fac = self._fourier_factor(idx) if 0 < k < FOURIER_SET_RATIO * idx.size else self._dense_factor(idx)
+        fac = self._fourier_factor(idx) if 0 < FOURIER_SET_RATIO * k < idx.size else self._dense_factor(idx)
         return None if fac is None else self.factors.put(key, fac)
 
     def _dense_factor(self, idx: NDArray[np.intp]) -> tuple[str, object] | None:
