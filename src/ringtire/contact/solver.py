@@ -73,7 +73,7 @@ WINDOW_GAP = 0.05
 GAP_TOL = 1e-9
 #: Set-dependent factorisations kept per operator (rolling runs and stiffness curves revisit sets).
 CONTACT_CACHE_SIZE = 64
-#: Step of the road height, relative to it, by which a contact's load slope differentiates the road (:func:`_load_slope`).
+#: Step of the road height, relative to it, by which a contact's rates differentiate the road (:func:`_rates`).
 SLOPE_STEP = 1e-7
 #: Window enlargements before giving up.
 MAX_WINDOW_GROWTH = 6
@@ -194,7 +194,7 @@ def solve_contact(
     check_resolvable(tire)
     pb, c, q_ext = _contact_problem(tire, rho - tire.outer_radius, n_max, m, tuple(loads), rotation, delta)
     f, p, chi, act, window_mask, history, w, g = _solve_in_window(
-        pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method
+        pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method, delta
     )
     depth, r_t = float(-pb.g0.min()), tire.outer_radius
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
@@ -214,7 +214,7 @@ def solve_contact(
     except ConvergenceError as exc:
         raise ConvergenceError(f"contact ({method}): {exc.message}{_resolution(pb.g0, n_max)}", exc.history) from None
     if _warm is not None:  # the next solve of a sweep or a load search starts here
-        _warm.update(chi=chi.copy(), act=act.copy(), slope=_load_slope(pb, chi, act, road, r_t - delta, method))
+        _warm.update(chi=chi.copy(), act=act.copy(), **_rates(pb, chi, act, road, r_t - delta, method, (delta, f, p)))
     return ContactResult(
         static=static,
         road=road,
@@ -229,24 +229,42 @@ def solve_contact(
     )
 
 
-def _load_slope(
-    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float, method: str
-) -> float | None:
-    """dF_z/dδ [N/m] of the solved contact with its sets held (None without contact, or for the P-controller,
-    whose sets are not exact): on fixed sets the
-    equations are linear in δ, which enters through the gap g0(δ) = ρ_road(z0 = R_t − δ) − R_t alone, so the
-    slope is one more solve with the sets' cached factorisation (a load search's Newton step,
-    :func:`~ringtire.contact.load.deflection_for_load`). ∂ρ/∂z0 by a difference of SLOPE_STEP · z0: exact
-    for a flat road (ρ = z0 / cos θ), the slope of the road's piece elsewhere."""
+def _rates(
+    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float, method: str,
+    state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
+) -> dict[str, Any]:  # fmt: skip
+    """The solved contact's rates in δ with its sets held: ``slope`` dF_z/dδ [N/m] for a load search's step and
+    ``rate`` (δ, f, P, ∂f/∂δ, ∂P/∂δ), from which the next solve predicts its starting sets (:func:`_start_sets`);
+    None without contact or for the P-controller, whose sets are not exact. On fixed sets the equations are
+    linear in δ, which enters through the gap g0(δ) = ρ_road(z0 = R_t − δ) − R_t alone: one more solve with the
+    sets' cached factorisation. ∂ρ/∂z0 by a difference of SLOPE_STEP · z0: exact for a flat road (ρ = z0 / cos θ),
+    the slope of the road's piece elsewhere."""
     idx = np.flatnonzero(act)
     if method != "lcp" or not idx.size:
-        return None
+        return {"slope": None, "rate": None}
     theta = fourier.grid(pb.m)[idx]
     h = SLOPE_STEP * z0
     g0 = np.zeros(pb.m)
     g0[idx] = (road_distance(road, theta, z0 - h) - road_distance(road, theta, z0)) / h
-    _, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
-    return float(2 * np.pi / pb.m * (dp[idx] @ np.cos(theta)))
+    df, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
+    return {"slope": float(2 * np.pi / pb.m * (dp[idx] @ np.cos(theta))), "rate": (*state, df, dp)}
+
+
+def _start_sets(pb: ContactProblem, warm: dict[str, Any], delta: float) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+    """The collapsed and contact sets a solve starts from: the last solve's (a sweep, a load search), moved to
+    this δ along its rate when it has one (f, P extrapolated on its sets, the sets read off the predicted w and
+    gap), else those of w_lin and of the undeformed ring's overlap."""
+    m = pb.m
+    chi, act, rate = warm.get("chi"), warm.get("act"), warm.get("rate")
+    if chi is None or chi.size != m or act is None:
+        chi = pb.op.reduced(pb.w_lin) if pb.unilateral else np.zeros(m, bool)
+        return chi, pb.g0 < 0
+    if rate is None or rate[0] == delta:
+        return chi, act
+    delta0, f, p, df, dp = rate
+    f, p = f + (delta - delta0) * df, np.maximum(p + (delta - delta0) * dp, 0.0)
+    w = contact_state(pb, f, p)
+    return (pb.op.reduced(w) if pb.unilateral else chi), (p > 0) | (pb.g0 - w + p / pb.k_t < 0)
 
 
 def _check_deflection(tire: Tire, delta: float, rim_radius: float | None) -> float:
@@ -285,21 +303,15 @@ def _contact_problem(
 
 def _solve_in_window(
     pb: ContactProblem, r_t: float, method: str, warm: dict[str, Any], max_iter: int | None, rtol: float,
-    foundation_method: str,
+    foundation_method: str, delta: float,
 ) -> tuple[Any, ...]:  # fmt: skip
     """The contact sets on the window of rays near the road, the window grown where the contact leaves it.
 
     Returns f, P, the reduced and contact sets, the window mask, the history, and w and the gap g on the grid.
     """
-    m = pb.m
     depth = float(-pb.g0.min())
     window_mask = np.isfinite(pb.g0) & (pb.g0 < WINDOW_GAP * r_t + 2 * depth)
-    chi = warm.get("chi")
-    if chi is None or chi.size != m:
-        chi = pb.op.reduced(pb.w_lin) if pb.unilateral else np.zeros(m, bool)
-    act = warm.get("act")
-    if act is None or act.size != m:
-        act = pb.g0 < 0
+    chi, act = _start_sets(pb, warm, delta)
     history: list[float] = []
     for _growth in range(MAX_WINDOW_GROWTH):
         window = np.flatnonzero(window_mask)
