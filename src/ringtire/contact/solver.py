@@ -214,7 +214,7 @@ def solve_contact(
     except ConvergenceError as exc:
         raise ConvergenceError(f"contact ({method}): {exc.message}{_resolution(pb.g0, n_max)}", exc.history) from None
     if _warm is not None:  # the next solve of a sweep or a load search starts here
-        _warm.update(chi=chi.copy(), act=act.copy(), **_rates(pb, chi, act, road, r_t - delta, method, (delta, f, p)))
+        _keep_warm(_warm, pb, chi, act, road, r_t - delta, method, (delta, f, p))
     return ContactResult(
         static=static,
         road=road,
@@ -227,6 +227,17 @@ def solve_contact(
         residual_history=tuple(history),
         timings={"total": time.perf_counter() - t_start},
     )
+
+
+def _keep_warm(
+    warm: dict[str, Any], pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float,
+    method: str, state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
+) -> None:  # fmt: skip
+    """Keep the solved sets for the next solve of a sweep, and their :func:`_rates` unless the sweep holds δ
+    (``warm["rates"]`` False: a cleat pass, whose positions share the deflection)."""
+    warm.update(chi=chi.copy(), act=act.copy())
+    if warm.get("rates", True):
+        warm.update(_rates(pb, chi, act, road, z0, method, state))
 
 
 def _rates(
@@ -468,9 +479,9 @@ def cleat_pass(tire: Tire, road: Any, positions: ArrayLike, *, deflection: float
     """Quasi-static rolling over an obstacle (docs/model.md §9, Figs. 17-18): the road shifted to each position.
 
     ``road.shifted(x)`` places the obstacle's reference at road coordinate x (hub at x = 0); each contact
-    is warm-started from the previous position.
+    is warm-started from the previous position (its sets; the deflection is held, so no rates in δ).
     """
-    warm: dict[str, Any] = {}
+    warm: dict[str, Any] = {"rates": False}
     return [
         solve_contact(tire, road.shifted(float(x)), deflection=deflection, _warm=warm, **kw)
         for x in np.atleast_1d(positions)
