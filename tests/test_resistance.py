@@ -148,6 +148,10 @@ def test_resistance_grows_with_load_and_speed():
     assert np.all(np.diff(force, axis=1) > 0) and np.all(np.diff(force, axis=0) > 0)
     assert sweep.grid("load") == pytest.approx(np.broadcast_to(sweep.loads, force.shape), rel=LOAD_RTOL)
     assert np.all(np.diff(sweep.grid("deflection"), axis=1) > 0)
+    # Each point equals its own search from scratch: the sweep's carried guesses and contact sets only start the
+    # searches elsewhere (both land within LOAD_RTOL of the load; D/V grows about as F_z^1.5).
+    alone = rolling_resistance(demo_tire(), speed=90.0 / 3.6, load=2000.0, harmonics=48)
+    assert sweep.points[2][1].force == pytest.approx(alone.force, rel=3 * LOAD_RTOL)
 
 
 def test_load_control_keeps_the_rolling_radius_consistent():

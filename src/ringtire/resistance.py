@@ -235,13 +235,14 @@ def _road_power(res: Any, omega: float) -> float:
     return float(-omega * 2 * np.pi / st.theta.size * np.sum(res.pressure_force * dw))
 
 
-def _load_search(tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], guess: float | None) -> Any:
+def _load_search(
+    tire: Tire, load: float, rotation_at: Any, kw: dict[str, Any], guess: float | None, warm: dict[str, Any]
+) -> Any:
     """δ with F_z(δ, Ω(δ)) = load (:func:`ringtire.contact.load.deflection_for_load`, to :data:`LOAD_RTOL`).
 
     Each solve starts from the last one's contact and collapsed sets, through the contact driver's warm-start
-    hook (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
+    hook ``warm`` (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
     """
-    warm: dict[str, Any] = {}
     kw = {**kw, "_warm": warm}
     r_t = tire.outer_radius
     return deflection_for_load(
@@ -262,12 +263,14 @@ def rolling_resistance(
     hoop_tension_choice: str = "consistent",
     radius: float | None = None,
     guess: float | None = None,
+    _warm: dict[str, Any] | None = None,
 ) -> RollingResistance:
     """The rolling resistance at road speed ``speed`` [m/s] and a deflection δ [m] or a vertical load [N].
 
     The ring turns at Ω = −V/r with r = ``radius`` or R_t − δ (for a load, the δ that carries it: the search
-    keeps Ω consistent with it). ``guess`` is a first deflection for the load search (e.g. the last speed's).
-    The steady contact is :func:`~ringtire.contact.solve_contact` on a flat road with the rotation.
+    keeps Ω consistent with it). ``guess`` is a first deflection for the load search (e.g. the last speed's);
+    ``_warm`` a dict that carries the contact sets from one call to the next (a sweep's). The steady contact is
+    :func:`~ringtire.contact.solve_contact` on a flat road with the rotation.
 
     Raises
     ------
@@ -281,6 +284,7 @@ def rolling_resistance(
         raise ParameterError(f"speed = {speed!r} m/s: the rolling resistance needs a finite road speed > 0")
     if (deflection is None) == (load is None):
         raise ParameterError("rolling resistance: give the deflection (m) or the load (N), exactly one")
+    warm = {} if _warm is None else _warm
     kw = {"harmonics": harmonics, "grid_points": grid_points, "method": method}
 
     def rotation_at(delta: float) -> Rotation:
@@ -292,9 +296,9 @@ def rolling_resistance(
     if load is not None:
         if not (isinstance(load, (int, float)) and load > 0 and math.isfinite(load)):
             raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
-        res = _load_search(tire, float(load), rotation_at, kw, guess)
+        res = _load_search(tire, float(load), rotation_at, kw, guess, warm)
     else:
-        res = _steady_contact(tire, float(deflection), rotation_at(float(deflection)), kw)
+        res = _steady_contact(tire, float(deflection), rotation_at(float(deflection)), {**kw, "_warm": warm})
     rot = res.static.rotation
     r = -speed / rot.speed
     return RollingResistance(
@@ -339,7 +343,7 @@ def resistance_sweep(
     tire: Tire, speeds: ArrayLike, loads: ArrayLike, *, progress: bool | None = None, **kw: Any
 ) -> ResistanceSweep:
     """:func:`rolling_resistance` at every speed [m/s] and load [N]; each load's search starts from the
-    deflection of the previous speed."""
+    deflection and the contact sets of the previous speed."""
     v = np.atleast_1d(np.asarray(speeds, dtype=float))
     f = np.atleast_1d(np.asarray(loads, dtype=float))
     bar = None
@@ -349,11 +353,14 @@ def resistance_sweep(
         bar = tqdm(total=v.size * f.size, unit="point", desc="ringtire resistance", leave=False)
     rows = []
     guesses: list[float | None] = [None] * f.size
+    warm: list[dict[str, Any]] = [{} for _ in f]  # each load's contact sets, from one speed to the next
     try:
         for speed in v:
             row = []
             for j, load in enumerate(f):
-                point = rolling_resistance(tire, speed=float(speed), load=float(load), guess=guesses[j], **kw)
+                point = rolling_resistance(
+                    tire, speed=float(speed), load=float(load), guess=guesses[j], _warm=warm[j], **kw
+                )
                 guesses[j] = point.deflection
                 row.append(point)
                 if bar is not None:
