@@ -199,17 +199,22 @@ class StaticResult:
         fnd = self.tire.foundation
         h = self.tire.ring.thickness
         u = self.grid_fields()
-        tension = fnd.k_r * (u[:, UR] + fnd.pre_deformation)
-        inner = u[:, UT] - h / 2 * u[:, PHI]
-        shear = fnd.k_theta * inner
+        out = np.empty((u.shape[0], 2))  # (tension, shear), written in place: this runs in every solve's check
+        tension, shear = out[:, 0], out[:, 1]
+        np.add(u[:, UR], fnd.pre_deformation, out=tension)
+        tension *= fnd.k_r
+        np.multiply(u[:, PHI], -h / 2, out=shear)
+        shear += u[:, UT]
+        shear *= fnd.k_theta
         omega = 0.0 if self.rotation is None else float(self.rotation.speed)
         if omega and (fnd.c_r or fnd.c_theta):
             n = np.arange(self.coeffs.shape[0])
             du = harmonics.synthesize(1j * n[:, None] * self.coeffs, self.theta.size)  # ∂/∂θ of (w, v, β)
-            tension = tension + fnd.c_r * omega * du[:, UR]
-            shear = shear + fnd.c_theta * omega * (du[:, UT] - h / 2 * du[:, PHI])
-        kept = np.where(self.collapsed, fnd.law.retained, 1.0)  # a reduced spring keeps the law's fraction
-        return np.stack([tension * kept, shear], axis=1)
+            tension += fnd.c_r * omega * du[:, UR]
+            shear += fnd.c_theta * omega * (du[:, UT] - h / 2 * du[:, PHI])
+        if self.collapsed.any():
+            tension[self.collapsed] *= fnd.law.retained  # a reduced spring keeps the law's fraction
+        return out
 
     def load_density(self) -> NDArray[np.float64]:
         """Applied (radial, tangential) force density on :attr:`theta` as the truncated series, (M, 2) [N/rad]."""
