@@ -21,6 +21,7 @@ import math
 import warnings
 from dataclasses import dataclass, field, fields
 from functools import cache, lru_cache
+from operator import attrgetter
 from typing import Any
 
 from .engine.laws import LAWS, FoundationLaw
@@ -197,7 +198,7 @@ class Material:
         if broken is not None:
             given = f"nu = {self.nu!r}" if iso else f"nu12 = {self.nu12!r}, nu13 = {self.nu13!r}, nu23 = {self.nu23!r}"
             raise ParameterError(f"{who}: {given}: the stiffness is not positive definite: {broken}")
-        # Kept: plies are hashed on every layup lookup. Of numbers only (equal materials hash equal, as eq asks),
+        # Kept: materials are hashed on every layup lookup. Of numbers only (equal materials hash equal, as eq asks),
         # so that it is the same in every process (a str's or None's hash is not), as in a pickled copy.
         _SET(self, "_hash", hash((self._constants, self.density or 0.0)))  # type: ignore[attr-defined]
 
@@ -222,27 +223,52 @@ class Ply:
     thickness: float = field(metadata=spec("m", gt=0, le=MAX_SIZE, symbol="t_k", ref="docs/model.md §20"))
     angle: float = field(default=0.0, metadata=spec("deg", symbol="α_k", ref="docs/model.md §20"))
 
+    def __init__(self, *, material: Material, thickness: float, angle: float = 0.0) -> None:
+        # Written by hand (dataclass keeps a class's own __init__): a case file or a design sweep builds plies by
+        # the ten, and the generated one (an object.__setattr__ call per field, then __post_init__) takes half as
+        # long again. The fields go into __dict__ directly, past the frozen __setattr__ (measured quicker, in a
+        # cold build, than object.__setattr__ per field or a new dict set as __dict__).
+        t, a = thickness, angle
+        d = self.__dict__
+        d["material"], d["thickness"], d["angle"] = material, t, a
+        # The common case (a Material, float thickness in its bounds, finite float angle) without the generic check.
+        if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -_INF < a < _INF
+                and isinstance(material, Material)):  # fmt: skip
+            self._check()
+        d["_hash"] = hash((material._hash, t, a))
+
+    def _check(self) -> None:
+        """The checks of a ply off the common case, with :func:`validate`'s messages."""
+        if not isinstance(self.material, Material):
+            raise ParameterError(f"Ply.material must be a Material, got {type(self.material).__name__}")
+        validate(self)
+
     def __hash__(self) -> int:  # kept, of numbers only: see Material
         return self._hash  # type: ignore[attr-defined, no-any-return]
 
-    def __post_init__(self) -> None:
-        m, t, a = self.material, self.thickness, self.angle
-        if not isinstance(m, Material):
-            raise ParameterError(f"Ply.material must be a Material, got {type(m).__name__}")
-        # The common case (float thickness in its bounds, finite float angle) without the generic check.
-        if not (type(t) is float and 0.0 < t <= MAX_SIZE and type(a) is float and -_INF < a < _INF):
-            validate(self)
-        _SET(self, "_hash", hash((m._hash, t, a)))  # type: ignore[attr-defined]
+
+#: A ply's (material, thickness, angle): what Ply equality compares.
+_PLY_FIELDS = attrgetter("material", "thickness", "angle")
+
+
+def _layup(plies: tuple[Ply, ...], reduction: str) -> Layup:
+    """The plies' :class:`~ringtire.model.laminate.Layup`, cached by value (a ring and its variants share it).
+
+    Cached by each ply's (material, thickness, angle), equal when the plies are, not by the Ply objects: the
+    cache then keeps no plies alive, so that those of a design sweep go with their ring instead of filling
+    memory until they are evicted (the last 256 layups' plies cost a cold 10-ply build some 10 µs, measured).
+    """
+    return _layup_of(tuple(map(_PLY_FIELDS, plies)), reduction)
 
 
 @lru_cache(maxsize=256)
-def _layup(plies: tuple[Ply, ...], reduction: str) -> Layup:
-    """The plies' :class:`~ringtire.model.laminate.Layup`, cached (a ring and its variants share it)."""
-    density = [p.material.density for p in plies]
+def _layup_of(key: tuple[tuple[Material, float, float], ...], reduction: str) -> Layup:
+    materials, thickness, angle = zip(*key, strict=True)
+    density = [m.density for m in materials]
     return Layup.from_plies(
-        [p.material.constants for p in plies],
-        [p.angle for p in plies],
-        [p.thickness for p in plies],
+        [m._constants for m in materials],  # the attribute behind Material.constants, without the property call
+        list(angle),
+        list(thickness),
         None if None in density else density,
         reduction,
     )
@@ -264,7 +290,11 @@ def layup_fields(plies: Any, reduction: Any = "plane-stress") -> dict[str, Any]:
     ``G`` and ``density`` (the thickness averages, density None if a ply's material has none), and the
     defaults ``shear_factor`` (the layup's κ) and ``section = "exact"`` (docs/model.md §20)."""
     plies = _check_plies(plies, reduction)
-    layup = _layup(plies, reduction)
+    return _fields_of(plies, _layup(plies, reduction))
+
+
+def _fields_of(plies: tuple[Ply, ...], layup: Layup) -> dict[str, Any]:
+    """:func:`layup_fields` of checked ``plies`` and their ``layup``."""
     E, G, rho = layup.averages
     return dict(plies=plies, thickness=layup.thickness, E_theta=E, G=G, density=rho,
                 shear_factor=layup.shear_factor, section="exact")  # fmt: skip
@@ -350,11 +380,19 @@ class Ring:
                 f"Ring: plies and {', '.join(given)} both given: with plies, {', '.join(LAYUP_KEYS[:4])} come "
                 "from the layup (and E_r from the plies' E3)"
             )
-        return cls(**{**layup_fields(plies, kwargs.get("ply_reduction", "plane-stress")), **kwargs})
+        reduction = kwargs.get("ply_reduction", "plane-stress")
+        plies = _check_plies(plies, reduction)
+        layup = _layup(plies, reduction)
+        # The ring's thickness, E_θ, G and ρ are the layup's own (kwargs cannot hold them): it is given the layup
+        # before __init__, so that __post_init__ neither checks them against it nor looks the plies up again.
+        ring = cls.__new__(cls)
+        _SET(ring, "_laminate", layup)
+        ring.__init__(**{**_fields_of(plies, layup), **kwargs})  # type: ignore[misc]
+        return ring
 
     def __post_init__(self) -> None:
         validate(self)
-        if self.plies is not None:
+        if self.plies is not None and getattr(self, "_laminate", None) is None:  # from_plies has set it
             self._attach_layup()
         if not (self.thickness < 2 * self.radius):
             raise ParameterError(

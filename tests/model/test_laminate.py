@@ -13,19 +13,22 @@
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import gc
 import math
 import pickle
 import time
+import weakref
 
 import numpy as np
 import pytest
 
 from ringtire import Foundation, GaussianLoad, Ring, Tire, solve_static
 from ringtire.exceptions import ParameterError
-from ringtire.model.laminate import plane_compliance, shear_correction
+from ringtire.model.laminate import Layup, plane_compliance, shear_correction
 from ringtire.model.ring import mass_matrix, ring_section, section_constants, stiffness
-from ringtire.params import Material, Ply
+from ringtire.params import Material, Ply, layup_fields
 
 #: A symmetric homogeneous layup vs today's ring: the issue's 1e-12 (the two sum the same integrals in a
 #: different order; the exact section has no cancellation left, so round-off stays ~1e-15).
@@ -290,7 +293,7 @@ def test_shear_correction_bounds_and_invariances():
         assert shear_correction(mirror, E[::-1], G[::-1]) == pytest.approx(kappa, rel=1e-9)
 
 
-#: Building a tire from 10 plies (issue target: adds < 0.1 ms; a cold build takes ~60 µs in all, ~50 µs more
+#: Building a tire from 10 plies (issue target: adds < 0.1 ms; a cold build takes ~55 µs in all, ~42 µs more
 #: than a homogeneous one, CPU time on a loaded 2-core machine, benchmarks/bench_layup.py). The test allows
 #: 15× that, so that it fails on a regression, not on a busy machine.
 BUILD_LIMIT = 1e-3
@@ -331,3 +334,71 @@ def test_ply_hashes_are_of_numbers_only_so_a_pickled_copy_keeps_them():
     assert hash(rubber) == hash((rubber.constants, 0.0)) and hash(ply) == hash((hash(rubber), 1e-3, 5.0))
     loaded = pickle.loads(pickle.dumps(ply))
     assert loaded == ply and hash(loaded) == hash(ply)
+
+
+def test_a_ply_of_floats_is_the_ply_the_generic_check_builds():
+    # Floats take Ply's quick path, ints the generic check (validate): the same ply, frozen, copied and replaced alike.
+    rubber = Material(E=4.8e6, nu=0.45)
+    quick, checked = Ply(material=rubber, thickness=1.0, angle=30.0), Ply(material=rubber, thickness=1, angle=30)
+    assert quick == checked and hash(quick) == hash(checked) and list(vars(quick)) == list(vars(checked))
+    assert [f.name for f in dataclasses.fields(Ply)] == ["material", "thickness", "angle"]
+    assert Ply(material=rubber, thickness=1e-3).angle == 0.0
+    for ply in (quick, checked):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            ply.angle = 0.0  # type: ignore[misc]
+        assert pickle.loads(pickle.dumps(ply)) == ply and copy.deepcopy(ply) == ply
+        turned = dataclasses.replace(ply, angle=-30.0)
+        assert turned.angle == -30.0 and hash(turned) == hash(Ply(material=rubber, thickness=1.0, angle=-30.0))
+
+
+@pytest.mark.parametrize(
+    "given, message",
+    [({"thickness": -1e-3}, "Ply.thickness = -0.001 m: must be > 0 (t_k, docs/model.md §20)"),
+     ({"thickness": 0}, "Ply.thickness = 0 m: must be > 0 (t_k, docs/model.md §20)"),
+     ({"thickness": True}, "Ply.thickness = True m: must be a real number in m (t_k, docs/model.md §20)"),
+     ({"thickness": 1e-3, "angle": -math.inf}, "Ply.angle = -inf deg: must be finite (α_k, docs/model.md §20)"),
+     ({"thickness": 1e-3, "angle": None}, "Ply.angle = None deg: is required (α_k, docs/model.md §20)"),
+     ({"material": "rubber", "thickness": -1.0}, "Ply.material must be a Material, got str")],
+)  # fmt: skip
+def test_a_bad_ply_has_the_message_of_every_parameter_class(given, message):
+    rubber = Material(E=4.8e6, nu=0.45)
+    with pytest.raises(ParameterError) as made:
+        Ply(**{"material": rubber, **given})
+    assert str(made.value) == message
+    with pytest.raises(ParameterError) as replaced:
+        dataclasses.replace(Ply(material=rubber, thickness=1e-3), **given)
+    assert str(replaced.value) == message
+
+
+@pytest.mark.parametrize("reduction", ["plane-stress", "plane-strain"])
+@pytest.mark.parametrize("with_density", [True, False])
+def test_a_layup_from_plies_is_the_layup_its_fields_make(reduction, with_density):
+    # 24 plies of 12 (material, angle) pairs, more than from_plies shares a reduction between: every ply's is its
+    # own all the same, and the constructor, given the bounds and compliance, makes the same moduli, averages, κ.
+    pairs = [(CORD if k % 3 else RUBBER, 7.5 * k) for k in range(12)] * 2
+    constants = [m.constants for m, _ in pairs]
+    angles = [a for _, a in pairs]
+    thickness = [1e-3 * (1 + k % 5) for k in range(len(pairs))]
+    density = [m.density for m, _ in pairs] if with_density else None
+    layup = Layup.from_plies(constants, angles, thickness, density, reduction)
+    assert layup.compliance == tuple(plane_compliance(c, a, reduction) for c, a in zip(constants, angles, strict=True))
+    again = Layup(bounds=layup.bounds, compliance=layup.compliance, density=layup.density)
+    for name in ("modulus", "shear", "averages", "shear_factor"):
+        assert getattr(again, name) == getattr(layup, name), name
+    assert layup.shear_factor == pytest.approx(shear_correction(layup.bounds, layup.modulus, layup.shear), rel=1e-15)
+
+
+def test_the_layup_cache_is_by_value_and_keeps_no_plies_alive():
+    def plies() -> list[Ply]:
+        return [Ply(material=CORD if k % 2 else RUBBER, thickness=1e-3 * (1 + k), angle=20.0 * (-1) ** k)
+                for k in range(4)]  # fmt: skip
+
+    first, again = plies(), plies()
+    ring = Ring.from_plies(radius=0.3, width=0.1, plies=first)
+    assert Ring.from_plies(radius=0.3, width=0.1, plies=again).laminate is ring.laminate
+    checked = Ring(radius=0.3, width=0.1, **layup_fields(again))  # through __init__'s check against the plies
+    assert checked == ring and checked.laminate is ring.laminate
+    kept = weakref.ref(first[0])
+    del ring, first
+    gc.collect()
+    assert kept() is None  # the cache holds the plies' numbers and materials, not the plies

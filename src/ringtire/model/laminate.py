@@ -59,9 +59,12 @@ _SERIES_LIMIT = 0.3
 _SERIES = tuple(1.0 / (2 * k + 1) for k in range(16, 0, -1))  # Horner order: τ^32/33, ..., τ²/3
 _SERIES_DIGITS = math.log(1e-17)  # the series stops at the first term below 1e-17 of its first (τ^{2m} < 1e-17)
 
+#: How many distinct (material, angle) pairs of a layup _reduced remembers, for its later plies to share their reduction.
+_PAIRS = 8
+
 # Everything here is a scalar loop over the plies: a layup has a few to a few tens of them, where numpy's
 # per-call cost (~1 µs per array operation, some 30 of them) exceeds the work (measured for 10 plies: the
-# moduli, averages and κ of a Layup take 16 µs as written, 59 µs vectorised with numpy; the target: building a
+# moduli, averages and κ of a Layup take 10 µs as written, 59 µs vectorised with numpy; the target: building a
 # 10-ply ring adds under 0.1 ms). The loops run once per layup, in one pass where they can (the κ loop
 # shares each interface's powers u³, u⁵ with the next ply), plies that repeat a material and angle share
 # one reduction, and the φ series stops at the digits it needs. A homogeneous ring is the one-ply case of
@@ -134,26 +137,32 @@ def shear_correction(bounds: tuple[float, ...], modulus: tuple[float, ...], shea
     if not len(bounds) == len(modulus) + 1 == len(shear) + 1:
         raise ValueError(f"shear_correction: {len(bounds)} bounds for {len(modulus)} moduli, {len(shear)} shear moduli")
     t = list(map(sub, bounds[1:], bounds[:-1]))
-    return _kappa(bounds, modulus, shear, sum(map(mul, modulus, t)), sum(map(mul, shear, t)))
+    first = sum([E * (z1 * z1 - z0 * z0) for z0, z1, E in zip(bounds[:-1], bounds[1:], modulus, strict=True)]) / 2
+    return _kappa(bounds, modulus, shear, sum(map(mul, modulus, t)), sum(map(mul, shear, t)), first)
 
 
 def _kappa(
-    bounds: tuple[float, ...], modulus: tuple[float, ...], shear: tuple[float, ...], a: float, ga: float
+    bounds: tuple[float, ...], modulus: tuple[float, ...], shear: tuple[float, ...], a: float, ga: float, first: float
 ) -> float:
-    """:func:`shear_correction` given a = Σ E_k t_k and ga = Σ G_k t_k (a Layup has them already)."""
-    zn = sum([E * (z1 * z1 - z0 * z0) for z0, z1, E in zip(bounds[:-1], bounds[1:], modulus, strict=True)]) / (2 * a)
-    flow0 = energy = ei = 0.0
+    """:func:`shear_correction` given a = Σ E_k t_k, ga = Σ G_k t_k and the first moment of E about the
+    reference, first = Σ E_k (z_{k+1}² − z_k²)/2 (a Layup sums them in its own pass over the plies)."""
+    zn = first / a
+    flow = energy = ei = 0.0
     u0 = bounds[0] - zn
-    p3, p5 = u0**3, u0**5
-    for k in range(len(modulus)):  # S = c + E u²/2 in ply k (u = z − z_n), continuous at the interfaces
-        u1, E = bounds[k + 1] - zn, modulus[k]
-        q3, q5 = u1**3, u1**5
-        c = flow0 - E * u0 * u0 / 2
-        d3 = q3 - p3
-        ei += E * d3
-        energy += (c * c * (u1 - u0) + c * E * d3 / 3 + E * E * (q5 - p5) / 20) / shear[k]
-        flow0 = c + E * u1 * u1 / 2
-        u0, p3, p5 = u1, q3, q5
+    p2 = u0 * u0
+    p3 = p2 * u0
+    p5 = p3 * p2
+    for z1, E, G in zip(bounds[1:], modulus, shear, strict=True):  # S = c + h u² in a ply (u = z − z_n, h = E/2)
+        u1, h = z1 - zn, E / 2
+        q2 = u1 * u1  # powers as products: quicker than u**3, u**5, the same to round-off
+        q3 = q2 * u1
+        q5 = q3 * q2
+        c = flow - h * p2
+        w = E * (q3 - p3)
+        ei += w
+        energy += (c * (c * (u1 - u0) + w / 3) + h * h * (q5 - p5) / 5) / G  # ∫ S² du / G over the ply
+        flow = c + h * q2
+        u0, p2, p3, p5 = u1, q2, q3, q5
     ei /= 3
     return ei * ei / (energy * ga)
 
@@ -218,6 +227,41 @@ def section_integrals(
     return b * dm, b * dmb, b * db, shear_factor * b * ds, b * m0, b * m1, b * m2
 
 
+def _reduced(
+    constants: list[tuple[float, ...]], angle: list[float], bounds: list[float], reduction: str
+) -> tuple[list[tuple[float, float, float, float]], list[float], list[float], float, float, float]:
+    """Each ply's compliance (:func:`plane_compliance`), E_θ,k and G_k, and Σ E_k t_k, Σ G_k t_k and
+    Σ E_k (z_{k+1}² − z_k²), in one pass over the plies.
+
+    Plies that repeat a material (the same constants object) at the same angle share one reduction. A band has a
+    few such pairs: a scan of them beats hashing float keys; past :data:`_PAIRS` a new pair is not remembered (it
+    costs a reduction, not a longer scan for every ply after it).
+    """
+    pairs: list[tuple[tuple[float, ...], float, tuple[tuple[float, float, float, float], float, float]]] = []
+    compliance, modulus, shear = [], [], []
+    e_t = g_t = first = 0.0
+    z0 = bounds[0]
+    for c, a, z1 in zip(constants, angle, bounds[1:], strict=True):
+        for known, at, reduced in pairs:
+            if known is c and at == a:
+                value, E, G = reduced
+                break
+        else:
+            value = plane_compliance(c, a, reduction)
+            E, G = 1.0 / value[0], 1.0 / value[3]
+            if len(pairs) < _PAIRS:
+                pairs.append((c, a, (value, E, G)))
+        compliance.append(value)
+        modulus.append(E)
+        shear.append(G)
+        t = z1 - z0
+        e_t += E * t
+        g_t += G * t
+        first += E * (z1 * z1 - z0 * z0)
+        z0 = z1
+    return compliance, modulus, shear, e_t, g_t, first
+
+
 @dataclass(frozen=True, eq=False)
 class Layup:
     """The plies of a ring, innermost first, with their in-plane moduli.
@@ -249,18 +293,37 @@ class Layup:
     shear_factor: float = field(init=False)
 
     def __post_init__(self) -> None:
+        bounds, compliance, density = self.bounds, self.compliance, self.density
+        n = len(compliance)
+        if not len(bounds) == n + 1 or not (density is None or len(density) == n):
+            given = "no" if density is None else len(density)
+            raise ValueError(f"Layup: {len(bounds)} bounds for {n} plies' compliance and {given} densities")
+        # One pass over the plies: each one's moduli and its share of the sums (those of _reduced, to the bit).
+        moduli, shears = [0.0] * n, [0.0] * n
+        e_t = g_t = first = 0.0
+        z0 = bounds[0]
+        for k in range(n):
+            c, z1 = compliance[k], bounds[k + 1]
+            t, E, G = z1 - z0, 1.0 / c[0], 1.0 / c[3]
+            moduli[k], shears[k] = E, G
+            e_t += E * t
+            g_t += G * t
+            first += E * (z1 * z1 - z0 * z0)
+            z0 = z1
+        self._derive(tuple(moduli), tuple(shears), e_t, g_t, first)
+
+    def _derive(
+        self, modulus: tuple[float, ...], shear: tuple[float, ...], e_t: float, g_t: float, first: float
+    ) -> None:
+        """Set the moduli, the averages and κ, given Σ E_k t_k, Σ G_k t_k and Σ E_k (z_{k+1}² − z_k²)."""
         bounds, density = self.bounds, self.density
-        modulus = tuple([1.0 / c[0] for c in self.compliance])
-        shear = tuple([1.0 / c[3] for c in self.compliance])
         h = bounds[-1] - bounds[0]
-        t = list(map(sub, bounds[1:], bounds[:-1]))
-        e_t, g_t = sum(map(mul, modulus, t)), sum(map(mul, shear, t))
-        r_t = 0.0 if density is None else sum(map(mul, density, t))
+        rho = None if density is None else sum(map(mul, density, map(sub, bounds[1:], bounds))) / h
         set_ = object.__setattr__
         set_(self, "modulus", modulus)
         set_(self, "shear", shear)
-        set_(self, "averages", (e_t / h, g_t / h, None if density is None else r_t / h))
-        set_(self, "shear_factor", _kappa(bounds, modulus, shear, e_t, g_t))
+        set_(self, "averages", (e_t / h, g_t / h, rho))
+        set_(self, "shear_factor", _kappa(bounds, modulus, shear, e_t, g_t, first / 2))
 
     @classmethod
     def from_plies(
@@ -279,18 +342,16 @@ class Layup:
             raise ValueError(
                 f"Layup.from_plies: {len(constants)} constants, {len(angle)} angles, {len(thickness)} thicknesses"
             )
-        # Plies that repeat a material (the same constants object) at the same angle share one reduction.
-        known: dict[tuple[int, float], tuple[float, float, float, float]] = {}
-        compliance = []
-        for c, a in zip(constants, angle, strict=True):
-            key = (id(c), a)
-            value = known.get(key)
-            if value is None:
-                value = known[key] = plane_compliance(c, a, reduction)
-            compliance.append(value)
-        return cls(
-            bounds=tuple(bounds), compliance=tuple(compliance), density=None if density is None else tuple(density)
-        )
+        compliance, modulus, shear, e_t, g_t, first = _reduced(constants, angle, bounds, reduction)
+        # Made here rather than by __init__, whose __post_init__ would go over the plies again for what the pass
+        # that reduced them has summed already.
+        layup = cls.__new__(cls)
+        set_ = object.__setattr__
+        set_(layup, "bounds", tuple(bounds))
+        set_(layup, "compliance", tuple(compliance))
+        set_(layup, "density", None if density is None else tuple(density))
+        layup._derive(tuple(modulus), tuple(shear), e_t, g_t, first)
+        return layup
 
     @property
     def thickness(self) -> float:
