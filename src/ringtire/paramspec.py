@@ -1,0 +1,88 @@
+"""The metadata of a parameter field (:func:`spec`: unit, bounds, thesis symbol, reference) and the one check of
+every field of a parameter object against it (:func:`validate`), so that a bad value always produces the same
+kind of message::
+
+    Ring.thickness = -0.01 m: must be > 0 (h, Sec. 2.3)
+
+Used by the parameter classes of :mod:`ringtire.params` (which re-exports both) and by every options class.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import fields
+from functools import cache
+from typing import Any
+
+from .exceptions import ParameterError
+
+__all__ = ["spec", "validate"]
+
+
+def spec(
+    unit: str,
+    *,
+    gt: float | None = None,
+    ge: float | None = None,
+    le: float | None = None,
+    lt: float | None = None,
+    symbol: str = "",
+    ref: str = "",
+    choices: tuple[str, ...] | None = None,
+    optional: bool = False,
+) -> dict[str, Any]:
+    """Metadata of a parameter field: unit, bounds, thesis symbol and reference."""
+    return dict(unit=unit, gt=gt, ge=ge, le=le, lt=lt, symbol=symbol, ref=ref, choices=choices, optional=optional)
+
+
+def _where(meta: dict[str, Any]) -> str:
+    parts = [p for p in (meta["symbol"], meta["ref"]) if p]
+    return f" ({', '.join(parts)})" if parts else ""
+
+
+def validate(obj: Any) -> None:
+    """Check every field of a parameter dataclass against its :func:`spec`.
+
+    Raises
+    ------
+    ParameterError
+        Naming the class, the field, the value with its unit, and the rule.
+    """
+    for name, meta in _spec_fields(type(obj)):
+        value = getattr(obj, name)
+        rule = _broken_rule(value, meta)
+        if rule is not None:  # the message is built only for a bad value (validation runs on every build)
+            unit = meta["unit"]
+            shown = f"{type(obj).__name__}.{name} = {value!r}" + (f" {unit}" if unit not in ("", "-") else "")
+            raise ParameterError(f"{shown}: {rule}")
+
+
+@cache
+def _spec_fields(cls: type) -> tuple[tuple[str, Any], ...]:
+    """(name, spec) of the fields of ``cls`` that :func:`validate` checks; ``nested`` ones check themselves."""
+    return tuple((f.name, f.metadata) for f in fields(cls) if "unit" in f.metadata and not f.metadata.get("nested"))
+
+
+def _broken_rule(value: Any, meta: Any) -> str | None:
+    """The rule of ``meta`` that ``value`` breaks, as a message tail, or None."""
+    if value is None:
+        return None if meta["optional"] else f"is required{_where(meta)}"
+    if meta["choices"] is not None:
+        # bool is an int: True == 1, so compare types too for flag fields.
+        if value not in meta["choices"] or type(value) is not type(meta["choices"][0]):
+            return f"must be one of {', '.join(map(repr, meta['choices']))}"
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return f"must be a real number in {meta['unit']}{_where(meta)}"
+    # Written as `not (value > gt)` so that NaN fails every bound.
+    if not math.isfinite(value):
+        return f"must be finite{_where(meta)}"
+    if meta["gt"] is not None and not (value > meta["gt"]):
+        return f"must be > {meta['gt']:g}{_where(meta)}"
+    if meta["ge"] is not None and not (value >= meta["ge"]):
+        return f"must be >= {meta['ge']:g}{_where(meta)}"
+    if meta["le"] is not None and not (value <= meta["le"]):
+        return f"must be <= {meta['le']:g}{_where(meta)}"
+    if meta.get("lt") is not None and not (value < meta["lt"]):
+        return f"must be < {meta['lt']:g}{_where(meta)}"
+    return None
