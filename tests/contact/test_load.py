@@ -89,7 +89,7 @@ def test_the_contacts_load_slope_is_the_derivative_of_its_force_on_its_sets(road
     case = default_contact_case()
     rd = Flat() if road == "flat" else case.road
     rot = Rotation(speed=-40.0, hoop_tension="consistent") if rolling else None
-    warm: dict = {}
+    warm: dict = {"rates": True}  # as a load search asks
     delta, h = 0.02, 1e-9
     f0 = solve_contact(case.tire, rd, deflection=delta, harmonics=64, rotation=rot, _warm=warm).force[1]
     slope = warm["slope"]

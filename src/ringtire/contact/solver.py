@@ -233,10 +233,12 @@ def _keep_warm(
     warm: dict[str, Any], pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float,
     method: str, state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
 ) -> None:  # fmt: skip
-    """Keep the solved sets for the next solve of a sweep, and their :func:`_rates` unless the sweep holds δ
-    (``warm["rates"]`` False: a cleat pass, whose positions share the deflection)."""
+    """Keep the solved sets for the next solve of a sweep, and their :func:`_rates` where the sweep asks for them
+    (``warm["rates"]``: a load search, whose steps need the slope). A stiffness curve's or cleat pass's next solve
+    starts from the sets as they are: the rates' extra solve cost more there than their prediction saved (the
+    demo tire's 20-point curve: 23 set updates instead of 29, but 18 ms instead of 15)."""
     warm.update(chi=chi.copy(), act=act.copy())
-    if warm.get("rates", True):
+    if warm.get("rates", False):
         warm.update(_rates(pb, chi, act, road, z0, method, state))
 
 
@@ -445,7 +447,7 @@ def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactRes
     """δ with F_z(δ) = load (:func:`ringtire.contact.load.deflection_for_load`), each solve warm-started."""
     if not (isinstance(load, (int, float)) and math.isfinite(load) and load > 0):
         raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
-    warm: dict[str, Any] = {}
+    warm: dict[str, Any] = {"rates": True}
     solved: list[ContactResult] = []
 
     def solve(delta: float) -> ContactResult:
@@ -479,9 +481,9 @@ def cleat_pass(tire: Tire, road: Any, positions: ArrayLike, *, deflection: float
     """Quasi-static rolling over an obstacle (docs/model.md §9, Figs. 17-18): the road shifted to each position.
 
     ``road.shifted(x)`` places the obstacle's reference at road coordinate x (hub at x = 0); each contact
-    is warm-started from the previous position (its sets; the deflection is held, so no rates in δ).
+    is warm-started from the previous position.
     """
-    warm: dict[str, Any] = {"rates": False}
+    warm: dict[str, Any] = {}
     return [
         solve_contact(tire, road.shifted(float(x)), deflection=deflection, _warm=warm, **kw)
         for x in np.atleast_1d(positions)
