@@ -285,7 +285,7 @@ def rolling_resistance(
     if (deflection is None) == (load is None):
         raise ParameterError("rolling resistance: give the deflection (m) or the load (N), exactly one")
     warm = {} if _warm is None else _warm
-    warm["rates"] = True  # the load search's steps use each solve's slope
+    warm["rates"] = load is not None  # a load search's steps use each solve's slope; a deflection has no search
     kw = {"harmonics": harmonics, "grid_points": grid_points, "method": method}
 
     def rotation_at(delta: float) -> Rotation:
