@@ -229,8 +229,9 @@ def _draw_road(ax: Any, result: Any, half: float, n_points: int, scale: float, *
     eta = np.zeros_like(x_road) if result.road is None else np.asarray(result.road.elevation(x_road), dtype=float)
     road = _amplified(np.stack([x_road, -(r_t - result.deflection) + eta], axis=1), r_t, scale)
     bottom = float(road[:, 1].min()) - depth
+    # A named artist ('_' keeps it out of the legend): an unnamed fill's label is None, not a string.
     ax.fill(np.r_[road[:, 0], road[-1, 0], road[0, 0]], np.r_[road[:, 1], bottom, bottom], color=ROAD_COLOR,
-            alpha=0.3, lw=0)  # fmt: skip
+            alpha=0.3, lw=0, label="_road fill")  # fmt: skip
     ax.plot(road[:, 0], road[:, 1], color="0.2", lw=1.2, label="road")
     return bottom
 
