@@ -260,7 +260,8 @@ def _rates(
     g0 = np.zeros(pb.m)
     g0[idx] = (road_distance(road, theta, z0 - h) - road_distance(road, theta, z0)) / h
     df, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
-    return {"slope": float(2 * np.pi / pb.m * (dp[idx] @ np.cos(theta))), "rate": (*state, df, dp)}
+    cos = fourier.grid_trig(pb.m)[1][idx]  # F_z = ∫ P cos θ dθ, as ContactResult.force
+    return {"slope": float(2 * np.pi / pb.m * (dp[idx] @ cos)), "rate": (*state, df, dp)}
 
 
 def _start_sets(pb: ContactProblem, warm: dict[str, Any], delta: float) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:

@@ -173,9 +173,9 @@ class GridOperator:
         indicator = np.zeros(self.m)
         indicator[idx] = 1.0
         g = self.gram(indicator)
-        mixing = self._slope_blocks()
-        if mixing is None:  # symmetric: B = diag(t_r) > 0
-            root = np.sqrt((self.slope_spectrum * self.transfer).real[self.columns()[0]])
+        kind, mixing = self._slope_blocks()
+        if kind == "root":  # symmetric: B = diag(t_r) > 0, ``mixing`` its square root
+            root = mixing
             inner = np.negative(root[:, None] * g * root[None, :])
             inner.flat[:: inner.shape[0] + 1] += 1.0
             c, info = dpotrf(inner, lower=True, overwrite_a=True, clean=False)
@@ -187,17 +187,18 @@ class GridOperator:
             return None
         return ("fourier-lu", (lu, piv, fc, mixing))
 
-    def _slope_blocks(self) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.intp]] | None:
-        """B of :meth:`_fourier_factor` as (t_r, ∓t_i, partner) per column (X B = X t_r + X[:, partner] (∓t_i), the
-        other column of the same harmonic); None when B = diag(t_r) with t_r > 0 (symmetric). Cached."""
+    def _slope_blocks(self) -> tuple[str, Any]:
+        """B of :meth:`_fourier_factor`, cached: ("root", √t_r) when B = diag(t_r) with t_r > 0 (symmetric), else
+        ("mix", (t_r, ∓t_i, partner)) per column, X B = X t_r + X[:, partner] (∓t_i) (:func:`_mix_columns`; the
+        partner is the other column of the same harmonic)."""
         if "_blocks" not in self.__dict__:
             harm, is_sin, _ = self.columns()
             t = (self.slope_spectrum * self.transfer)[harm]
             if self.symmetric and np.all(t.real > 0):
-                self._blocks = None
+                self._blocks = ("root", np.sqrt(t.real))
             else:
                 partner = np.arange(harm.size) + np.where(is_sin, -1, 1) * (harm > 0)
-                self._blocks = (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner)
+                self._blocks = ("mix", (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner))
         return self._blocks
 
     def basis(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -212,11 +213,11 @@ class GridOperator:
         """The orthonormal Fourier columns F (m, k) of :meth:`columns` on the grid, read-only; shared by the
         operators of one grid and harmonics (a rolling resistance search builds one operator a speed)."""
         if getattr(self, "_fourier", None) is None:
-            harm = self.columns()[0]
-            nbytes = 8 * self.m * harm.size
-            check_memory(nbytes, f"harmonics = {self.harmonics}", f"the {harm.size} Fourier columns on {self.m} points")
+            k = self.unknowns
+            nbytes = 8 * self.m * k
+            check_memory(nbytes, f"harmonics = {self.harmonics}", f"the {k} Fourier columns on {self.m} points")
             build = _fourier_columns if nbytes <= FOURIER_CACHE_BYTES else _fourier_columns.__wrapped__
-            self._fourier = build(self.m, tuple(np.flatnonzero(self.transfer[: self.m // 2]).tolist()))
+            self._fourier = build(self.m, self._carried())
         return self._fourier
 
     def gram(self, d: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -231,25 +232,23 @@ class GridOperator:
 
         return kernels.gram(np.ascontiguousarray(d, dtype=float), *self.columns())
 
+    def _carried(self) -> tuple[int, ...]:
+        """The harmonics H carries: those of a non-zero transfer (no Nyquist term). Cached."""
+        if "_harmonics_carried" not in self.__dict__:
+            self._harmonics_carried = tuple(np.flatnonzero(self.transfer[: self.m // 2]).tolist())
+        return self._harmonics_carried
+
     @property
     def unknowns(self) -> int:
         """k, the number of :meth:`columns` (the energy descent's unknowns), counted without building them: a
         cosine and a sine per carried harmonic, the cosine alone for n = 0 (a solver's work budget asks for it)."""
-        carried = self.transfer[: self.m // 2] != 0
-        return 2 * int(np.count_nonzero(carried)) - int(carried[0])
+        carried = self._carried()
+        return 2 * len(carried) - int(bool(carried) and carried[0] == 0)
 
     def columns(self) -> tuple[NDArray[np.int64], NDArray[np.bool_], NDArray[np.float64]]:
         """The k columns of :meth:`basis`: each one's harmonic n, whether it is the sine (else the cosine) and
-        its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns. Cached. The
-        harmonics carried are those of a non-zero transfer (no Nyquist term)."""
-        if getattr(self, "_columns", None) is None:
-            carried = np.flatnonzero(self.transfer[: self.m // 2])
-            harm = np.repeat(carried, 2).astype(np.int64)
-            is_sin = np.tile([False, True], carried.size)
-            keep = ~(is_sin & (harm == 0))  # sin 0 = 0
-            harm, is_sin = harm[keep], is_sin[keep]
-            self._columns = (harm, is_sin, np.where(harm == 0, 1 / np.sqrt(self.m), np.sqrt(2 / self.m)))
-        return self._columns
+        its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns."""
+        return _fourier_layout(self.m, self._carried())
 
     @staticmethod
     def solve(fac: tuple[str, Any], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -264,11 +263,9 @@ class GridOperator:
         if kind == "fourier-cholesky":
             c, w = data
             return rhs + w @ dpotrs(c, w.T @ rhs, lower=True)[0]
-        lu, piv, fc, mixing = data
+        lu, piv, fc, (real, cross, partner) = data
         z = dgetrs(lu, piv, fc.T @ rhs)[0]
-        real, cross, partner = mixing
-        shape = (-1,) + (1,) * (z.ndim - 1)
-        return rhs + fc @ (z * real.reshape(shape) - z[partner] * cross.reshape(shape))  # F_C B z (Bᵀ flips ∓t_i)
+        return rhs + fc @ _mix_columns(z.T, (real, -cross, partner)).T  # F_C B z = F_C (zᵀ Bᵀ)ᵀ; Bᵀ flips ∓t_i
 
 
 def _mix_columns(x: NDArray[np.float64], mixing: tuple[NDArray[np.float64], ...]) -> NDArray[np.float64]:
@@ -277,15 +274,26 @@ def _mix_columns(x: NDArray[np.float64], mixing: tuple[NDArray[np.float64], ...]
     return x * real + x[..., partner] * cross
 
 
-@lru_cache(maxsize=8)
-def _fourier_columns(m: int, carried: tuple[int, ...]) -> NDArray[np.float64]:
-    """Orthonormal cos/sin columns (m, k) of ``carried`` harmonics on the grid of m points, read-only."""
-    harm = np.repeat(carried, 2)
+@lru_cache(maxsize=64)
+def _fourier_layout(
+    m: int, carried: tuple[int, ...]
+) -> tuple[NDArray[np.int64], NDArray[np.bool_], NDArray[np.float64]]:
+    """(harmonic, is sine, norm) of the orthonormal cos/sin columns of ``carried`` harmonics on m points (the cosine
+    alone for n = 0: sin 0 = 0), shared by the operators of one grid (:meth:`GridOperator.columns`)."""
+    harm = np.repeat(np.asarray(carried, dtype=np.int64), 2)
     is_sin = np.tile([False, True], len(carried))
     keep = ~(is_sin & (harm == 0))
     harm, is_sin = harm[keep], is_sin[keep]
+    # Left writeable: the compiled Gram kernel takes them, and a read-only array is another type to compile for.
+    return harm, is_sin, np.where(harm == 0, 1 / np.sqrt(m), np.sqrt(2 / m))
+
+
+@lru_cache(maxsize=8)
+def _fourier_columns(m: int, carried: tuple[int, ...]) -> NDArray[np.float64]:
+    """The columns of :func:`_fourier_layout` on the grid of m points (m, k), read-only."""
+    harm, is_sin, norm = _fourier_layout(m, carried)
     arg = 2 * np.pi / m * np.outer(np.arange(m), harm)
-    cols = np.where(is_sin, np.sin(arg), np.cos(arg)) * np.where(harm == 0, 1 / np.sqrt(m), np.sqrt(2 / m))
+    cols = np.where(is_sin, np.sin(arg), np.cos(arg)) * norm
     cols.flags.writeable = False
     return cols
 
