@@ -136,9 +136,25 @@ def shear_correction(bounds: tuple[float, ...], modulus: tuple[float, ...], shea
     """
     if not len(bounds) == len(modulus) + 1 == len(shear) + 1:
         raise ValueError(f"shear_correction: {len(bounds)} bounds for {len(modulus)} moduli, {len(shear)} shear moduli")
-    t = list(map(sub, bounds[1:], bounds[:-1]))
-    first = sum([E * (z1 * z1 - z0 * z0) for z0, z1, E in zip(bounds[:-1], bounds[1:], modulus, strict=True)]) / 2
-    return _kappa(bounds, modulus, shear, sum(map(mul, modulus, t)), sum(map(mul, shear, t)), first)
+    e_t, g_t, first = _thickness_sums(bounds, modulus, shear)
+    return _kappa(bounds, modulus, shear, e_t, g_t, first / 2)
+
+
+def _thickness_sums(
+    bounds: tuple[float, ...] | list[float],
+    modulus: tuple[float, ...] | list[float],
+    shear: tuple[float, ...] | list[float],
+) -> tuple[float, float, float]:
+    """Σ E_k t_k, Σ G_k t_k and Σ E_k (z_{k+1}² − z_k²) over the plies, in one pass (what the averages and κ need)."""
+    e_t = g_t = first = 0.0
+    z0 = bounds[0]
+    for z1, E, G in zip(bounds[1:], modulus, shear, strict=True):
+        t = z1 - z0
+        e_t += E * t
+        g_t += G * t
+        first += E * (z1 * z1 - z0 * z0)
+        z0 = z1
+    return e_t, g_t, first
 
 
 def _kappa(
@@ -228,10 +244,9 @@ def section_integrals(
 
 
 def _reduced(
-    constants: list[tuple[float, ...]], angle: list[float], bounds: list[float], reduction: str
-) -> tuple[list[tuple[float, float, float, float]], list[float], list[float], float, float, float]:
-    """Each ply's compliance (:func:`plane_compliance`), E_θ,k and G_k, and Σ E_k t_k, Σ G_k t_k and
-    Σ E_k (z_{k+1}² − z_k²), in one pass over the plies.
+    constants: list[tuple[float, ...]], angle: list[float], reduction: str
+) -> tuple[list[tuple[float, float, float, float]], list[float], list[float]]:
+    """Each ply's compliance (:func:`plane_compliance`), E_θ,k and G_k.
 
     Plies that repeat a material (the same constants object) at the same angle share one reduction. A band has a
     few such pairs: a scan of them beats hashing float keys; past :data:`_PAIRS` a new pair is not remembered (it
@@ -239,9 +254,7 @@ def _reduced(
     """
     pairs: list[tuple[tuple[float, ...], float, tuple[tuple[float, float, float, float], float, float]]] = []
     compliance, modulus, shear = [], [], []
-    e_t = g_t = first = 0.0
-    z0 = bounds[0]
-    for c, a, z1 in zip(constants, angle, bounds[1:], strict=True):
+    for c, a in zip(constants, angle, strict=True):
         for known, at, reduced in pairs:
             if known is c and at == a:
                 value, E, G = reduced
@@ -254,12 +267,7 @@ def _reduced(
         compliance.append(value)
         modulus.append(E)
         shear.append(G)
-        t = z1 - z0
-        e_t += E * t
-        g_t += G * t
-        first += E * (z1 * z1 - z0 * z0)
-        z0 = z1
-    return compliance, modulus, shear, e_t, g_t, first
+    return compliance, modulus, shear
 
 
 @dataclass(frozen=True, eq=False)
@@ -298,25 +306,14 @@ class Layup:
         if not len(bounds) == n + 1 or not (density is None or len(density) == n):
             given = "no" if density is None else len(density)
             raise ValueError(f"Layup: {len(bounds)} bounds for {n} plies' compliance and {given} densities")
-        # One pass over the plies: each one's moduli and its share of the sums (those of _reduced, to the bit).
-        moduli, shears = [0.0] * n, [0.0] * n
-        e_t = g_t = first = 0.0
-        z0 = bounds[0]
-        for k in range(n):
-            c, z1 = compliance[k], bounds[k + 1]
-            t, E, G = z1 - z0, 1.0 / c[0], 1.0 / c[3]
-            moduli[k], shears[k] = E, G
-            e_t += E * t
-            g_t += G * t
-            first += E * (z1 * z1 - z0 * z0)
-            z0 = z1
-        self._derive(tuple(moduli), tuple(shears), e_t, g_t, first)
+        modulus = tuple([1.0 / c[0] for c in compliance])
+        shear = tuple([1.0 / c[3] for c in compliance])
+        self._derive(modulus, shear)
 
-    def _derive(
-        self, modulus: tuple[float, ...], shear: tuple[float, ...], e_t: float, g_t: float, first: float
-    ) -> None:
-        """Set the moduli, the averages and κ, given Σ E_k t_k, Σ G_k t_k and Σ E_k (z_{k+1}² − z_k²)."""
+    def _derive(self, modulus: tuple[float, ...], shear: tuple[float, ...]) -> None:
+        """Set the plies' moduli, the thickness averages and κ."""
         bounds, density = self.bounds, self.density
+        e_t, g_t, first = _thickness_sums(bounds, modulus, shear)
         h = bounds[-1] - bounds[0]
         rho = None if density is None else sum(map(mul, density, map(sub, bounds[1:], bounds))) / h
         set_ = object.__setattr__
@@ -342,15 +339,14 @@ class Layup:
             raise ValueError(
                 f"Layup.from_plies: {len(constants)} constants, {len(angle)} angles, {len(thickness)} thicknesses"
             )
-        compliance, modulus, shear, e_t, g_t, first = _reduced(constants, angle, bounds, reduction)
-        # Made here rather than by __init__, whose __post_init__ would go over the plies again for what the pass
-        # that reduced them has summed already.
+        compliance, modulus, shear = _reduced(constants, angle, reduction)
+        # Made here rather than by __init__, whose __post_init__ would take the moduli from the compliance again.
         layup = cls.__new__(cls)
         set_ = object.__setattr__
         set_(layup, "bounds", tuple(bounds))
         set_(layup, "compliance", tuple(compliance))
         set_(layup, "density", None if density is None else tuple(density))
-        layup._derive(tuple(modulus), tuple(shear), e_t, g_t, first)
+        layup._derive(tuple(modulus), tuple(shear))
         return layup
 
     @property
