@@ -27,6 +27,7 @@ __all__ = [
     "plot_file",
     "PLOT_FORMATS",
     "MAX_HARMONICS",
+    "harmonics_option",
     "check_outputs",
     "check_case_file",
     "check_json_size",
@@ -81,6 +82,21 @@ MAX_HARMONICS = 1000
 #: The range of --harmonics where the solver checks the lower end itself (``StaticOptions.harmonics = 0:
 #: must be >= 1``): the upper end only.
 HARMONICS = Range(high=MAX_HARMONICS)
+
+
+def harmonics_option(section: str, *, default: int | None = None) -> Argument:
+    """The --harmonics N option of a command whose case sets its cut-off harmonic in ``[section]
+    harmonics``: the value, checked against :data:`HARMONICS`, overrides the case's. ``default`` is the
+    cut-off the command takes when neither gives one, named in the help (the option's own default stays
+    None: the command decides)."""
+    note = f"; default {default}" if default is not None else ""
+    return arg(
+        "--harmonics",
+        type=int,
+        metavar="N",
+        check=HARMONICS,
+        help=f"cut-off harmonic N (overrides [{section}] harmonics{note})",
+    )
 
 
 @dataclass(frozen=True)

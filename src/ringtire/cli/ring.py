@@ -26,7 +26,6 @@ from ..solvers.modal import natural_frequencies
 from ..solvers.static import METHODS, solve_static
 from ..version import __version__
 from .core import (
-    HARMONICS,
     MAX_HARMONICS,
     PROGRESS,
     Range,
@@ -35,6 +34,7 @@ from .core import (
     command,
     describe_case,
     emit,
+    harmonics_option,
     output_file,
     outputs,
     require_density,
@@ -53,13 +53,7 @@ MAX_DYNAMIC_STEPS = 10_000_000
 MODES_HARMONICS = 10
 
 _SOLVER_OPTIONS = (
-    arg(
-        "--harmonics",
-        type=int,
-        metavar="N",
-        check=HARMONICS,
-        help="cut-off harmonic N (overrides [solver] harmonics)",
-    ),
+    harmonics_option("solver"),
     arg("--method", choices=METHODS, help="unilateral method (overrides [solver] method)"),
 )
 

@@ -20,7 +20,7 @@ from ..io.results import (
 )
 from ..roads import is_plane
 from ..version import __version__
-from .core import HARMONICS, Range, arg, command, describe_contact, emit, outputs, require_plotting, section
+from .core import Range, arg, command, describe_contact, emit, harmonics_option, outputs, require_plotting, section
 
 __all__ = ["CLEAT_START", "CLEAT_STOP", "CLEAT_STEPS"]
 
@@ -34,13 +34,7 @@ STEPS = Range(2, MAX_CLEAT_STEPS, why="a cleat pass needs at least 2 positions")
 DEFLECTION, LOAD = Range(0, 1.0, open_low=True), Range(0, 1e7, open_low=True)
 
 _CONTACT_OPTIONS = (
-    arg(
-        "--harmonics",
-        type=int,
-        metavar="N",
-        check=HARMONICS,
-        help="cut-off harmonic N (overrides [contact] harmonics)",
-    ),
+    harmonics_option("contact"),
     arg("--method", choices=CONTACT_METHODS, help="contact method (overrides [contact] method)"),
 )
 

@@ -21,15 +21,16 @@ from ..resistance import RESISTANCE_HARMONICS, resistance_sweep, roll_resistance
 from ..rolling import KM_H, campbell_sweep, quasi_static_reference, roll
 from ..version import __version__
 from .core import (
-    HARMONICS,
     MAX_HARMONICS,
     PROGRESS,
+    Argument,
     Range,
     arg,
     check_json_size,
     command,
     describe_roll,
     emit,
+    harmonics_option,
     out,
     outputs,
     require_density,
@@ -95,6 +96,18 @@ def _speed_list(text: str) -> list[float]:
     return values
 
 
+def _speeds_option(default: str) -> Argument:
+    """The --speeds option of a sweep over road speeds [km/h] (:func:`_speed_list`), ``default`` its
+    start:stop:step (also its metavar)."""
+    return arg(
+        "--speeds",
+        type=_speed_list,
+        default=_speed_list(default),
+        metavar=default,
+        help=f"road speeds in km/h: start:stop:step (stop included) or a comma list (default {default})",
+    )
+
+
 @command(
     "roll",
     "roll over the case's road at speed: axle force history with the ring rotating (thesis Ch. 5, Figs. 22-25)",
@@ -126,13 +139,7 @@ def _speed_list(text: str) -> list[float]:
     ),
     arg("--quasi-static", action="store_true", help="also the quasi-static pass (Ch. 4) at the same positions"),
     PROGRESS,
-    arg(
-        "--harmonics",
-        type=int,
-        metavar="N",
-        check=HARMONICS,
-        help="cut-off harmonic N (overrides [contact] harmonics)",
-    ),
+    harmonics_option("contact"),
 )
 def cmd_roll(args: argparse.Namespace) -> int:
     """Check the speed and the step, roll over the road, print a summary, write the requested outputs."""
@@ -172,13 +179,7 @@ def _load_list(text: str) -> list[float]:
         help="case file: [ring] (with density; damping_r, damping_theta, loss_factor), [foundation] "
         "(c_r, c_theta), [tread], [rotation] (hoop_tension), [contact] (harmonics, grid_points)",
     ),  # fmt: skip
-    arg(
-        "--speeds",
-        type=_speed_list,
-        default=_speed_list(RESISTANCE_SPEEDS),
-        metavar="10:120:10",
-        help=f"road speeds in km/h: start:stop:step (stop included) or a comma list (default {RESISTANCE_SPEEDS})",
-    ),  # fmt: skip
+    _speeds_option(RESISTANCE_SPEEDS),
     arg(
         "--loads",
         type=_load_list,
@@ -190,13 +191,7 @@ def _load_list(text: str) -> list[float]:
         json="speed, loads, force, coefficient, power [speed][load], ...",
         plot="the force against speed and the coefficient against load",
     ),
-    arg(
-        "--harmonics",
-        type=int,
-        metavar="N",
-        check=HARMONICS,
-        help=f"cut-off harmonic N (overrides [contact] harmonics; default {RESISTANCE_HARMONICS})",
-    ),
+    harmonics_option("contact", default=RESISTANCE_HARMONICS),
     PROGRESS,
 )
 def cmd_resistance(args: argparse.Namespace) -> int:
@@ -230,13 +225,7 @@ def cmd_resistance(args: argparse.Namespace) -> int:
         help="case file: [ring] (with density), [foundation], [rotation] (hoop_tension); "
         "[tread], [contact] (deflection) set the rolling radius and, with --partial, the contact",
     ),  # fmt: skip
-    arg(
-        "--speeds",
-        type=_speed_list,
-        default=_speed_list(CAMPBELL_SPEEDS),
-        metavar="0:300:5",
-        help=f"road speeds in km/h: start:stop:step (stop included) or a comma list (default {CAMPBELL_SPEEDS})",
-    ),  # fmt: skip
+    _speeds_option(CAMPBELL_SPEEDS),
     *outputs(
         json="speed, omega_rad_s, modes, critical_speed, ...",
         plot="the Campbell diagram (and the partial one with --partial)",
