@@ -24,6 +24,7 @@ References
    tire-road contact, PhD diss., Clemson Univ., 2015.
 """
 
+from . import fit, rig, study  # re-exported whole: their __all__ is part of this one
 from .common import COLLAPSED_COLOR, require_matplotlib, save_figure
 from .contact import (
     RING_COLOR,
@@ -48,17 +49,9 @@ from .dynamic import (
     plot_snapshots,
     plot_time_history,
 )
-from .fit import fit_figure, plot_fit_data
+from .fit import *  # noqa: F403
 from .modal import modes_figure, plot_frequency_response, plot_frequency_table, plot_modes
-from .rig import (
-    plot_cleat_test,
-    plot_envelope_test,
-    plot_footprint_test,
-    plot_hub_transmissibility,
-    plot_modal_test,
-    plot_rig,
-    plot_vertical_test,
-)
+from .rig import *  # noqa: F403
 from .rolling import (
     CAMPBELL_FIGURE_MAX_HZ,
     campbell_figure,
@@ -76,14 +69,7 @@ from .static import (
     plot_load_density,
     static_figure,
 )
-from .study import (
-    plot_pareto,
-    plot_response_line,
-    plot_response_map,
-    plot_scatter_matrix,
-    plot_sensitivity,
-    study_figure,
-)
+from .study import *  # noqa: F403
 
 __all__ = [
     "plot_deformed",
@@ -115,21 +101,9 @@ __all__ = [
     "plot_resistance",
     "campbell_figure",
     "contact_window",
-    "plot_response_map",
-    "plot_response_line",
-    "plot_scatter_matrix",
-    "plot_sensitivity",
-    "plot_pareto",
-    "study_figure",
-    "fit_figure",
-    "plot_fit_data",
-    "plot_vertical_test",
-    "plot_footprint_test",
-    "plot_modal_test",
-    "plot_envelope_test",
-    "plot_cleat_test",
-    "plot_rig",
-    "plot_hub_transmissibility",
+    *study.__all__,
+    *fit.__all__,
+    *rig.__all__,
     "save_figure",
     "require_matplotlib",
     "auto_scale",
