@@ -263,10 +263,7 @@ def write_deck(
         out += ["*STEP, NLGEOM, INC=1000", "*STATIC", "1., 1., 1e-6, 1.", *ccx.field_controls()]
     else:
         out += ["*STEP", "*STATIC"]
-    out += ["*CLOAD"]
-    for node, f in sorted(nodal_forces.items()):
-        out += lines([(node, 1, f[0]), (node, 2, f[1])])
-    return "\n".join([*out, *ccx.PLANE_PRINTS, "*END STEP", ""])
+    return "\n".join([*out, *ccx.end_static_step(nodal_forces), ""])
 
 
 # ------------------------------------------------------------------------------------------------ solve

@@ -165,10 +165,8 @@ def write_layup_deck(
         out += [f"*SOLID SECTION, ELSET=EPLY{k}, MATERIAL=PLY{k}, ORIENTATION=CYL", fmt(ring.width)]
     for g, weight in enumerate(weights):
         out += ccx.spring_cards(fnd, str(g), weight, scale, ring.radius)
-    out += ["*BOUNDARY", "NHUB, 1, 3", "NGROUND, 1, 3", "*STEP", "*STATIC", "*CLOAD"]
-    for node, f in sorted(nodal_forces.items()):
-        out += lines([(node, 1, f[0]), (node, 2, f[1])])
-    return "\n".join([*out, *ccx.PLANE_PRINTS, "*END STEP", ""])
+    out += ["*BOUNDARY", "NHUB, 1, 3", "NGROUND, 1, 3", "*STEP", "*STATIC"]
+    return "\n".join([*out, *ccx.end_static_step(nodal_forces), ""])
 
 
 def solve_layup_fe(

@@ -410,6 +410,15 @@ def field_controls() -> list[str]:
 PLANE_PRINTS = ("*NODE PRINT, NSET=NRING", "U", "*NODE PRINT, NSET=NHUB", "RF", "*NODE PRINT, NSET=NGROUND", "RF")
 
 
+def end_static_step(nodal_forces: dict[int, FloatArray]) -> list[str]:
+    """The cards that close a plane model's static step: the *CLOAD of ``nodal_forces`` {node: (F_x, F_y)}
+    [N] node by node, the :data:`PLANE_PRINTS` and *END STEP."""
+    out = ["*CLOAD"]
+    for node, f in sorted(nodal_forces.items()):
+        out += lines([(node, 1, f[0]), (node, 2, f[1])])
+    return [*out, *PLANE_PRINTS, "*END STEP"]
+
+
 # --------------------------------------------------------------------------------------------- running
 class RunOptions(TypedDict, total=False):
     """The keywords every FE solver of :mod:`ringtire.validation` passes on to :func:`run_ccx`.
