@@ -328,7 +328,7 @@ def solve_static_fe(
 
     blocks = ccx.parse_dat(run.dat)
     hub, ground = support_nodes(mesh, spring_nodes.size)
-    reaction = ccx.node_values(blocks, "forces", "NHUB", hub) + ccx.node_values(blocks, "forces", "NGROUND", ground)
+    reaction = ccx.support_reactions(blocks, hub, ground)
     inner = ccx.node_row(blocks, mesh, 0, scale)
     # The reaction of a support node is the force its spring exerts on the ring node.
     spring_force = ccx.xy_to_polar(reaction, spring_theta)

@@ -488,9 +488,7 @@ def _read_result(
     blocks = ccx.parse_dat(run.dat)
     theta, r_t = mesh.theta, tire.outer_radius
     top_row = mesh.radii.size - 1
-    reaction = ccx.node_values(blocks, "forces", "NHUB", nodes["hub"]) + ccx.node_values(
-        blocks, "forces", "NGROUND", nodes["ground"]
-    )
+    reaction = ccx.support_reactions(blocks, nodes["hub"], nodes["ground"])
     road_rf = ccx.node_values(blocks, "forces", "NROAD", nodes["road"])
     u_top = ccx.node_values(blocks, "displacements", "NRING", mesh.row(top_row)[gap_cols]) / scale
     th_gap = theta[gap_cols]

@@ -207,7 +207,7 @@ def solve_layup_fe(
     run = ccx.run_ccx(deck, **options)
     blocks = ccx.parse_dat(run.dat)
     hub, ground = support_nodes(mesh, spring_nodes.size)
-    reaction = ccx.node_values(blocks, "forces", "NHUB", hub) + ccx.node_values(blocks, "forces", "NGROUND", ground)
+    reaction = ccx.support_reactions(blocks, hub, ground)
     applied = np.sum(list(nodal.values()), axis=0)
     force = -reaction.sum(axis=0)
     return FELayupResult(

@@ -553,6 +553,12 @@ def node_values(blocks: Blocks, quantity: str, nset: str, nodes: ArrayLike) -> F
         raise CalculixError(f"CalculiX output has no {quantity} for node set {nset} (missing {exc})") from exc
 
 
+def support_reactions(blocks: Blocks, hub: ArrayLike, ground: ArrayLike) -> FloatArray:
+    """(n, 2) x, y reactions [N] of the n spring supports (the force each spring pair exerts on its ring
+    node): the ``hub`` node's (set NHUB, radial spring) plus the ``ground`` node's (NGROUND, tangential)."""
+    return node_values(blocks, "forces", "NHUB", hub) + node_values(blocks, "forces", "NGROUND", ground)
+
+
 def node_row(blocks: Blocks, mesh: Mesh, i: int, scale: float) -> NodeRow:
     """The displacements of row i of ``mesh`` (set NRING), divided by ``scale``, as a :class:`NodeRow`."""
     u = node_values(blocks, "displacements", "NRING", mesh.row(i)) / scale
