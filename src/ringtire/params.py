@@ -27,7 +27,7 @@ from typing import Any
 from .engine.laws import LAWS, FoundationLaw
 from .exceptions import ModelValidityWarning, ParameterError
 from .model.laminate import ORTHOTROPIC_KEYS, REDUCTIONS, Layup, isotropic_constants, stiffness_rule
-from .paramspec import spec, validate
+from .paramspec import check_one_of, spec, validate
 
 __all__ = [
     "Material",
@@ -39,6 +39,7 @@ __all__ = [
     "Tire",
     "spec",
     "validate",
+    "check_one_of",
     "FOUNDATION_KINDS",
     "SECTIONS",
     "BEAMS",
@@ -484,11 +485,7 @@ class Tread:
 
     def __post_init__(self) -> None:
         validate(self)
-        if (self.modulus is None) == (self.stiffness is None):
-            raise ParameterError(
-                f"Tread: give exactly one of modulus (Pa) or stiffness (N/m^3), got modulus = {self.modulus!r}, "
-                f"stiffness = {self.stiffness!r}"
-            )
+        check_one_of(self, "modulus", "stiffness")
 
     @property
     def stiffness_per_area(self) -> float:

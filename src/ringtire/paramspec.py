@@ -4,7 +4,9 @@ kind of message::
 
     Ring.thickness = -0.01 m: must be > 0 (h, Sec. 2.3)
 
-Used by the parameter classes of :mod:`ringtire.params` (which re-exports both) and by every options class.
+and the rule of two optional fields of which exactly one is given (:func:`check_one_of`).
+
+Used by the parameter classes of :mod:`ringtire.params` (which re-exports them) and by every options class.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from typing import Any
 
 from .exceptions import ParameterError
 
-__all__ = ["spec", "validate"]
+__all__ = ["spec", "validate", "check_one_of"]
 
 
 def spec(
@@ -55,6 +57,24 @@ def validate(obj: Any) -> None:
             unit = meta["unit"]
             shown = f"{type(obj).__name__}.{name} = {value!r}" + (f" {unit}" if unit not in ("", "-") else "")
             raise ParameterError(f"{shown}: {rule}")
+
+
+def check_one_of(obj: Any, first: str, second: str) -> None:
+    """Refuse a parameter dataclass in which both or neither of the optional fields ``first`` and ``second``
+    are given (not None), their units those of their :func:`spec`.
+
+    Raises
+    ------
+    ParameterError
+        ``Tread: give exactly one of modulus (Pa) or stiffness (N/m^3), got modulus = None, stiffness = None``.
+    """
+    a, b = getattr(obj, first), getattr(obj, second)
+    if (a is None) == (b is None):
+        units = {f.name: f.metadata["unit"] for f in fields(obj) if f.name in (first, second)}
+        raise ParameterError(
+            f"{type(obj).__name__}: give exactly one of {first} ({units[first]}) or {second} ({units[second]}), "
+            f"got {first} = {a!r}, {second} = {b!r}"
+        )
 
 
 @cache

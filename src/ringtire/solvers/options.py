@@ -18,7 +18,7 @@ import numpy as np
 from ..engine.foundation import METHODS
 from ..exceptions import ParameterError
 from ..model import harmonics as fourier
-from ..params import spec, validate
+from ..params import check_one_of, spec, validate
 
 __all__ = ["StaticOptions", "ContactOptions", "CONTACT_METHODS", "harmonics_grid_size", "is_integer", "checked"]
 
@@ -150,11 +150,7 @@ class ContactOptions:
 
     def __post_init__(self) -> None:
         _check(self)
-        if (self.deflection is None) == (self.load is None):
-            raise ParameterError(
-                f"ContactOptions: give exactly one of deflection (m) or load (N), got deflection = "
-                f"{self.deflection!r}, load = {self.load!r}"
-            )
+        check_one_of(self, "deflection", "load")
 
     @property
     def grid_size(self) -> int:
