@@ -29,7 +29,14 @@ from ..model.ring import UR, compliance
 from ..solvers.limits import check_memory
 from .laws import FoundationLaw
 
-__all__ = ["GridOperator", "FACTOR_CACHE_SIZE", "BLOCK_BYTES_PER_ENTRY", "SetCache", "static_operator"]
+__all__ = [
+    "GridOperator",
+    "FACTOR_CACHE_SIZE",
+    "BLOCK_BYTES_PER_ENTRY",
+    "SetCache",
+    "static_operator",
+    "foundation_operator",
+]
 
 #: Factorisations kept per operator and per kind of set (rolling runs and stiffness curves revisit sets).
 FACTOR_CACHE_SIZE = 64
@@ -335,11 +342,20 @@ def static_operator(tire: Any, n_max: int, m: int, rotation: Any = None) -> Grid
     Rolling at Ω (``rotation``), the reduced springs also lose the convective damping C_Er Ω ∂w/∂θ. Cached
     per (tire, N, M, rotation): a load sweep on one design reuses the operator and its factorisations.
     """
+    return foundation_operator(tire.foundation, compliance(tire, n_max, rotation)[:, UR, UR], m, rotation)
+
+
+def foundation_operator(
+    foundation: Any, transfer_ww: NDArray[np.complex128], m: int, rotation: Any = None
+) -> GridOperator:
+    """The grid operator of ``foundation`` on a ring whose radial compliance per harmonic n = 0..N is
+    ``transfer_ww`` (K(n)⁻¹_ww), on ``m`` points: :func:`static_operator` from a compliance already at hand
+    (a design study's stacked inverse)."""
     transfer = np.zeros(m // 2 + 1, dtype=complex)
-    transfer[: n_max + 1] = compliance(tire, n_max, rotation)[:, UR, UR]
-    fnd = tire.foundation
-    law = fnd.law
-    gamma = fnd.c_r * rotation.speed if rotation is not None else 0.0
+    transfer[: transfer_ww.shape[0]] = transfer_ww
+    law = foundation.law
+    gamma = foundation.c_r * rotation.speed if rotation is not None else 0.0
     return GridOperator(
-        transfer=transfer, alpha=law.removed * fnd.k_r, law=law, u0=fnd.pre_deformation, gamma=law.removed * gamma
-    )
+        transfer=transfer, alpha=law.removed * foundation.k_r, law=law, u0=foundation.pre_deformation,
+        gamma=law.removed * gamma,
+    )  # fmt: skip

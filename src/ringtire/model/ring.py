@@ -27,6 +27,7 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -46,7 +47,10 @@ __all__ = [
     "section_constants",
     "ring_section",
     "operator_matrices",
+    "operator_stack",
     "stiffness",
+    "stiffness_stack",
+    "compliance_stack",
     "compliance",
     "rigid_modes",
     "mass_matrix",
@@ -114,33 +118,28 @@ def ring_section(tire: Tire) -> EquivalentSection:
 
 def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """(A0, A1, A2), each (3, 3), of the static EOMs (2.8) per radian (docs/model.md §3)."""
-    ring, fnd = tire.ring, tire.foundation
-    R, h = ring.radius, ring.thickness
-    c = section_constants(ring)
-    Dm, Dmb, Db, Ds = c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R
-    Kr, Kt = fnd.k_r, fnd.k_theta
-    a0 = np.array(
-        [
-            [Dm + Kr, 0.0, 0.0],
-            [0.0, Ds + Kt, -Ds * R - Kt * h / 2],
-            [0.0, -Ds * R - Kt * h / 2, Ds * R**2 + Kt * h**2 / 4],
-        ]
-    )
-    a1 = np.array(
-        [
-            [0.0, Dm + Ds, Dmb - Ds * R],
-            [-(Dm + Ds), 0.0, 0.0],
-            [-(Dmb - Ds * R), 0.0, 0.0],
-        ]
-    )
-    a2 = -np.array(
-        [
-            [Ds, 0.0, 0.0],
-            [0.0, Dm, Dmb],
-            [0.0, Dmb, Db],
-        ]
-    )
-    return a0, a1, a2
+    a0, a1, a2 = operator_stack((tire,))
+    return a0[0], a1[0], a2[0]
+
+
+def operator_stack(tires: Sequence[Tire]) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """(A0, A1, A2) of every tire, each (len(tires), 3, 3): :func:`operator_matrices` of a stack of designs."""
+    rows = []
+    for tire in tires:
+        ring, fnd = tire.ring, tire.foundation
+        R, c = ring.radius, section_constants(ring)
+        rows.append((c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R, fnd.k_r, fnd.k_theta, R, ring.thickness))
+    Dm, Dmb, Db, Ds, Kr, Kt, R, h = np.array(rows, dtype=float).reshape(-1, 8).T
+    a0, a1, a2 = (np.zeros((Dm.size, 3, 3)) for _ in range(3))
+    a0[:, 0, 0] = Dm + Kr
+    a0[:, 1, 1] = Ds + Kt
+    a0[:, 1, 2] = a0[:, 2, 1] = -Ds * R - Kt * h / 2
+    a0[:, 2, 2] = Ds * R**2 + Kt * h**2 / 4
+    a1[:, 0, 1], a1[:, 1, 0] = Dm + Ds, -(Dm + Ds)
+    a1[:, 0, 2], a1[:, 2, 0] = Dmb - Ds * R, -(Dmb - Ds * R)
+    a2[:, 0, 0], a2[:, 1, 1], a2[:, 2, 2] = Ds, Dm, Db
+    a2[:, 1, 2] = a2[:, 2, 1] = Dmb
+    return a0, a1, -a2
 
 
 def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
@@ -150,21 +149,29 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     geometric stiffness of U_G = (N0/2R)∫(w' − v)² dθ, and with inflation the follower-pressure term of
     U_p = −(N_p/2R)∫(w² + v² − 2vw') dθ (docs/model.md §3, §13).
     """
-    a0, a1, a2 = operator_matrices(tire)
+    return stiffness_stack((tire,), n, tension=tension)[0]
+
+
+def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
+    """:func:`stiffness` of every tire, shape (len(tires), len(n), 3, 3): the same arithmetic on a stack."""
+    a0, a1, a2 = (a[:, None] for a in operator_stack(tires))
     nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
     s = 1j * nn
     k = a0 + s * a1 + s**2 * a2
-    n_p = tire.inflation_tension
+    n_p = np.array([tire.inflation_tension for tire in tires], dtype=float)
     n0 = n_p + tension
-    if n0 or n_p:
-        R = tire.ring.radius
-        b = np.zeros(k.shape[:2], dtype=complex)  # w' − v = bᵀ U with b = (in, −1, 0)
+    tensioned = (n0 != 0) | (n_p != 0)
+    if tensioned.any():
+        R = np.array([tire.ring.radius for tire in tires])[tensioned, None, None, None]
+        b = np.zeros(k.shape[1:3], dtype=complex)  # w' − v = bᵀ U with b = (in, −1, 0)
         b[:, UR], b[:, UT] = 1j * nn[:, 0, 0], -1.0
-        k = k + (n0 / R) * np.conj(b)[:, :, None] * b[:, None, :]
-        follower = np.zeros_like(k)  # w² + v² − 2 v w' = Uᴴ A U, A = [[1, in, 0], [−in, 1, 0], [0, 0, 0]]
+        geometric = (n0[tensioned, None, None, None] / R) * np.conj(b)[:, :, None] * b[:, None, :]
+        follower = np.zeros(
+            k.shape[1:], dtype=complex
+        )  # w² + v² − 2 v w' = Uᴴ A U, A = [[1, in, 0], [−in, 1, 0], [0, 0, 0]]
         follower[:, UR, UR] = follower[:, UT, UT] = 1.0
         follower[:, UR, UT], follower[:, UT, UR] = 1j * nn[:, 0, 0], -1j * nn[:, 0, 0]
-        k = k - (n_p / R) * follower
+        k[tensioned] = k[tensioned] + geometric - (n_p[tensioned, None, None, None] / R) * follower
     return k
 
 
@@ -235,18 +242,23 @@ def reduced_inverse(
     zs = {}
     for i, mode in (modes or {}).items():
         z = mode.copy() if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
-        z = z / np.sqrt(np.vdot(z, z).real)
-        # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
-        s = np.abs(red[i]).max() or np.abs(red).max()
-        # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
-        red[i] = red[i] + s * np.outer(z, z.conj())
-        zs[i] = (z, s)
+        zs[i] = _shift_mode(red, i, z)
     # numpy's batched LU: a compiled Gauss-Jordan took a quarter of the time (7 against 30 µs for N = 50) but
     # cost ~3 s of first compile in each process that builds a compliance, more than a design study saves.
     inv = np.linalg.inv(red)
     for i, (z, s) in zs.items():
         inv[i] -= np.outer(z, z.conj()) / s
     return inv if square else basis @ inv @ th
+
+
+def _shift_mode(red: NDArray[np.complex128], i: int, z: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], float]:
+    """Add s z z* to block i of ``red`` (n, 3, 3), in place, for the null vector z of that block: (A + s z z*)⁻¹ −
+    z z*/s is then the Moore-Penrose inverse of A (A z = 0, A Hermitian). Returns (z normalised, s)."""
+    z = z / np.sqrt(np.vdot(z, z).real)
+    # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
+    s = np.abs(red[i]).max() or np.abs(red).max()
+    red[i] = red[i] + s * np.outer(z, z.conj())
+    return z, s
 
 
 @lru_cache(maxsize=64)
@@ -274,6 +286,32 @@ def compliance(tire: Tire, n_max: int, rotation: Any = None) -> NDArray[np.compl
     c = reduced_inverse(k, constraint_basis(tire.ring, n) if constrained(tire.ring) else None, modes)
     c.flags.writeable = False
     return c
+
+
+def compliance_stack(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128]:
+    """:func:`compliance` of every tire at rest, (len(tires), n_max+1, 3, 3), as one batched inverse (a design study).
+
+    For unconstrained rings (T = I), where compliance is K(n)⁻¹, or its pseudo-inverse on the blocks of a free
+    rigid mode: the same matrices, the same shift of those blocks and the same LAPACK inverse per matrix, so that
+    each design's block equals its :func:`compliance`.
+    """
+    for tire in tires:
+        if constrained(tire.ring):
+            raise ParameterError(
+                f"compliance_stack: a {tire.ring.beam} ring with extensible = {tire.ring.extensible} is constrained "
+                "(a basis T per harmonic): use compliance(), design by design"
+            )
+    k = stiffness_stack(tires, np.arange(n_max + 1))
+    k[:, 0] = k[:, 0].real  # the n = 0 block is real, as in compliance()
+    shifted = [
+        (d, i, _shift_mode(k[d], i, mode.copy()))
+        for d, tire in enumerate(tires)
+        for i, mode in rigid_modes(tire).items()
+    ]
+    inv = np.linalg.inv(k)
+    for d, i, (z, s) in shifted:
+        inv[d, i] -= np.outer(z, z.conj()) / s
+    return inv
 
 
 def mass_matrix(ring: Ring) -> NDArray[np.float64]:

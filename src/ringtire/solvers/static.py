@@ -30,23 +30,32 @@ References
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..engine.foundation import METHODS, check_support, solve_foundation
-from ..engine.operator import static_operator
+from ..engine.operator import foundation_operator, static_operator
 from ..engine.threads import single_threaded
-from ..exceptions import ConvergenceError, EquilibriumError, ParameterError
+from ..exceptions import ConvergenceError, EquilibriumError, ParameterError, RingtireError
 from ..loads import fourier_sum
 from ..model import harmonics as fourier
-from ..model.ring import UR, compliance, rigid_modes
+from ..model.ring import UR, compliance, compliance_stack, constrained, rigid_modes
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
 
-__all__ = ["solve_static", "static_harmonics", "check_solution", "check_resolvable", "harmonics_grid_size", "METHODS"]
+__all__ = [
+    "solve_static",
+    "solve_static_many",
+    "static_harmonics",
+    "check_solution",
+    "check_resolvable",
+    "harmonics_grid_size",
+    "METHODS",
+]
 
 
 #: Relative size of a load's projection onto a free rigid mode above which it is a net force/torque.
@@ -174,6 +183,97 @@ def solve_static(
     return res
 
 
+@single_threaded
+def solve_static_many(
+    tires: Sequence[Tire],
+    loads: Sequence[Any],
+    *,
+    harmonics: int = StaticOptions.harmonics,
+    method: str = StaticOptions.method,
+    grid_points: int | None = None,
+    rtol: float = StaticOptions.rtol,
+    max_iter: int | None = None,
+) -> list[StaticResult | RingtireError]:
+    """:func:`solve_static` of many designs at once (a design study): ``tires[i]`` under ``loads[i]``.
+
+    Element i is the result that ``solve_static(tires[i], loads[i], ...)`` returns (the same matrices, the
+    same inverse per harmonic and the same checks), or the library error it raises. The options are the same
+    for all designs and are checked once. The per-harmonic 3×3 inverses of all the unconstrained rings are one
+    stacked inverse (a constrained beam variant keeps its own :func:`compliance`); a unilateral
+    foundation's set solve stays per design (each has its own sets). A design that fails is solved again by
+    :func:`solve_static`, whose error is then the one returned.
+    """
+    opts = checked(
+        StaticOptions, harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter
+    )
+    options = {"harmonics": harmonics, "method": method, "grid_points": grid_points, "rtol": rtol, "max_iter": max_iter}
+    tires, load_sets = list(tires), [_as_tuple(one) for one in loads]
+    if len(load_sets) != len(tires):
+        raise ParameterError(f"loads: {len(load_sets)} load sets for {len(tires)} tires: give one per tire")
+    out: list[Any] = [None] * len(tires)
+    stacked, forces = [], []
+    for i, tire in enumerate(tires):
+        try:
+            if not isinstance(tire, Tire):
+                raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
+            check_resolvable(tire)
+            q = fourier_sum(load_sets[i], opts.harmonics, edge_lever(tire))
+            _check_finite(q)
+            _check_rigid_loads(tire, q)
+            if constrained(tire.ring):  # a compliance of its own, in the basis of its beam variant
+                c = compliance(tire, opts.harmonics)
+                out[i] = _stacked_result(tire, load_sets[i], c, np.einsum("nij,nj->ni", c, q), q, opts, options)
+                continue
+        except RingtireError:
+            out[i] = _solve_one(tire, load_sets[i], options)
+            continue
+        stacked.append(i)
+        forces.append(q)
+    if stacked:
+        c = compliance_stack([tires[i] for i in stacked], opts.harmonics)
+        x = np.einsum("dnij,dnj->dni", c, np.stack(forces))
+        for j, i in enumerate(stacked):
+            out[i] = _stacked_result(tires[i], load_sets[i], c[j], x[j], forces[j], opts, options)
+    return out
+
+
+def _solve_one(tire: Any, loads: tuple[Any, ...], options: dict[str, Any]) -> StaticResult | RingtireError:
+    try:
+        return solve_static(tire, loads, **options)
+    except RingtireError as err:
+        return err
+
+
+def _stacked_result(
+    tire: Tire,
+    loads: tuple[Any, ...],
+    c: NDArray[np.complex128],
+    x: NDArray[np.complex128],
+    q: NDArray[np.complex128],
+    opts: StaticOptions,
+    options: dict[str, Any],
+) -> StaticResult | RingtireError:
+    """One design of :func:`solve_static_many` from its compliance and linear response (its checks included)."""
+    t_start = time.perf_counter()
+    m, fnd = opts.grid_size, tire.foundation
+    try:
+        collapsed, history = np.zeros(m, dtype=bool), []
+        if fnd.unilateral:
+            op = foundation_operator(fnd, c[:, UR, UR], m)
+            x, collapsed, history = unilateral_response(
+                tire, c, x, op, method=opts.method, rtol=opts.rtol, max_iter=opts.max_iter
+            )
+        res = StaticResult(
+            tire=tire, loads=loads, coeffs=x, load_coeffs=q, theta=fourier.grid(m), collapsed=collapsed,
+            method=opts.method if fnd.unilateral else "linear", iterations=len(history),
+            residual_history=tuple(history), timings={"total": time.perf_counter() - t_start},
+        )  # fmt: skip
+        check_solution(res, opts.rtol)
+        return res
+    except RingtireError:
+        return _solve_one(tire, loads, options)  # the error exactly as the design alone meets it
+
+
 def static_harmonics(
     tire: Tire,
     q: NDArray[np.complex128],
@@ -189,17 +289,39 @@ def static_harmonics(
 
     The kernel of :func:`solve_static`, also used for the preloaded initial state of dynamic runs.
     """
-    fnd = tire.foundation
     check_resolvable(tire)
-    if not np.all(np.isfinite(q)):
-        raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
+    _check_finite(q)
     c = compliance(tire, n_max, rotation)
     _check_rigid_loads(tire, q)
     x = np.einsum("nij,nj->ni", c, q)
-    if not fnd.unilateral:
+    if not tire.foundation.unilateral:
         return x, np.zeros(m, dtype=bool), []
-    w_lin = fourier.synthesize(x[:, UR], m)
     op = static_operator(tire, n_max, m, rotation)
+    return unilateral_response(tire, c, x, op, method=method, rtol=rtol, max_iter=max_iter)
+
+
+def _check_finite(q: NDArray[np.complex128]) -> None:
+    if not np.all(np.isfinite(q)):
+        raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
+
+
+def unilateral_response(
+    tire: Tire,
+    c: NDArray[np.complex128],
+    x: NDArray[np.complex128],
+    op: Any,
+    *,
+    method: str,
+    rtol: float,
+    max_iter: int | None,
+) -> tuple[NDArray[np.complex128], NDArray[np.bool_], list[float]]:
+    """The response on the unilateral foundation from the linear one: coefficients, reduced set, history.
+
+    ``c`` is the tire's compliance per harmonic, ``x`` (N+1, 3) its response with the linear foundation and
+    ``op`` the grid operator of the foundation on that compliance (:mod:`ringtire.engine.operator`).
+    """
+    fnd = tire.foundation
+    w_lin = fourier.synthesize(x[:, UR], op.m)
     beta = op.alpha * op.u0  # the reduced springs' pre-load K_r u0, removed-scaled
     try:
         _, f_cp, collapsed, history = solve_foundation(
@@ -222,7 +344,7 @@ def static_harmonics(
             raise exc from None
     check_support(fnd, collapsed)
     # Response of (w, v, β) to the radial compensation force.
-    x = x + c[:, :, UR] * fourier.decompose(f_cp, n_max)[:, None]
+    x = x + c[:, :, UR] * fourier.decompose(f_cp, x.shape[0] - 1)[:, None]
     return x, collapsed, history
 
 

@@ -20,7 +20,15 @@ import numpy as np
 
 from ..engine.threads import single_threaded
 from ..exceptions import ModelValidityWarning, RingtireError
-from .outputs import LOAD_OUTPUTS, OUTPUTS, batch_frequencies, critical_road_speed, load_outputs, ring_mass
+from .outputs import (
+    LOAD_OUTPUTS,
+    OUTPUTS,
+    batch_frequencies,
+    critical_road_speed,
+    load_outputs,
+    ring_mass,
+    static_load_outputs,
+)
 from .spec import Study
 
 __all__ = ["Batch", "evaluate_batch", "output_shape", "FAILURES"]
@@ -70,6 +78,9 @@ def evaluate_batch(study: Study, designs: dict[str, np.ndarray], index: np.ndarr
             if status[i] == "ok" and len(caught) > start:
                 status[i] = "warning: " + " ".join(str(caught[start].message).split())
     good = [i for i in range(size) if cases[i] is not None and not status[i].startswith("error")]
+    if not study.contact and good and any(k in LOAD_OUTPUTS for k in study.outputs):
+        _static_outputs(study, cases, good, values, status)
+        good = [i for i in good if not status[i].startswith("error")]
     if "frequencies" in study.outputs and good:
         _frequencies(study, cases, good, values, status)
     if "mass" in study.outputs:
@@ -79,14 +90,45 @@ def evaluate_batch(study: Study, designs: dict[str, np.ndarray], index: np.ndarr
 
 
 def _per_design(study: Study, case: Any, values: dict[str, np.ndarray], i: int) -> None:
-    """The outputs computed design by design: the load outputs and the critical speed."""
+    """The outputs computed design by design: the contact's load outputs and the critical speed."""
     wanted = [k for k in study.outputs if k in LOAD_OUTPUTS]
-    if wanted:
+    if wanted and study.contact:
         got = load_outputs(case, study.load, study.contact, study.load_scale)
         for k in wanted:
             values[k][i] = got[k]
     if "critical_speed" in study.outputs:
         values["critical_speed"][i] = critical_road_speed(case)
+
+
+def _one_static(study: Study, case: Any) -> dict[str, float] | BaseException:
+    try:
+        return load_outputs(case, study.load, False, study.load_scale)
+    except FAILURES as err:
+        return err
+
+
+def _static_outputs(
+    study: Study, cases: list[Any], good: list[int], values: dict[str, np.ndarray], status: list[str]
+) -> None:
+    """The load outputs of the static designs (no tread): their solves at once per set of solver options
+    (:func:`~ringtire.study.outputs.static_load_outputs`); a failed design's values are NaN, its message kept."""
+    groups: dict[tuple[Any, ...], list[int]] = {}
+    for i in good:
+        groups.setdefault(tuple(sorted(cases[i].solver.kwargs().items())), []).append(i)
+    wanted = [k for k in study.outputs if k in LOAD_OUTPUTS]
+    for members in groups.values():
+        try:
+            outputs = static_load_outputs([cases[i] for i in members], study.load, study.load_scale)
+        except FAILURES:  # a numerical error of one design stops the stack: each design on its own, its error its own
+            outputs = [_one_static(study, cases[i]) for i in members]
+        for i, got in zip(members, outputs, strict=True):
+            if isinstance(got, BaseException):
+                status[i] = _message(got)
+                for v in values.values():
+                    v[i] = math.nan
+                continue
+            for k in wanted:
+                values[k][i] = got[k]
 
 
 def _frequencies(

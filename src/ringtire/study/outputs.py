@@ -39,6 +39,7 @@ __all__ = [
     "batch_frequencies",
     "contact_at_load",
     "load_outputs",
+    "static_load_outputs",
     "ring_mass",
     "scaled_loads",
     "critical_road_speed",
@@ -219,7 +220,31 @@ def load_outputs(case: Any, load: float, contact: bool, load_scale: float) -> di
         }
     from ..solvers.static import solve_static
 
-    res = solve_static(case.tire, scaled_loads(case.loads, load_scale), **case.solver.kwargs())
+    return _static_values(solve_static(case.tire, scaled_loads(case.loads, load_scale), **case.solver.kwargs()), load)
+
+
+def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) -> list[dict[str, float] | Exception]:
+    """:func:`load_outputs` of static designs (no tread) that share their solver options, solved together by
+    :func:`~ringtire.solvers.static.solve_static_many` (the per-harmonic inverses stacked across the designs):
+    per design its outputs, or the library error that its loads or its solve raise."""
+    from ..solvers.static import solve_static_many
+
+    out: list[Any] = [None] * len(cases)
+    members, loads = [], []
+    for i, case in enumerate(cases):
+        try:
+            loads.append(scaled_loads(case.loads, load_scale))
+            members.append(i)
+        except ParameterError as err:
+            out[i] = err
+    if members:
+        solved = solve_static_many([cases[i].tire for i in members], loads, **cases[members[0]].solver.kwargs())
+        for i, res in zip(members, solved, strict=True):
+            out[i] = res if isinstance(res, Exception) else _static_values(res, load)
+    return out
+
+
+def _static_values(res: Any, load: float) -> dict[str, float]:
     delta = -float(res.displacement([0.0])[0][0])
     return {
         "vertical_stiffness": load / delta,
