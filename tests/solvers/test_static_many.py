@@ -47,7 +47,9 @@ def test_each_design_is_its_single_solve_bit_for_bit():
 
 def test_a_failing_design_keeps_its_own_error_and_spares_the_others():
     good = _designs()[:3]
-    free = rt.Tire(ring=good[0].ring, foundation=rt.Foundation(k_r=0.0, k_theta=0.0))  # no equilibrium under a net force
+    free = rt.Tire(
+        ring=good[0].ring, foundation=rt.Foundation(k_r=0.0, k_theta=0.0)
+    )  # no equilibrium under a net force
     many = solve_static_many([good[0], free, good[1]], [LOAD] * 3)
     with pytest.raises(ParameterError) as alone:
         solve_static(free, LOAD)
