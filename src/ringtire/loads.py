@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -206,13 +206,14 @@ def fourier_sum(loads: Sequence[Load], n_max: int, lever: dict[str, float]) -> N
     return q
 
 
-def resultant(q: NDArray[np.complex128]) -> tuple[float, float]:
-    """Resultant (F_x, F_z) [N] of force densities with harmonics ``q[:, 0:2]`` = (F_r, F_θ).
+def resultant(q: NDArray[np.complex128]) -> tuple[Any, Any]:
+    """Resultant (F_x, F_z) [N] of force densities with harmonics ``q[..., :, 0:2]`` = (F_r, F_θ): floats, or
+    arrays over the leading axes of a stack (..., N+1, 3).
 
     With e_r = (sin θ, −cos θ) and e_θ = (cos θ, sin θ) (docs/model.md §0) only n = 1 contributes:
     F_x = π (F_r,s1 + F_θ,c1), F_z = π (−F_r,c1 + F_θ,s1), where F_n = F_c − i F_s.
     """
-    fr, ft = q[1, 0], q[1, 1]
+    fr, ft = q[..., 1, 0], q[..., 1, 1]
     fx = np.pi * (-fr.imag + ft.real)
     fz = np.pi * (-fr.real - ft.imag)
-    return float(fx), float(fz)
+    return (float(fx), float(fz)) if np.ndim(fx) == 0 else (fx, fz)

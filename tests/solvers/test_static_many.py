@@ -10,7 +10,8 @@ import pytest
 import ringtire as rt
 from ringtire.exceptions import ParameterError, RingtireError
 from ringtire.model.ring import compliance, compliance_stack
-from ringtire.solvers.static import solve_static, solve_static_many
+from ringtire.solvers.static import solve_static
+from ringtire.solvers.static_many import solve_static_many
 
 LOAD = rt.GaussianLoad(radial=-1000.0, sigma=0.02)
 PULL = rt.GaussianLoad(radial=-800.0, tangential=150.0, sigma=0.05, edge="outer")

@@ -31,25 +31,29 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..engine.foundation import METHODS, check_support, solve_foundation
-from ..engine.operator import foundation_operator, static_operator
+from ..engine.operator import static_operator
 from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError, RingtireError
-from ..loads import fourier_sum
+from ..loads import fourier_sum, resultant
 from ..model import harmonics as fourier
-from ..model.ring import UR, compliance, compliance_stack, constrained, rigid_modes
+from ..model.ring import UR, compliance, rigid_modes
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
 
 __all__ = [
     "solve_static",
-    "solve_static_many",
+    "check_loads",
+    "SolvedStates",
+    "state_errors",
+    "unilateral_response",
     "static_harmonics",
     "check_solution",
     "check_resolvable",
@@ -183,97 +187,6 @@ def solve_static(
     return res
 
 
-@single_threaded
-def solve_static_many(
-    tires: Sequence[Tire],
-    loads: Sequence[Any],
-    *,
-    harmonics: int = StaticOptions.harmonics,
-    method: str = StaticOptions.method,
-    grid_points: int | None = None,
-    rtol: float = StaticOptions.rtol,
-    max_iter: int | None = None,
-) -> list[StaticResult | RingtireError]:
-    """:func:`solve_static` of many designs at once (a design study): ``tires[i]`` under ``loads[i]``.
-
-    Element i is the result that ``solve_static(tires[i], loads[i], ...)`` returns (the same matrices, the
-    same inverse per harmonic and the same checks), or the library error it raises. The options are the same
-    for all designs and are checked once. The per-harmonic 3×3 inverses of all the unconstrained rings are one
-    stacked inverse (a constrained beam variant keeps its own :func:`compliance`); a unilateral
-    foundation's set solve stays per design (each has its own sets). A design that fails is solved again by
-    :func:`solve_static`, whose error is then the one returned.
-    """
-    opts = checked(
-        StaticOptions, harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter
-    )
-    options = {"harmonics": harmonics, "method": method, "grid_points": grid_points, "rtol": rtol, "max_iter": max_iter}
-    tires, load_sets = list(tires), [_as_tuple(one) for one in loads]
-    if len(load_sets) != len(tires):
-        raise ParameterError(f"loads: {len(load_sets)} load sets for {len(tires)} tires: give one per tire")
-    out: list[Any] = [None] * len(tires)
-    stacked, forces = [], []
-    for i, tire in enumerate(tires):
-        try:
-            if not isinstance(tire, Tire):
-                raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
-            check_resolvable(tire)
-            q = fourier_sum(load_sets[i], opts.harmonics, edge_lever(tire))
-            _check_finite(q)
-            _check_rigid_loads(tire, q)
-            if constrained(tire.ring):  # a compliance of its own, in the basis of its beam variant
-                c = compliance(tire, opts.harmonics)
-                out[i] = _stacked_result(tire, load_sets[i], c, np.einsum("nij,nj->ni", c, q), q, opts, options)
-                continue
-        except RingtireError:
-            out[i] = _solve_one(tire, load_sets[i], options)
-            continue
-        stacked.append(i)
-        forces.append(q)
-    if stacked:
-        c = compliance_stack([tires[i] for i in stacked], opts.harmonics)
-        x = np.einsum("dnij,dnj->dni", c, np.stack(forces))
-        for j, i in enumerate(stacked):
-            out[i] = _stacked_result(tires[i], load_sets[i], c[j], x[j], forces[j], opts, options)
-    return out
-
-
-def _solve_one(tire: Any, loads: tuple[Any, ...], options: dict[str, Any]) -> StaticResult | RingtireError:
-    try:
-        return solve_static(tire, loads, **options)
-    except RingtireError as err:
-        return err
-
-
-def _stacked_result(
-    tire: Tire,
-    loads: tuple[Any, ...],
-    c: NDArray[np.complex128],
-    x: NDArray[np.complex128],
-    q: NDArray[np.complex128],
-    opts: StaticOptions,
-    options: dict[str, Any],
-) -> StaticResult | RingtireError:
-    """One design of :func:`solve_static_many` from its compliance and linear response (its checks included)."""
-    t_start = time.perf_counter()
-    m, fnd = opts.grid_size, tire.foundation
-    try:
-        collapsed, history = np.zeros(m, dtype=bool), []
-        if fnd.unilateral:
-            op = foundation_operator(fnd, c[:, UR, UR], m)
-            x, collapsed, history = unilateral_response(
-                tire, c, x, op, method=opts.method, rtol=opts.rtol, max_iter=opts.max_iter
-            )
-        res = StaticResult(
-            tire=tire, loads=loads, coeffs=x, load_coeffs=q, theta=fourier.grid(m), collapsed=collapsed,
-            method=opts.method if fnd.unilateral else "linear", iterations=len(history),
-            residual_history=tuple(history), timings={"total": time.perf_counter() - t_start},
-        )  # fmt: skip
-        check_solution(res, opts.rtol)
-        return res
-    except RingtireError:
-        return _solve_one(tire, loads, options)  # the error exactly as the design alone meets it
-
-
 def static_harmonics(
     tire: Tire,
     q: NDArray[np.complex128],
@@ -290,9 +203,8 @@ def static_harmonics(
     The kernel of :func:`solve_static`, also used for the preloaded initial state of dynamic runs.
     """
     check_resolvable(tire)
-    _check_finite(q)
+    check_loads(tire, q)
     c = compliance(tire, n_max, rotation)
-    _check_rigid_loads(tire, q)
     x = np.einsum("nij,nj->ni", c, q)
     if not tire.foundation.unilateral:
         return x, np.zeros(m, dtype=bool), []
@@ -300,9 +212,12 @@ def static_harmonics(
     return unilateral_response(tire, c, x, op, method=method, rtol=rtol, max_iter=max_iter)
 
 
-def _check_finite(q: NDArray[np.complex128]) -> None:
+def check_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
+    """Refuse generalised forces ``q`` (N+1, 3) that are not finite, or that drive a rigid mode the tire's
+    foundation leaves free (a net torque or force without equilibrium)."""
     if not np.all(np.isfinite(q)):
         raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
+    _check_rigid_loads(tire, q)
 
 
 def unilateral_response(
@@ -390,51 +305,127 @@ def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
     """Refuse a solved state that is not finite, far outside the model, out of equilibrium or off its law.
 
     Raises ParameterError (not finite; a displacement of orders of the radius), ConvergenceError
-    (equilibrium or complementarity off by more than its tolerance).
+    (equilibrium or complementarity off by more than its tolerance): :func:`state_errors` of the one state.
     """
-    ring = res.tire.ring
-    if not (np.all(np.isfinite(res.coeffs)) and np.all(np.isfinite(res.load_coeffs))):
-        raise ParameterError(
-            "the solved displacement is not finite: the loads or the parameters are beyond double precision "
-            f"(largest load harmonic {np.abs(res.load_coeffs).max():.3g} N/rad)"
-        )
-    u = res.grid_fields()
-    worst = float(np.abs(u[:, :2]).max())
-    if not (worst <= DISPLACEMENT_LIMIT * ring.radius):
-        raise ParameterError(
-            f"loads: the solved displacement max|u| = {worst:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × Ring.radius = "
-            f"{DISPLACEMENT_LIMIT * ring.radius:.4g} m: no ring deforms by orders of its radius; the loads are "
-            "outside any physical range"
-        )
-    if not res.tire.foundation.unilateral and not res.rotation:
-        return  # a linear solve: its hub force and load resultant come from the same exactly solved harmonics
-    tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if res.method == "compensation" else 0.0)
-    f = res.spring_force()
-    fnd = res.tire.foundation
-    d = u[:, UR] + fnd.pre_deformation
+    springs = hub = None  # a linear solve at rest needs no balance: its harmonics are exact
+    if res.tire.foundation.unilateral or res.rotation is not None:
+        springs = res.spring_force()
+        hub = springs if res.rotation is None else springs + res.ring_damping_force()
+    error = state_errors(
+        SolvedStates(
+            tires=(res.tire,), coeffs=res.coeffs[None], load_coeffs=res.load_coeffs[None], fields=res.grid_fields()[None],
+            loads=res.load_density()[None], springs=None if springs is None else springs[None],
+            hub_springs=None if hub is None else hub[None], reduced=res.collapsed[None],
+            histories=(res.residual_history,), methods=(res.method,), rotating=(res.rotation is not None,),
+        ),
+        rtol,
+    )[0]  # fmt: skip
+    if error is not None:
+        raise error
+
+
+@dataclass(frozen=True)
+class SolvedStates:
+    """Solved static states stacked over a leading axis of D designs, as :func:`state_errors` checks them: the
+    harmonics (D, N+1, 3) of the fields and the loads, on the grid (D, M, ·) the fields (u_r, u_θ, β), the
+    load density, the spring forces, those whose resultant is the hub force (the springs, and rolling the ring's
+    dampers), the reduced set; per design its residual history, method and whether it rolls."""
+
+    tires: Sequence[Tire]
+    coeffs: NDArray[np.complex128]
+    load_coeffs: NDArray[np.complex128]
+    fields: NDArray[np.float64]
+    loads: NDArray[np.float64]
+    springs: NDArray[np.float64] | None  # None: every design is linear at rest (no balance to check)
+    hub_springs: NDArray[np.float64] | None
+    reduced: NDArray[np.bool_]
+    histories: Sequence[Sequence[float]]
+    methods: Sequence[str]
+    rotating: Sequence[bool]
+
+
+def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[RingtireError | None]:
+    """Per design, the error that refuses its state (None: it stands), the rules of :func:`check_solution`.
+
+    Not finite, or max|u| beyond DISPLACEMENT_LIMIT radii (ParameterError); with a unilateral foundation or
+    rolling, the hub force off the load resultant by more than EQUILIBRIUM_TOL of the gross forces, or springs
+    off their law by more than COMPLEMENTARITY_TOL (ConvergenceError). Vectorised over the designs.
+    """
+    fnd = [t.foundation for t in st.tires]
+    radius = np.array([t.ring.radius for t in st.tires])
+    u0 = np.array([f.pre_deformation for f in fnd])
+    finite = np.isfinite(st.coeffs).all(axis=(1, 2)) & np.isfinite(st.load_coeffs).all(axis=(1, 2))
+    worst = np.abs(st.fields[:, :, :2]).max(axis=(1, 2))
+    d = st.fields[:, :, UR] + u0[:, None]
     abs_d = np.abs(d)
+    unbalance = scale = np.zeros(len(st.tires))
+    if st.springs is not None:
+        unbalance, scale = _unbalance(st, abs_d)
+    elif any(f.unilateral for f in fnd) or any(st.rotating):
+        raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
+    size = np.maximum(np.abs(st.fields[:, :, UR]).max(axis=1), np.abs(u0))
+    errors: list[RingtireError | None] = []
+    for i in range(len(st.tires)):
+        if not finite[i]:
+            errors.append(ParameterError(
+                "the solved displacement is not finite: the loads or the parameters are beyond double precision "
+                f"(largest load harmonic {np.abs(st.load_coeffs[i]).max():.3g} N/rad)"
+            ))  # fmt: skip
+        elif not (worst[i] <= DISPLACEMENT_LIMIT * radius[i]):
+            errors.append(ParameterError(
+                f"loads: the solved displacement max|u| = {worst[i]:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
+                f"Ring.radius = {DISPLACEMENT_LIMIT * radius[i]:.4g} m: no ring deforms by orders of its radius; the "
+                "loads are outside any physical range"
+            ))  # fmt: skip
+        elif not fnd[i].unilateral and not st.rotating[i]:
+            errors.append(None)  # a linear solve: its hub force and load resultant come from the same exact harmonics
+        else:
+            errors.append(
+                _balance_error(st, i, d[i], abs_d[i], float(unbalance[i]), float(scale[i]), float(size[i]), rtol)
+            )
+    return errors
+
+
+def _unbalance(st: SolvedStates, abs_d: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Per design |hub force − load resultant| [N] and the gross force it is measured against [N]."""
     # The gross forces whose round-off the balance carries: the springs', the loads', and the force the law
     # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
     # spring force, but its compensation cancels K_r u0 at every point).
-    scale = 2 * np.pi / f.shape[0] * float(np.abs(f).sum() + np.abs(res.load_density()).sum() + fnd.k_r * abs_d.sum())
-    (hx, hz), (qx, qz) = res.hub_force, res.load_resultant
-    error = max(abs(hx - qx), abs(hz - qz))
+    k_r = np.array([t.foundation.k_r for t in st.tires])
+    m = abs_d.shape[1]
+    gross = np.abs(st.springs).sum(axis=(1, 2)) + np.abs(st.loads).sum(axis=(1, 2)) + k_r * abs_d.sum(axis=1)
+    s, c = fourier.grid_trig(m)
+    f = st.hub_springs
+    hx = 2 * np.pi / m * (f[:, :, 0] * s + f[:, :, 1] * c).sum(axis=1)
+    hz = 2 * np.pi / m * (-f[:, :, 0] * c + f[:, :, 1] * s).sum(axis=1)
+    qx, qz = resultant(st.load_coeffs)
+    return np.maximum(np.abs(hx - qx), np.abs(hz - qz)), 2 * np.pi / m * gross
+
+
+def _balance_error(
+    st: SolvedStates, i: int, d: NDArray[np.float64], abs_d: NDArray[np.float64], error: float, scale: float,
+    size: float, rtol: float,
+) -> ConvergenceError | None:  # fmt: skip
+    """Design i's equilibrium and complementarity (:func:`state_errors`)."""
+    history = st.histories[i]
+    tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if st.methods[i] == "compensation" else 0.0)
     # Points the threshold safeguard held at d = 0 (a negative history entry) carry a partial force that the
     # result's spring law does not know: its hub force then balances only up to those points' forces.
-    held = any(h < 0 for h in res.residual_history)
+    held = any(h < 0 for h in history)
     if error > tol * max(scale, 1e-300) and not held:
-        raise ConvergenceError(
+        return ConvergenceError(
             f"static: the solution is out of equilibrium: |hub force − load resultant| = {error:.3e} N > {tol:.0e} × "
             f"{scale:.3e} N (EQUILIBRIUM_TOL of the total force of the foundation and the loads)",
-            list(res.residual_history) or [error / max(scale, 1e-300)],
+            list(history) or [error / max(scale, 1e-300)],
         )
+    fnd = st.tires[i].foundation
     if fnd.unilateral:
-        size = max(float(np.abs(u[:, UR]).max()), abs(fnd.pre_deformation))
-        off = res.collapsed != fnd.law.reduced(d, size)
+        off = st.reduced[i] != fnd.law.reduced(d, size)
         bad = off & (abs_d > COMPLEMENTARITY_TOL * max(size, 1e-300))
         if bad.any():
-            raise ConvergenceError(
+            return ConvergenceError(
                 f"static: {int(bad.sum())} springs are off their law (state against the sign of w + u0 by up to "
                 f"{np.abs(d[bad]).max() / max(size, 1e-300):.1e} × max|w|, COMPLEMENTARITY_TOL {COMPLEMENTARITY_TOL:.0e})",
-                list(res.residual_history) or [float(bad.sum())],
+                list(history) or [float(bad.sum())],
             )
+    return None

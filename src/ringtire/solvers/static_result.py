@@ -21,7 +21,39 @@ from ..params import Tire
 from ..schema import Output, derived, output
 from .result_common import ARCS, BETA, SUMMARY, THETA, U_R, U_THETA, XZ, collapsed_arcs, edge_lever
 
-__all__ = ["StaticResult"]
+__all__ = ["StaticResult", "spring_forces"]
+
+
+def spring_forces(
+    u: NDArray[np.float64],
+    reduced: NDArray[np.bool_],
+    k_r: Any,
+    k_theta: Any,
+    u0: Any,
+    thickness: Any,
+    retained: Any,
+    rates: tuple[NDArray[np.float64], float, float] | None = None,
+) -> NDArray[np.float64]:
+    """The foundation's (tension, shear) [N/rad] on the grid from the fields u (..., M, 3) and the reduced set
+    (..., M): K_r (w + u0), the law's ``retained`` part where reduced, and K_θ u_θ(R − h/2); with ``rates`` =
+    (∂u/∂θ, C_Er Ω, C_Eθ Ω) a steadily rolling ring's damper forces too (:meth:`StaticResult.spring_force`).
+
+    The constants are numbers, or arrays (..., 1) per leading index: a stack of designs at once.
+    """
+    out = np.empty((*u.shape[:-1], 2))  # (tension, shear), written in place: this runs in every solve's check
+    tension, shear = out[..., 0], out[..., 1]
+    np.add(u[..., UR], u0, out=tension)
+    tension *= k_r
+    np.multiply(u[..., PHI], -thickness / 2, out=shear)
+    shear += u[..., UT]
+    shear *= k_theta
+    if rates is not None:
+        du, c_r, c_theta = rates
+        tension += c_r * du[..., UR]
+        shear += c_theta * (du[..., UT] - thickness / 2 * du[..., PHI])
+    if reduced.any():
+        np.multiply(tension, retained, out=tension, where=reduced)  # a reduced spring keeps the law's fraction
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -199,22 +231,13 @@ class StaticResult:
         fnd = self.tire.foundation
         h = self.tire.ring.thickness
         u = self.grid_fields()
-        out = np.empty((u.shape[0], 2))  # (tension, shear), written in place: this runs in every solve's check
-        tension, shear = out[:, 0], out[:, 1]
-        np.add(u[:, UR], fnd.pre_deformation, out=tension)
-        tension *= fnd.k_r
-        np.multiply(u[:, PHI], -h / 2, out=shear)
-        shear += u[:, UT]
-        shear *= fnd.k_theta
         omega = 0.0 if self.rotation is None else float(self.rotation.speed)
+        rates = None
         if omega and (fnd.c_r or fnd.c_theta):
             n = np.arange(self.coeffs.shape[0])
             du = harmonics.synthesize(1j * n[:, None] * self.coeffs, self.theta.size)  # ∂/∂θ of (w, v, β)
-            tension += fnd.c_r * omega * du[:, UR]
-            shear += fnd.c_theta * omega * (du[:, UT] - h / 2 * du[:, PHI])
-        if self.collapsed.any():
-            tension[self.collapsed] *= fnd.law.retained  # a reduced spring keeps the law's fraction
-        return out
+            rates = (du, fnd.c_r * omega, fnd.c_theta * omega)
+        return spring_forces(u, self.collapsed, fnd.k_r, fnd.k_theta, fnd.pre_deformation, h, fnd.law.retained, rates)
 
     def load_density(self) -> NDArray[np.float64]:
         """Applied (radial, tangential) force density on :attr:`theta` as the truncated series, (M, 2) [N/rad]."""

@@ -227,7 +227,7 @@ def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) ->
     """:func:`load_outputs` of static designs (no tread) that share their solver options, solved together by
     :func:`~ringtire.solvers.static.solve_static_many` (the per-harmonic inverses stacked across the designs):
     per design its outputs, or the library error that its loads or its solve raise."""
-    from ..solvers.static import solve_static_many
+    from ..solvers.static_many import solve_static_many
 
     out: list[Any] = [None] * len(cases)
     members, loads = [], []

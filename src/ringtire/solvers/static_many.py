@@ -1,0 +1,180 @@
+"""Many static designs at once (a design study): :func:`solve_static` of each, with what is not design-specific
+done once for the stack.
+
+Per design the same computation as :func:`~ringtire.solvers.static.solve_static`: its loads' harmonics, its
+compliance (for the unconstrained rings one stacked LAPACK inverse of every design's 3×3 blocks,
+:func:`~ringtire.model.ring.compliance_stack`, equal to each design's own), the unilateral foundation's set
+solve (per design: each has its own sets, :func:`~ringtire.solvers.static.unilateral_response`), and the
+checks of every solved state at once (:func:`~ringtire.solvers.static.state_errors` on the stacked grid
+fields). A design that any step refuses is solved again alone, so that its error is exactly the one it meets
+alone.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..engine.operator import foundation_operator
+from ..engine.threads import single_threaded
+from ..exceptions import ParameterError, RingtireError
+from ..loads import fourier_sum
+from ..model import harmonics as fourier
+from ..model.ring import UR, compliance, compliance_stack, constrained
+from ..params import Tire
+from .options import StaticOptions, checked
+from .results import StaticResult, _as_tuple, edge_lever
+from .static import SolvedStates, check_loads, check_resolvable, solve_static, state_errors, unilateral_response
+from .static_result import spring_forces
+
+__all__ = ["solve_static_many"]
+
+
+@single_threaded
+def solve_static_many(
+    tires: Sequence[Tire],
+    loads: Sequence[Any],
+    *,
+    harmonics: int = StaticOptions.harmonics,
+    method: str = StaticOptions.method,
+    grid_points: int | None = None,
+    rtol: float = StaticOptions.rtol,
+    max_iter: int | None = None,
+) -> list[StaticResult | RingtireError]:
+    """:func:`~ringtire.solvers.static.solve_static` of every ``tires[i]`` under ``loads[i]`` (a load or a
+    sequence of loads per tire), with the same options, checked once.
+
+    Element i is the result ``solve_static(tires[i], loads[i], ...)`` returns (the same floating-point
+    operations: bit for bit), or the library error it raises. ``timings["total"]`` of each result is the
+    call's time shared among its designs.
+    """
+    t_start = time.perf_counter()
+    opts = checked(
+        StaticOptions, harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter
+    )
+    options = {"harmonics": harmonics, "method": method, "grid_points": grid_points, "rtol": rtol, "max_iter": max_iter}
+    tires, load_sets = list(tires), [_as_tuple(one) for one in loads]
+    if len(load_sets) != len(tires):
+        raise ParameterError(f"loads: {len(load_sets)} load sets for {len(tires)} tires: give one per tire")
+    out: list[Any] = [None] * len(tires)
+    forces = _load_harmonics(tires, load_sets, opts.harmonics, out, options)
+    solved = _solve(tires, forces, opts, out, load_sets, options)
+    if solved:
+        share = (time.perf_counter() - t_start) / len(tires)
+        _check(tires, load_sets, forces, solved, opts, out, options, share)
+    return out
+
+
+def _solve_one(tire: Any, loads: tuple[Any, ...], options: dict[str, Any]) -> StaticResult | RingtireError:
+    """The design alone (:func:`solve_static`): its result, or its error."""
+    try:
+        return solve_static(tire, loads, **options)
+    except RingtireError as err:
+        return err
+
+
+def _load_harmonics(
+    tires: list[Any], load_sets: list[tuple[Any, ...]], n_max: int, out: list[Any], options: dict[str, Any]
+) -> dict[int, NDArray[np.complex128]]:
+    """The generalised forces of every design that passes the input checks; the others' errors go to ``out``."""
+    forces = {}
+    for i, tire in enumerate(tires):
+        try:
+            if not isinstance(tire, Tire):
+                raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
+            check_resolvable(tire)
+            q = fourier_sum(load_sets[i], n_max, edge_lever(tire))
+            check_loads(tire, q)
+        except RingtireError:
+            out[i] = _solve_one(tire, load_sets[i], options)
+            continue
+        forces[i] = q
+    return forces
+
+
+def _solve(
+    tires: list[Tire],
+    forces: dict[int, NDArray[np.complex128]],
+    opts: StaticOptions,
+    out: list[Any],
+    load_sets: list[tuple[Any, ...]],
+    options: dict[str, Any],
+) -> dict[int, tuple[Any, ...]]:
+    """Per design (compliance, coefficients, reduced set, history) of its solve; refused designs go to ``out``."""
+    stacked = [i for i in forces if not constrained(tires[i].ring)]
+    comp = dict(zip(stacked, compliance_stack([tires[i] for i in stacked], opts.harmonics), strict=True))
+    comp.update((i, compliance(tires[i], opts.harmonics)) for i in forces if i not in comp)  # a basis T of its own
+    x = {}
+    if stacked:
+        x.update(zip(stacked, np.einsum("dnij,dnj->dni", np.stack([comp[i] for i in stacked]),
+                                         np.stack([forces[i] for i in stacked])), strict=True))  # fmt: skip
+    x.update((i, np.einsum("nij,nj->ni", comp[i], forces[i])) for i in forces if i not in x)
+    m = opts.grid_size
+    solved = {}
+    for i in sorted(forces):
+        tire, c = tires[i], comp[i]
+        if not tire.foundation.unilateral:
+            solved[i] = (x[i], np.zeros(m, dtype=bool), [])
+            continue
+        try:
+            op = foundation_operator(tire.foundation, c[:, UR, UR], m)
+            solved[i] = unilateral_response(
+                tire, c, x[i], op, method=opts.method, rtol=opts.rtol, max_iter=opts.max_iter
+            )
+        except RingtireError:
+            out[i] = _solve_one(tire, load_sets[i], options)
+    return solved
+
+
+def _check(
+    tires: list[Tire],
+    load_sets: list[tuple[Any, ...]],
+    forces: dict[int, NDArray[np.complex128]],
+    solved: dict[int, tuple[Any, ...]],
+    opts: StaticOptions,
+    out: list[Any],
+    options: dict[str, Any],
+    share: float,
+) -> None:
+    """The solved designs' checks at once, on their grid fields from one transform; each its result or error."""
+    idx = list(solved)
+    m = opts.grid_size
+    coeffs = np.stack([solved[i][0] for i in idx])
+    q = np.stack([forces[i] for i in idx])
+    grid = np.moveaxis(fourier.synthesize(np.moveaxis(np.concatenate([coeffs, q[..., :2]], axis=2), 1, 0), m), 0, 1)
+    reduced = np.stack([solved[i][1] for i in idx])
+    springs = None
+    if any(tires[i].foundation.unilateral for i in idx):
+        fnd = [tires[i].foundation for i in idx]
+
+        def column(values: Any) -> NDArray[np.float64]:
+            return np.array(list(values), dtype=float)[:, None]
+
+        springs = spring_forces(
+            grid[..., :3], reduced, column(f.k_r for f in fnd), column(f.k_theta for f in fnd),
+            column(f.pre_deformation for f in fnd), column(tires[i].ring.thickness for i in idx),
+            column(f.law.retained for f in fnd),
+        )  # fmt: skip
+    method = [opts.method if tires[i].foundation.unilateral else "linear" for i in idx]
+    errors = state_errors(
+        SolvedStates(
+            tires=[tires[i] for i in idx], coeffs=coeffs, load_coeffs=q, fields=grid[..., :3], loads=grid[..., 3:],
+            springs=springs, hub_springs=springs, reduced=reduced, histories=[solved[i][2] for i in idx],
+            methods=method, rotating=[False] * len(idx),
+        ),
+        opts.rtol,
+    )  # fmt: skip
+    theta = fourier.grid(m)
+    for k, i in enumerate(idx):
+        if errors[k] is not None:
+            out[i] = _solve_one(tires[i], load_sets[i], options)
+            continue
+        x, collapsed, history = solved[i]
+        out[i] = StaticResult(
+            tire=tires[i], loads=load_sets[i], coeffs=x, load_coeffs=forces[i], theta=theta.copy(), collapsed=collapsed,
+            method=method[k], iterations=len(history), residual_history=tuple(history), timings={"total": share},
+        )  # fmt: skip
