@@ -47,7 +47,6 @@ __all__ = [
     "section_constants",
     "ring_section",
     "operator_matrices",
-    "operator_stack",
     "stiffness",
     "stiffness_stack",
     "compliance_stack",
@@ -118,28 +117,33 @@ def ring_section(tire: Tire) -> EquivalentSection:
 
 def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """(A0, A1, A2), each (3, 3), of the static EOMs (2.8) per radian (docs/model.md §3)."""
-    a0, a1, a2 = operator_stack((tire,))
-    return a0[0], a1[0], a2[0]
-
-
-def operator_stack(tires: Sequence[Tire]) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """(A0, A1, A2) of every tire, each (len(tires), 3, 3): :func:`operator_matrices` of a stack of designs."""
-    rows = []
-    for tire in tires:
-        ring, fnd = tire.ring, tire.foundation
-        R, c = ring.radius, section_constants(ring)
-        rows.append((c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R, fnd.k_r, fnd.k_theta, R, ring.thickness))
-    Dm, Dmb, Db, Ds, Kr, Kt, R, h = np.array(rows, dtype=float).reshape(-1, 8).T
-    a0, a1, a2 = (np.zeros((Dm.size, 3, 3)) for _ in range(3))
-    a0[:, 0, 0] = Dm + Kr
-    a0[:, 1, 1] = Ds + Kt
-    a0[:, 1, 2] = a0[:, 2, 1] = -Ds * R - Kt * h / 2
-    a0[:, 2, 2] = Ds * R**2 + Kt * h**2 / 4
-    a1[:, 0, 1], a1[:, 1, 0] = Dm + Ds, -(Dm + Ds)
-    a1[:, 0, 2], a1[:, 2, 0] = Dmb - Ds * R, -(Dmb - Ds * R)
-    a2[:, 0, 0], a2[:, 1, 1], a2[:, 2, 2] = Ds, Dm, Db
-    a2[:, 1, 2] = a2[:, 2, 1] = Dmb
-    return a0, a1, -a2
+    ring, fnd = tire.ring, tire.foundation
+    R, h = ring.radius, ring.thickness
+    c = section_constants(ring)
+    Dm, Dmb, Db, Ds = c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R
+    Kr, Kt = fnd.k_r, fnd.k_theta
+    a0 = np.array(
+        [
+            [Dm + Kr, 0.0, 0.0],
+            [0.0, Ds + Kt, -Ds * R - Kt * h / 2],
+            [0.0, -Ds * R - Kt * h / 2, Ds * R**2 + Kt * h**2 / 4],
+        ]
+    )
+    a1 = np.array(
+        [
+            [0.0, Dm + Ds, Dmb - Ds * R],
+            [-(Dm + Ds), 0.0, 0.0],
+            [-(Dmb - Ds * R), 0.0, 0.0],
+        ]
+    )
+    a2 = -np.array(
+        [
+            [Ds, 0.0, 0.0],
+            [0.0, Dm, Dmb],
+            [0.0, Dmb, Db],
+        ]
+    )
+    return a0, a1, a2
 
 
 def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
@@ -149,29 +153,43 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     geometric stiffness of U_G = (N0/2R)∫(w' − v)² dθ, and with inflation the follower-pressure term of
     U_p = −(N_p/2R)∫(w² + v² − 2vw') dθ (docs/model.md §3, §13).
     """
-    return stiffness_stack((tire,), n, tension=tension)[0]
+    nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
+    return _tensioned(_polynomial(operator_matrices(tire), nn), tire, nn, tension)
 
 
 def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
     """:func:`stiffness` of every tire, shape (len(tires), len(n), 3, 3): the same arithmetic on a stack."""
-    a0, a1, a2 = (a[:, None] for a in operator_stack(tires))
     nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
+    a = [np.stack(m)[:, None] for m in zip(*(operator_matrices(tire) for tire in tires), strict=True)]
+    k = _polynomial(a, nn) if tires else np.zeros((0, nn.shape[0], 3, 3), dtype=complex)
+    for d, tire in enumerate(tires):
+        if tension or tire.inflation_tension:
+            k[d] = _tensioned(k[d], tire, nn, tension)
+    return k
+
+
+def _polynomial(a: Sequence[NDArray[np.float64]], nn: NDArray[np.float64]) -> NDArray[np.complex128]:
+    """A0 + (in) A1 + (in)² A2 for the wave numbers ``nn`` (len(n), 1, 1)."""
+    a0, a1, a2 = a
     s = 1j * nn
-    k = a0 + s * a1 + s**2 * a2
-    n_p = np.array([tire.inflation_tension for tire in tires], dtype=float)
+    return a0 + s * a1 + s**2 * a2
+
+
+def _tensioned(
+    k: NDArray[np.complex128], tire: Tire, nn: NDArray[np.float64], tension: float
+) -> NDArray[np.complex128]:
+    """K(n) with the geometric stiffness of the hoop pre-tension and inflation's follower pressure (:func:`stiffness`)."""
+    n_p = tire.inflation_tension
     n0 = n_p + tension
-    tensioned = (n0 != 0) | (n_p != 0)
-    if tensioned.any():
-        R = np.array([tire.ring.radius for tire in tires])[tensioned, None, None, None]
-        b = np.zeros(k.shape[1:3], dtype=complex)  # w' − v = bᵀ U with b = (in, −1, 0)
+    if n0 or n_p:
+        R = tire.ring.radius
+        b = np.zeros(k.shape[:2], dtype=complex)  # w' − v = bᵀ U with b = (in, −1, 0)
         b[:, UR], b[:, UT] = 1j * nn[:, 0, 0], -1.0
-        geometric = (n0[tensioned, None, None, None] / R) * np.conj(b)[:, :, None] * b[:, None, :]
-        follower = np.zeros(
-            k.shape[1:], dtype=complex
-        )  # w² + v² − 2 v w' = Uᴴ A U, A = [[1, in, 0], [−in, 1, 0], [0, 0, 0]]
+        k = k + (n0 / R) * np.conj(b)[:, :, None] * b[:, None, :]
+        follower = np.zeros_like(k)  # w² + v² − 2 v w' = Uᴴ A U, A = [[1, in, 0], [−in, 1, 0], [0, 0, 0]]
         follower[:, UR, UR] = follower[:, UT, UT] = 1.0
         follower[:, UR, UT], follower[:, UT, UR] = 1j * nn[:, 0, 0], -1j * nn[:, 0, 0]
-        k[tensioned] = k[tensioned] + geometric - (n_p[tensioned, None, None, None] / R) * follower
+        k = k - (n_p / R) * follower
     return k
 
 

@@ -352,37 +352,37 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     off their law by more than COMPLEMENTARITY_TOL (ConvergenceError). Vectorised over the designs.
     """
     fnd = [t.foundation for t in st.tires]
-    radius = np.array([t.ring.radius for t in st.tires])
-    u0 = np.array([f.pre_deformation for f in fnd])
     finite = np.isfinite(st.coeffs).all(axis=(1, 2)) & np.isfinite(st.load_coeffs).all(axis=(1, 2))
     worst = np.abs(st.fields[:, :, :2]).max(axis=(1, 2))
-    d = st.fields[:, :, UR] + u0[:, None]
-    abs_d = np.abs(d)
-    unbalance = scale = np.zeros(len(st.tires))
-    if st.springs is not None:
-        unbalance, scale = _unbalance(st, abs_d)
-    elif any(f.unilateral for f in fnd) or any(st.rotating):
-        raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
-    size = np.maximum(np.abs(st.fields[:, :, UR]).max(axis=1), np.abs(u0))
-    errors: list[RingtireError | None] = []
-    for i in range(len(st.tires)):
+    errors: list[RingtireError | None] = [None] * len(fnd)
+    balance = []  # the designs whose hub force and springs' law are checked
+    for i, tire in enumerate(st.tires):
         if not finite[i]:
-            errors.append(ParameterError(
+            errors[i] = ParameterError(
                 "the solved displacement is not finite: the loads or the parameters are beyond double precision "
                 f"(largest load harmonic {np.abs(st.load_coeffs[i]).max():.3g} N/rad)"
-            ))  # fmt: skip
-        elif not (worst[i] <= DISPLACEMENT_LIMIT * radius[i]):
-            errors.append(ParameterError(
-                f"loads: the solved displacement max|u| = {worst[i]:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
-                f"Ring.radius = {DISPLACEMENT_LIMIT * radius[i]:.4g} m: no ring deforms by orders of its radius; the "
-                "loads are outside any physical range"
-            ))  # fmt: skip
-        elif not fnd[i].unilateral and not st.rotating[i]:
-            errors.append(None)  # a linear solve: its hub force and load resultant come from the same exact harmonics
-        else:
-            errors.append(
-                _balance_error(st, i, d[i], abs_d[i], float(unbalance[i]), float(scale[i]), float(size[i]), rtol)
             )
+        elif not (worst[i] <= DISPLACEMENT_LIMIT * tire.ring.radius):
+            errors[i] = ParameterError(
+                f"loads: the solved displacement max|u| = {worst[i]:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
+                f"Ring.radius = {DISPLACEMENT_LIMIT * tire.ring.radius:.4g} m: no ring deforms by orders of its "
+                "radius; the loads are outside any physical range"
+            )
+        elif fnd[i].unilateral or st.rotating[i]:
+            balance.append(
+                i
+            )  # a linear solve at rest is not: its hub force and load resultant come from exact harmonics
+    if not balance:
+        return errors
+    if st.springs is None:
+        raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
+    u0 = np.array([f.pre_deformation for f in fnd])
+    d = st.fields[:, :, UR] + u0[:, None]
+    abs_d = np.abs(d)
+    unbalance, scale = _unbalance(st, abs_d)
+    size = np.maximum(np.abs(st.fields[:, :, UR]).max(axis=1), np.abs(u0))
+    for i in balance:
+        errors[i] = _balance_error(st, i, d[i], abs_d[i], float(unbalance[i]), float(scale[i]), float(size[i]), rtol)
     return errors
 
 
