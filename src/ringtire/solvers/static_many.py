@@ -81,13 +81,18 @@ def _load_harmonics(
     tires: list[Any], load_sets: list[tuple[Any, ...]], n_max: int, out: list[Any], options: dict[str, Any]
 ) -> dict[int, NDArray[np.complex128]]:
     """The generalised forces of every design that passes the input checks; the others' errors go to ``out``."""
-    forces = {}
+    forces, shared = {}, {}
     for i, tire in enumerate(tires):
         try:
             if not isinstance(tire, Tire):
                 raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
             check_resolvable(tire)
-            q = fourier_sum(load_sets[i], n_max, edge_lever(tire))
+            lever = edge_lever(tire)
+            key = (id(load_sets[i]), *lever.values())  # a study's designs share their loads: their harmonics once
+            if key not in shared:
+                shared[key] = fourier_sum(load_sets[i], n_max, lever)
+                shared[key].flags.writeable = False
+            q = shared[key]
             check_loads(tire, q)
         except RingtireError:
             out[i] = _solve_one(tire, load_sets[i], options)

@@ -27,7 +27,8 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ParameterError
-from ..model.ring import constraint_basis, mass_matrix, stiffness
+from ..model import harmonics
+from ..model.ring import UR, constraint_basis, mass_matrix, stiffness
 from ..params import Tire
 
 __all__ = [
@@ -230,22 +231,31 @@ def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) ->
     from ..solvers.static_many import solve_static_many
 
     out: list[Any] = [None] * len(cases)
-    members, loads = [], []
+    members, loads, scaled = [], [], {}
     for i, case in enumerate(cases):
         try:
-            loads.append(scaled_loads(case.loads, load_scale))
+            key = id(case.loads)  # designs that do not vary the loads share the base case's tuple
+            if key not in scaled:
+                scaled[key] = (case.loads, scaled_loads(case.loads, load_scale))
+            loads.append(scaled[key][1])
             members.append(i)
         except ParameterError as err:
             out[i] = err
-    if members:
-        solved = solve_static_many([cases[i].tire for i in members], loads, **cases[members[0]].solver.kwargs())
-        for i, res in zip(members, solved, strict=True):
-            out[i] = res if isinstance(res, Exception) else _static_values(res, load)
+    if not members:
+        return out
+    solved = solve_static_many([cases[i].tire for i in members], loads, **cases[members[0]].solver.kwargs())
+    good = [k for k, res in enumerate(solved) if not isinstance(res, Exception)]
+    if good:  # −u_r at θ = 0 of every solved design, one evaluation of the stacked harmonics
+        bottom = -harmonics.evaluate(np.stack([solved[k].coeffs[:, UR] for k in good], axis=1), [0.0])[0]
+        delta = dict(zip(good, bottom.tolist(), strict=True))
+    for k, (i, res) in enumerate(zip(members, solved, strict=True)):
+        out[i] = res if isinstance(res, Exception) else _static_values(res, load, delta[k])
     return out
 
 
-def _static_values(res: Any, load: float) -> dict[str, float]:
-    delta = -float(res.displacement([0.0])[0][0])
+def _static_values(res: Any, load: float, delta: float | None = None) -> dict[str, float]:
+    """The static design's load outputs; ``delta`` its hub deflection −u_r(0) where already evaluated."""
+    delta = -float(res.displacement([0.0])[0][0]) if delta is None else delta
     return {
         "vertical_stiffness": load / delta,
         "contact_length": math.nan,
