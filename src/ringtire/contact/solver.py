@@ -214,7 +214,7 @@ def solve_contact(
     except ConvergenceError as exc:
         raise ConvergenceError(f"contact ({method}): {exc.message}{_resolution(pb.g0, n_max)}", exc.history) from None
     if _warm is not None:  # the next solve of a sweep or a load search starts here
-        _keep_warm(_warm, pb, chi, act, road, r_t - delta, method, (delta, f, p))
+        _keep_warm(_warm, pb, chi, act, road, (r_t - delta, rho), method, (delta, f, p))
     return ContactResult(
         static=static,
         road=road,
@@ -230,35 +230,37 @@ def solve_contact(
 
 
 def _keep_warm(
-    warm: dict[str, Any], pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float,
-    method: str, state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
+    warm: dict[str, Any], pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any,
+    height: tuple[float, NDArray[np.float64]], method: str, state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
 ) -> None:  # fmt: skip
     """Keep the solved sets for the next solve of a sweep, and their :func:`_rates` where the sweep asks for them
-    (``warm["rates"]``: a load search, whose steps need the slope). A stiffness curve's or cleat pass's next solve
-    starts from the sets as they are: the rates' extra solve cost more there than their prediction saved (the
-    demo tire's 20-point curve: 23 set updates instead of 29, but 18 ms instead of 15)."""
+    (``warm["rates"]``: a load search, whose steps need the slope; ``height`` is (z0, ρ_road at z0)). A stiffness
+    curve's or cleat pass's next solve starts from the sets as they are: the rates' extra solve cost more there
+    than their prediction saved (the demo tire's 20-point curve: 23 set updates instead of 29, but 18 ms
+    instead of 15)."""
     warm.update(chi=chi.copy(), act=act.copy())
     if warm.get("rates", False):
-        warm.update(_rates(pb, chi, act, road, z0, method, state))
+        warm.update(_rates(pb, chi, act, road, height, method, state))
 
 
 def _rates(
-    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any, z0: float, method: str,
-    state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
+    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.bool_], road: Any,
+    height: tuple[float, NDArray[np.float64]], method: str, state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
 ) -> dict[str, Any]:  # fmt: skip
     """The solved contact's rates in δ with its sets held: ``slope`` dF_z/dδ [N/m] for a load search's step and
     ``rate`` (δ, f, P, ∂f/∂δ, ∂P/∂δ), from which the next solve predicts its starting sets (:func:`_start_sets`);
     None without contact or for the P-controller, whose sets are not exact. On fixed sets the equations are
     linear in δ, which enters through the gap g0(δ) = ρ_road(z0 = R_t − δ) − R_t alone: one more solve with the
     sets' cached factorisation. ∂ρ/∂z0 by a difference of SLOPE_STEP · z0: exact for a flat road (ρ = z0 / cos θ),
-    the slope of the road's piece elsewhere."""
+    the slope of the road's piece elsewhere. ``height`` is (z0, ρ_road on the grid at z0), the solve's own."""
+    z0, rho = height
     idx = np.flatnonzero(act)
     if method != "lcp" or not idx.size:
         return {"slope": None, "rate": None}
     theta = fourier.grid(pb.m)[idx]
     h = SLOPE_STEP * z0
     g0 = np.zeros(pb.m)
-    g0[idx] = (road_distance(road, theta, z0 - h) - road_distance(road, theta, z0)) / h
+    g0[idx] = (road_distance(road, theta, z0 - h) - rho[idx]) / h
     df, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
     cos = fourier.grid_trig(pb.m)[1][idx]  # F_z = ∫ P cos θ dθ, as ContactResult.force
     return {"slope": float(2 * np.pi / pb.m * (dp[idx] @ cos)), "rate": (*state, df, dp)}
