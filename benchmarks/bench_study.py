@@ -101,12 +101,13 @@ def _one_process_rate(folder: Path, name: str, base: str, points: int, keys: lis
     return study.size / seconds
 
 
-def _warm() -> None:
-    """Load the compiled kernels in a Dask worker (as the local workers have them from the parent)."""
-    from ringtire.io.case_reading import default_case
+def _warm(study) -> None:
+    """Run two designs of ``study`` in a Dask worker: its kernels loaded and its modules imported, as the local
+    workers have them from the parent they are forked from."""
+    from ringtire.study.evaluate import evaluate_batch
 
-    case = default_case()
-    solve_static(case.tire, case.loads, **case.solver.kwargs())
+    values = design_values(study)
+    evaluate_batch(study, {k: v[:2] for k, v in values.items()}, np.arange(2))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -155,7 +156,7 @@ def main(argv: list[str] | None = None) -> int:
         local, _ = _timed_run(static, workers=workers)
         with LocalCluster(n_workers=workers, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster, \
                 Client(cluster) as client:  # fmt: skip
-            client.run(_warm)  # the workers load the kernels before the clock starts
+            client.run(_warm, static)  # the workers load the kernels before the clock starts
             remote, _ = _timed_run(static, client=client)
         slower = remote / local - 1
         print(
