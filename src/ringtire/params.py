@@ -26,7 +26,7 @@ from typing import Any
 
 from .engine.laws import LAWS, FoundationLaw
 from .exceptions import ModelValidityWarning, ParameterError
-from .model.laminate import ORTHOTROPIC_KEYS, REDUCTIONS, Layup, isotropic_constants, stiffness_rule
+from .model.laminate import ORTHOTROPIC_KEYS, REDUCTIONS, THEORIES, Layup, isotropic_constants, stiffness_rule
 from .paramspec import check_one_of, spec, validate
 
 __all__ = [
@@ -218,19 +218,21 @@ def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
     return plies
 
 
-def layup_fields(plies: Any, reduction: Any = "plane-stress") -> dict[str, Any]:
+def layup_fields(plies: Any, reduction: Any = "plane-stress", theory: Any = "first-order") -> dict[str, Any]:
     """The fields of :class:`Ring` that a layup gives: ``plies`` (a tuple), ``thickness``, ``E_theta``,
     ``G`` and ``density`` (the thickness averages, density None if a ply's material has none), and the
-    defaults ``shear_factor`` (the layup's κ) and ``section = "exact"`` (docs/model.md §20)."""
+    defaults ``shear_factor`` (the layup's κ; 1 for the zig-zag ``theory``) and ``section = "exact"``
+    (docs/model.md §20)."""
     plies = _check_plies(plies, reduction)
-    return _fields_of(plies, _layup(plies, reduction))
+    return _fields_of(plies, _layup(plies, reduction), theory)
 
 
-def _fields_of(plies: tuple[Ply, ...], layup: Layup) -> dict[str, Any]:
+def _fields_of(plies: tuple[Ply, ...], layup: Layup, theory: Any) -> dict[str, Any]:
     """:func:`layup_fields` of checked ``plies`` and their ``layup``."""
     E, G, rho = layup.averages
-    return dict(plies=plies, thickness=layup.thickness, E_theta=E, G=G, density=rho,
-                shear_factor=layup.shear_factor, section="exact")  # fmt: skip
+    kappa = 1.0 if theory == "zigzag" else layup.shear_factor  # the zig-zag's ply-wise shear needs no correction
+    return dict(plies=plies, thickness=layup.thickness, E_theta=E, G=G, density=rho, shear_factor=kappa,
+                section="exact")  # fmt: skip
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -271,6 +273,10 @@ class Ring:
     ply_reduction
         How the plies' stiffness is reduced to the ring's plane across the width: ``"plane-stress"``
         (default, free lateral faces) or ``"plane-strain"`` (the width held), docs/model.md §20.
+    laminate_theory
+        A laminated ring's section: ``"first-order"`` (None, the default: one section rotation for all plies,
+        with the layup's shear correction) or ``"zigzag"`` (the refined zig-zag theory: each ply also shears by its own
+        share, as a sandwich's faces and core do; shear factor 1 by default), docs/model.md §20.
     loss_factor
         Hysteretic (frequency-independent) loss factor η of the ring material, in [0, 2): the complex moduli
         E_θ (1 + iη), G (1 + iη) at every frequency, the usual model of filled rubber. Applied where a
@@ -298,14 +304,17 @@ class Ring:
         default=None, metadata={**spec("", optional=True, ref="docs/model.md §20"), "nested": True}
     )
     ply_reduction: str = field(default="plane-stress", metadata=spec("-", choices=REDUCTIONS, ref="docs/model.md §20"))
+    laminate_theory: str | None = field(
+        default=None, metadata=spec("-", choices=THEORIES, optional=True, ref="docs/model.md §20")
+    )
 
     @classmethod
     def from_plies(cls, *, plies: Any, **kwargs: Any) -> Ring:
         """A laminated ring: ``radius``, ``width`` and the other keywords of :class:`Ring`, but not
         thickness, E_theta, G, density or E_r, which come from ``plies`` (docs/model.md §20).
 
-        ``shear_factor`` defaults to the layup's energy-consistent κ and ``section`` to ``"exact"`` (the
-        curvature weight over the plies).
+        ``shear_factor`` defaults to the layup's energy-consistent κ (1 with ``laminate_theory = "zigzag"``)
+        and ``section`` to ``"exact"`` (the curvature weight over the plies).
         """
         given = [k for k in LAYUP_KEYS if k in kwargs]
         if given:
@@ -320,13 +329,18 @@ class Ring:
         # before __init__, so that __post_init__ neither checks them against it nor looks the plies up again.
         ring = cls.__new__(cls)
         _SET(ring, "_laminate", layup)
-        ring.__init__(**{**_fields_of(plies, layup), **kwargs})  # type: ignore[misc]
+        ring.__init__(**{**_fields_of(plies, layup, kwargs.get("laminate_theory")), **kwargs})  # type: ignore[misc]
         return ring
 
     def __post_init__(self) -> None:
         validate(self)
         if self.plies is not None and getattr(self, "_laminate", None) is None:  # from_plies has set it
             self._attach_layup()
+        if self.laminate_theory == "zigzag" and self.plies is None:
+            raise ParameterError(
+                "Ring.laminate_theory = 'zigzag' needs plies: the zig-zag section follows the plies' shear moduli "
+                "(docs/model.md §20); a homogeneous ring has one section rotation"
+            )
         if not (self.thickness < 2 * self.radius):
             raise ParameterError(
                 f"Ring.thickness = {self.thickness!r} m: must be < 2 × radius = {2 * self.radius!r} m "

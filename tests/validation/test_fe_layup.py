@@ -39,6 +39,8 @@ HARMONIC_TOLERANCE = 0.02
 #: The cross-ply's point-load peak: the first-order-shear gap measured and explained in docs/model.md §20
 #: (2.70 % with the converged series) with a margin of 0.3 %: a regression guard, not the acceptance.
 CROSS_PLY_POINT_GUARD = 0.03
+#: The zig-zag cross-ply's peaks (−2.17 % point, −2.37 % Gaussian, docs/model.md §20) with a margin: a guard.
+ZIGZAG_CROSS_PLY_GUARD = 0.03
 #: Beam range: a half wavelength πR/n of at least 5 thicknesses (the usual slenderness of beam theory) ...
 SLENDERNESS = 5.0
 #: ... and a shear flexibility at most the bending one, ψ(n) = n² EI / (R² κGA) ≤ 1 (beyond, the response is
@@ -83,10 +85,11 @@ LOADS = {"gaussian": GaussianLoad(radial=-1000.0, sigma=0.02, edge="outer"), "po
                                                                                                   edge="outer")}  # fmt: skip
 
 
-def tire(band: str) -> Tire:
+def tire(band: str, theory: str | None = None) -> Tire:
     layup, radius, width = {**BANDS, **SANDWICH, **MECHANISM}[band]
     plies = [Ply(material=m, thickness=t, angle=a) for m, t, a in layup]
-    return Tire(ring=Ring.from_plies(radius=radius, width=width, plies=plies), foundation=FOUNDATION)
+    ring = Ring.from_plies(radius=radius, width=width, plies=plies, laminate_theory=theory)
+    return Tire(ring=ring, foundation=FOUNDATION)
 
 
 @functools.cache
@@ -95,20 +98,20 @@ def fe(band: str, load: str = "gaussian", n_circ: int = 720, fraction: float = 1
     return solve_layup_fe(t, LOADS[load], n_circ=n_circ, layer=fraction * t.ring.thickness)
 
 
-def ring_peak(band: str, load: str) -> float:
+def ring_peak(band: str, load: str, theory: str | None = None) -> float:
     """u_r,ring at θ = 0, with the point-load series extrapolated (:data:`POINT_HARMONICS`)."""
-    t = tire(band)
+    t = tire(band, theory)
     if load != "point":
         return float(solve_static(t, LOADS[load], harmonics=HARMONICS).displacement([0.0])[0, 0])
     u1, u2 = (solve_static(t, LOADS[load], harmonics=m * POINT_HARMONICS).displacement([0.0])[0, 0] for m in (1, 2))
     return float(2 * u2 - u1)
 
 
-def peak_error(band: str, load: str = "gaussian", row: str = "centroid") -> float:
+def peak_error(band: str, load: str = "gaussian", row: str = "centroid", theory: str | None = None) -> float:
     """(u_r,ring − u_r,FE)/u_r,FE at θ = 0 on the centroid row (the peak), or the thickness ``"average"``."""
     result = fe(band, load)
     fe_row = getattr(result, row)
-    return ring_peak(band, load) / float(fe_row.u_r[np.argmin(np.abs(fe_row.theta))]) - 1
+    return ring_peak(band, load, theory) / float(fe_row.u_r[np.argmin(np.abs(fe_row.theta))]) - 1
 
 
 def beam_range(band: str) -> int:
@@ -141,6 +144,23 @@ def test_point_load_compliance_matches_harmonic_by_harmonic_in_the_beam_range(ba
 
 def test_cross_ply_point_load_peak_stays_at_the_documented_first_order_shear_gap():
     assert abs(peak_error("cross-ply", "point")) <= CROSS_PLY_POINT_GUARD
+
+
+@pytest.mark.parametrize("load", LOADS)
+def test_zigzag_sandwich_band_matches_the_layered_continuum(load):
+    # The first-order section is 5-8 % too soft for it (docs/model.md §20): its faces bend on their own.
+    assert abs(peak_error("sandwich", load, theory="zigzag")) <= PEAK_TOLERANCE
+    assert peak_error("sandwich", load) > 2 * PEAK_TOLERANCE
+
+
+@pytest.mark.parametrize("band, load", [("angle-ply", "gaussian"), ("angle-ply", "point"), ("cross-ply", "point"),
+                                        ("cross-ply", "gaussian")])  # fmt: skip
+def test_zigzag_laminates_stay_at_their_documented_agreement(band, load):
+    # Equal shear moduli (angle-ply): no zig-zag, κ = 1 instead of 5/6; cross-ply: −2.2 % (point), −2.4 %
+    # (Gaussian), the zig-zag's uniform shear in the 0° ply too stiff where it bends on its own (§20).
+    assert abs(peak_error(band, load, theory="zigzag")) <= (
+        PEAK_TOLERANCE if band == "angle-ply" else ZIGZAG_CROSS_PLY_GUARD
+    )
 
 
 @pytest.mark.parametrize("band", BANDS)
@@ -184,13 +204,14 @@ def test_the_thickness_average_is_exact_for_a_quadratic_profile():
 
 
 if __name__ == "__main__":
-    print(f"{'band':>10} {'load':>9} {'kappa':>7} {'u_FE mm':>9} {'error %':>8} {'vs avg %':>8}")
+    print(f"{'band':>10} {'load':>9} {'kappa':>7} {'u_FE mm':>9} {'error %':>8} {'vs avg %':>8} {'zigzag %':>8}")
     for band in {**BANDS, **SANDWICH, **MECHANISM}:
         for load in LOADS:
             u_fe = fe(band, load).centroid.u_r.min() * 1e3
             print(
                 f"{band:>10} {load:>9} {tire(band).ring.shear_factor:>7.3f} {u_fe:>9.4f} "
-                f"{100 * peak_error(band, load):>8.2f} {100 * peak_error(band, load, 'average'):>8.2f}"
+                f"{100 * peak_error(band, load):>8.2f} {100 * peak_error(band, load, 'average'):>8.2f} "
+                f"{100 * peak_error(band, load, theory='zigzag'):>8.2f}"
             )
     for band in BANDS:
         n, err = beam_range(band), harmonic_errors(band)

@@ -56,7 +56,7 @@ def resolve_layup(data: Mapping[str, Any], source: str) -> Mapping[str, Any]:
     objects = tuple(_ply(entry, built, f"{source}: [[ring.plies]] #{i}") for i, entry in enumerate(plies, start=1))
     table = {k: v for k, v in ring.items() if k != "plies"}
     try:
-        fields = layup_fields(objects, table.get("ply_reduction", "plane-stress"))
+        fields = layup_fields(objects, table.get("ply_reduction", "plane-stress"), table.get("laminate_theory"))
     except ParameterError as err:
         raise ParameterError(f"{source}: [ring]: {err}") from None
     if fields["density"] is None:
@@ -114,7 +114,7 @@ def ring_tables(ring: Ring) -> dict[str, Any]:
                 f"Ring.plies: two different materials are named {ply.material.name!r}; give each its own name"
             )
     table = {k: v for k, v in table.items() if k not in LAYUP_KEYS and v is not None}
-    if ring.shear_factor == layup_fields(ring.plies, ring.ply_reduction)["shear_factor"]:
+    if ring.shear_factor == layup_fields(ring.plies, ring.ply_reduction, ring.laminate_theory)["shear_factor"]:
         del table["shear_factor"]  # the layup's own κ: a file with other plies must get theirs, not this one
     table["plies"] = [{"material": p.material.name, "thickness": p.thickness, "angle": p.angle} for p in ring.plies]
     return {"ring": table, MATERIALS: {name: _material_table(m) for name, m in materials.items()}}

@@ -28,9 +28,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 from itertools import accumulate
 from operator import mul, sub
 from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
 
 from ..schema import output
 
@@ -43,6 +47,8 @@ __all__ = [
     "Layup",
     "shear_correction",
     "section_integrals",
+    "zigzag_integrals",
+    "THEORIES",
     "EquivalentSection",
     "equivalent_section",
 ]
@@ -51,6 +57,8 @@ __all__ = [
 #: ``"plane-stress"``: σ_yy = τ_θy = τ_ry = 0 in every ply (free lateral faces, the default);
 #: ``"plane-strain"``: ε_yy = γ_θy = γ_ry = 0 (the width held, a band much wider than it bends).
 REDUCTIONS = ("plane-stress", "plane-strain")
+#: The theories of a layup's section: one section rotation for all plies, or with the refined zig-zag (docs/model.md §20).
+THEORIES = ("first-order", "zigzag")
 #: The nine constants of an orthotropic material, in the order of a ply's ``constants``.
 ORTHOTROPIC_KEYS = ("E1", "E2", "E3", "nu12", "nu13", "nu23", "G12", "G13", "G23")
 #: Half-thickness over mid-radius τ of a ply below which φ(τ) = atanh(τ)/τ − 1 is summed as its series
@@ -243,6 +251,60 @@ def section_integrals(
     return b * dm, b * dmb, b * db, shear_factor * b * ds, b * m0, b * m1, b * m2
 
 
+#: Gauss-Legendre points per ply for the zig-zag integrals: their integrands are polynomials times R/r, whose
+#: expansion in s/R converges like (t/2R)^k; 8 points are exact for degree 15, far below round-off for t < R.
+ZIGZAG_GAUSS = 8
+#: Relative spread of the plies' shear moduli below which the zig-zag function vanishes (φ ≡ 0, equal G_k).
+ZIGZAG_EQUAL_SHEAR = 1e-12
+
+
+def zigzag_integrals(
+    bounds: tuple[float, ...],
+    modulus: tuple[float, ...],
+    shear: tuple[float, ...],
+    *,
+    radius: float,
+    width: float,
+    section: str,
+    shear_factor: float,
+) -> tuple[float, float, float, float, float] | None:
+    """(D_mφ [N m], D_bφ [N m²], D_φφ [N m²], D_sψ [N m], D_ψψ [N m²]) of the refined zig-zag section
+    (docs/model.md §20), None where the plies' shear moduli are equal (the zig-zag function φ is then 0).
+
+    φ is piecewise linear through the plies, 0 on both faces, with slope β_k = G_h/G_k − 1 in ply k (G_h the
+    harmonic mean h / Σ t_k/G_k; Tessler, Di Sciuva & Gherlone 2009). With r = R + s (``"thin"``: r → R):
+    D_mφ, D_bφ, D_φφ = b R Σ E_k ∫ (φ, s φ, φ²) ds/r and D_sψ, D_ψψ = κ b R Σ G_k ∫ (r β_k − φ, (r β_k − φ)²) ds/r.
+    """
+    h = bounds[-1] - bounds[0]
+    t = np.diff(bounds)
+    g_h = h / float(np.sum(t / np.asarray(shear)))
+    slopes = g_h / np.asarray(shear) - 1.0
+    if np.all(np.abs(slopes) <= ZIGZAG_EQUAL_SHEAR):
+        return None
+    x, w = _gauss()
+    at = np.concatenate([[0.0], np.cumsum(slopes * t)])  # φ at the interfaces (0 on both faces)
+    s = 0.5 * (np.asarray(bounds[:-1])[:, None] + np.asarray(bounds[1:])[:, None]) + 0.5 * t[:, None] * x  # (k, g)
+    wq = 0.5 * t[:, None] * w
+    phi = at[:-1, None] + slopes[:, None] * (s - np.asarray(bounds[:-1])[:, None])
+    r = np.full_like(s, radius) if section == "thin" else radius + s
+    weight = wq * radius / r  # b R ∫ ds / r (thin: ∫ ds)
+    shear_strain = r * slopes[:, None] - phi  # r φ' − φ
+    E, G = np.asarray(modulus)[:, None], np.asarray(shear)[:, None]
+    b, kappa = width, shear_factor
+    return (
+        b * float(np.sum(E * phi * weight)),
+        b * float(np.sum(E * s * phi * weight)),
+        b * float(np.sum(E * phi * phi * weight)),
+        kappa * b * float(np.sum(G * shear_strain * weight)),
+        kappa * b * float(np.sum(G * shear_strain * shear_strain * weight)),
+    )
+
+
+@lru_cache(maxsize=1)
+def _gauss() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    return np.polynomial.legendre.leggauss(ZIGZAG_GAUSS)
+
+
 def _reduced(
     constants: list[tuple[float, ...]], angle: list[float], reduction: str
 ) -> tuple[list[tuple[float, float, float, float]], list[float], list[float]]:
@@ -358,6 +420,13 @@ class Layup:
         """The section constants of the layup (:func:`section_integrals`)."""
         return section_integrals(
             self.bounds, self.modulus, self.shear, self.density,
+            radius=radius, width=width, section=section, shear_factor=shear_factor,
+        )  # fmt: skip
+
+    def zigzag(self, radius: float, width: float, section: str, shear_factor: float) -> tuple[float, ...] | None:
+        """The zig-zag constants of the layup (:func:`zigzag_integrals`), None for plies of one shear modulus."""
+        return zigzag_integrals(
+            self.bounds, self.modulus, self.shear,
             radius=radius, width=width, section=section, shear_factor=shear_factor,
         )  # fmt: skip
 

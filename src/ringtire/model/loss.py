@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..params import Tire
-from .ring import operator_matrices
+from .ring import operator_matrices, zigzag_softening
 
 __all__ = ["material_stiffness", "hysteretic_matrix"]
 
@@ -42,8 +42,11 @@ def material_stiffness(tire: Tire, n: ArrayLike) -> NDArray[np.complex128]:
     lever = np.array([0.0, 1.0, -h / 2])  # u_θf = leverᵀ (w, v, β)
     a0 = a0 - fnd.k_theta * np.outer(lever, lever)
     a0[0, 0] -= fnd.k_r
-    s = 1j * np.asarray(n, dtype=float).reshape(-1, 1, 1)
-    return a0 + s * a1 + s**2 * a2
+    nn = np.asarray(n, dtype=float).reshape(-1)
+    s = 1j * nn.reshape(-1, 1, 1)
+    k = a0 + s * a1 + s**2 * a2
+    zigzag = zigzag_softening(tire.ring, nn)
+    return k if zigzag is None else k - zigzag
 
 
 def hysteretic_matrix(tire: Tire, n: ArrayLike, frequency: ArrayLike) -> NDArray[np.complex128]:

@@ -49,6 +49,7 @@ __all__ = [
     "operator_matrices",
     "stiffness",
     "stiffness_stack",
+    "zigzag_softening",
     "compliance_stack",
     "compliance",
     "rigid_modes",
@@ -154,7 +155,9 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     U_p = −(N_p/2R)∫(w² + v² − 2vw') dθ (docs/model.md §3, §13).
     """
     nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
-    return _tensioned(_polynomial(operator_matrices(tire), nn), tire, nn, tension)
+    k = _tensioned(_polynomial(operator_matrices(tire), nn), tire, nn, tension)
+    zigzag = zigzag_softening(tire.ring, nn[:, 0, 0])
+    return k if zigzag is None else k - zigzag
 
 
 def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
@@ -165,7 +168,30 @@ def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0
     for d, tire in enumerate(tires):
         if tension or tire.inflation_tension:
             k[d] = _tensioned(k[d], tire, nn, tension)
+        zigzag = zigzag_softening(tire.ring, nn[:, 0, 0])
+        if zigzag is not None:
+            k[d] -= zigzag
     return k
+
+
+def zigzag_softening(ring: Ring, n: NDArray[np.float64]) -> NDArray[np.complex128] | None:
+    """K_uψ K_ψψ⁻¹ K_ψu, (len(n), 3, 3): what condensing the zig-zag amplitude ψ out of the (w, v, β, ψ) stiffness
+    takes off K(n) (docs/model.md §20), None for a ring without the zig-zag (first-order, or equal G_k).
+
+    From the energy (1/2R)∫[2 D_mφ e ψ' + 2 D_bφ β' ψ' + D_φφ ψ'² + 2 D_sψ g ψ + D_ψψ ψ²] dθ with e = w + v',
+    g = w' − v + Rβ: K_uψ = (in (D_mφ − D_sψ), n² D_mφ − D_sψ, n² D_bφ + R D_sψ)/R, K_ψψ = (n² D_φφ + D_ψψ)/R.
+    Statically exact; in dynamics ψ carries no inertia of its own (the warping's kinetic energy is left out).
+    """
+    if ring.laminate_theory != "zigzag" or ring.laminate is None:
+        return None
+    z = ring.laminate.zigzag(ring.radius, ring.width, ring.section, ring.shear_factor)
+    if z is None:
+        return None
+    d_mphi, d_bphi, d_phiphi, d_spsi, d_psipsi = z
+    R, n2 = ring.radius, n * n
+    k_u = np.stack([1j * n * (d_mphi - d_spsi), n2 * d_mphi - d_spsi + 0j, n2 * d_bphi + R * d_spsi + 0j], axis=-1) / R
+    k_psi = (n2 * d_phiphi + d_psipsi) / R
+    return k_u[:, :, None] * np.conj(k_u)[:, None, :] / k_psi[:, None, None]
 
 
 def _polynomial(a: Sequence[NDArray[np.float64]], nn: NDArray[np.float64]) -> NDArray[np.complex128]:
