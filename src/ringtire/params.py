@@ -69,6 +69,9 @@ THIN_SECTION_LIMIT = 0.25
 LAYUP_KEYS = ("thickness", "E_theta", "G", "density", "E_r")
 #: Relative difference within which a ring's thickness, E_θ, G and ρ agree with those of its plies.
 LAYUP_MATCH = 1e-12
+#: Least max/min of the plies' shear moduli for which the zig-zag section is meant (a sandwich core): below it the
+#: zig-zag's mode is the theory's degenerate one, whose effect does not vanish as the moduli approach (§20).
+ZIGZAG_CONTRAST = 2.0
 _ISOTROPIC_KEYS = ("E", "nu")
 _INF = math.inf
 _SET = object.__setattr__  # of a frozen dataclass
@@ -336,11 +339,8 @@ class Ring:
         validate(self)
         if self.plies is not None and getattr(self, "_laminate", None) is None:  # from_plies has set it
             self._attach_layup()
-        if self.laminate_theory == "zigzag" and self.plies is None:
-            raise ParameterError(
-                "Ring.laminate_theory = 'zigzag' needs plies: the zig-zag section follows the plies' shear moduli "
-                "(docs/model.md §20); a homogeneous ring has one section rotation"
-            )
+        if self.laminate_theory == "zigzag":
+            self._check_zigzag()
         if not (self.thickness < 2 * self.radius):
             raise ParameterError(
                 f"Ring.thickness = {self.thickness!r} m: must be < 2 × radius = {2 * self.radius!r} m "
@@ -351,6 +351,24 @@ class Ring:
             warnings.warn(
                 f"Ring.thickness/radius = {ratio:.3f} > {THIN_SECTION_LIMIT}: the thin-section constants of "
                 "Eq. (2.11) lose accuracy (error O(h²/R²)); consider section='exact'",
+                ModelValidityWarning,
+                stacklevel=3,
+            )
+
+    def _check_zigzag(self) -> None:
+        """The zig-zag section needs plies, and is meant for plies of contrasting shear moduli (a warning else)."""
+        if self.plies is None:
+            raise ParameterError(
+                "Ring.laminate_theory = 'zigzag' needs plies: the zig-zag section follows the plies' shear moduli "
+                "(docs/model.md §20); a homogeneous ring has one section rotation"
+            )
+        shear = self.laminate.shear
+        contrast = max(shear) / min(shear)
+        if contrast < ZIGZAG_CONTRAST:
+            warnings.warn(
+                f"Ring.laminate_theory = 'zigzag' with plies whose shear moduli differ by a factor {contrast:.3g} "
+                f"< {ZIGZAG_CONTRAST:g}: the zig-zag is meant for a shear contrast (a sandwich core); here its mode is "
+                "the theory's degenerate one (none at equal G, the same whatever small contrast; docs/model.md §20)",
                 ModelValidityWarning,
                 stacklevel=3,
             )

@@ -4,6 +4,7 @@ softens, and it is read from and written to case files."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import tomllib
 
@@ -11,7 +12,7 @@ import numpy as np
 import pytest
 
 from ringtire import Foundation, GaussianLoad, Ring, Tire, solve_static
-from ringtire.exceptions import ParameterError
+from ringtire.exceptions import ModelValidityWarning, ParameterError
 from ringtire.io.case_reading import parse_case
 from ringtire.io.case_writing import case_to_dict
 from ringtire.model.ring import mass_matrix, stiffness, zigzag_softening
@@ -122,7 +123,8 @@ def test_the_zigzag_only_softens_and_is_hermitian():
 
 def test_plies_that_shear_alike_have_no_zigzag():
     plies = [Ply(material=CORD, thickness=0.003348, angle=25.0), Ply(material=CORD, thickness=0.003348, angle=-25.0)]
-    zz = Ring.from_plies(radius=0.3348, width=0.168, plies=plies, laminate_theory="zigzag")
+    with pytest.warns(ModelValidityWarning, match="degenerate"):
+        zz = Ring.from_plies(radius=0.3348, width=0.168, plies=plies, laminate_theory="zigzag")
     assert zigzag_softening(zz, np.arange(10.0)) is None
     first = Ring.from_plies(radius=0.3348, width=0.168, plies=plies, shear_factor=1.0)
     fnd = Foundation(k_r=1e5, k_theta=2.5e4)
@@ -211,3 +213,19 @@ def test_the_example_sandwich_band_runs_with_its_zigzag():
         **case.contact_kwargs(),
     )  # fmt: skip
     assert res.force[1] > first.force[1] > 0  # the zig-zag band is stiffer than the too-soft first-order one
+
+
+def test_a_zigzag_without_a_shear_contrast_warns_that_its_mode_is_degenerate():
+    # The cross-ply's plies shear alike (10.2 and 9.92 MPa): RZT's zig-zag function is then small, but its
+    # amplitude makes up for it, so its effect is the same for any contrast and none at equal moduli.
+    plies = [Ply(material=CORD, thickness=0.003348, angle=0.0), Ply(material=CORD, thickness=0.003348, angle=90.0)]
+    fnd = Foundation(k_r=1e5, k_theta=2.5e4)
+    load = GaussianLoad(radial=-1000.0, sigma=0.02, edge="outer")
+    peaks = []
+    for g23 in (9.92e6, 10.19e6):
+        cord = dataclasses.replace(CORD, G23=g23)
+        layup = [Ply(material=cord, thickness=p.thickness, angle=p.angle) for p in plies]
+        with pytest.warns(ModelValidityWarning, match="degenerate"):
+            ring = Ring.from_plies(radius=0.3348, width=0.168, plies=layup, laminate_theory="zigzag")
+        peaks.append(solve_static(Tire(ring=ring, foundation=fnd), load, harmonics=100).displacement([0.0])[0, 0])
+    assert peaks[0] == pytest.approx(peaks[1], rel=1e-4)

@@ -24,7 +24,7 @@ import functools
 import numpy as np
 import pytest
 
-from ringtire import Foundation, GaussianLoad, PointLoad, Tire, solve_static
+from ringtire import Foundation, GaussianLoad, ModelValidityWarning, PointLoad, Tire, solve_static
 from ringtire.model.ring import ring_section
 from ringtire.params import Material, Ply, Ring
 from ringtire.validation import ccx
@@ -156,11 +156,11 @@ def test_zigzag_sandwich_band_matches_the_layered_continuum(load):
 @pytest.mark.parametrize("band, load", [("angle-ply", "gaussian"), ("angle-ply", "point"), ("cross-ply", "point"),
                                         ("cross-ply", "gaussian")])  # fmt: skip
 def test_zigzag_laminates_stay_at_their_documented_agreement(band, load):
-    # Equal shear moduli (angle-ply): no zig-zag, κ = 1 instead of 5/6; cross-ply: −2.2 % (point), −2.4 %
-    # (Gaussian), the zig-zag's uniform shear in the 0° ply too stiff where it bends on its own (§20).
-    assert abs(peak_error(band, load, theory="zigzag")) <= (
-        PEAK_TOLERANCE if band == "angle-ply" else ZIGZAG_CROSS_PLY_GUARD
-    )
+    # Equal shear moduli (angle-ply): no zig-zag, κ = 1 instead of 5/6; cross-ply (10.2 and 9.92 MPa): −2.2 %
+    # (point), −2.4 % (Gaussian), the theory's degenerate mode (§20). Neither is what the zig-zag is for: it warns.
+    with pytest.warns(ModelValidityWarning, match="degenerate"):
+        error = peak_error(band, load, theory="zigzag")
+    assert abs(error) <= (PEAK_TOLERANCE if band == "angle-ply" else ZIGZAG_CROSS_PLY_GUARD)
 
 
 @pytest.mark.parametrize("band", BANDS)
