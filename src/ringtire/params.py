@@ -279,7 +279,8 @@ class Ring:
     laminate_theory
         A laminated ring's section: ``"first-order"`` (None, the default: one section rotation for all plies,
         with the layup's shear correction) or ``"zigzag"`` (the refined zig-zag theory: each ply also shears by its own
-        share, as a sandwich's faces and core do; shear factor 1 by default), docs/model.md §20.
+        share, as a sandwich's faces and core do; shear factor 1 by default), docs/model.md §20. The default shear
+        factor follows it in :meth:`from_plies` and a case file, not in ``dataclasses.replace`` (give it there).
     loss_factor
         Hysteretic (frequency-independent) loss factor η of the ring material, in [0, 2): the complex moduli
         E_θ (1 + iη), G (1 + iη) at every frequency, the usual model of filled rubber. Applied where a
@@ -308,7 +309,9 @@ class Ring:
     )
     ply_reduction: str = field(default="plane-stress", metadata=spec("-", choices=REDUCTIONS, ref="docs/model.md §20"))
     laminate_theory: str | None = field(
-        default=None, metadata=spec("-", choices=THEORIES, optional=True, ref="docs/model.md §20")
+        # "defaults": it sets another field's default (the shear factor), so a design study reads the case anew
+        default=None,
+        metadata={**spec("-", choices=THEORIES, optional=True, ref="docs/model.md §20"), "defaults": True},
     )
 
     @classmethod

@@ -229,3 +229,20 @@ def test_a_zigzag_without_a_shear_contrast_warns_that_its_mode_is_degenerate():
             ring = Ring.from_plies(radius=0.3348, width=0.168, plies=layup, laminate_theory="zigzag")
         peaks.append(solve_static(Tire(ring=ring, foundation=fnd), load, harmonics=100).displacement([0.0])[0, 0])
     assert peaks[0] == pytest.approx(peaks[1], rel=1e-4)
+
+
+def test_a_study_varying_the_theory_gives_each_design_its_default_shear_factor(tmp_path):
+    from ringtire.study import design_values, read_study
+
+    base = CASE.format(theory="")
+    (tmp_path / "base.toml").write_text(base, encoding="utf-8")
+    (tmp_path / "study.toml").write_text(
+        'base = "base.toml"\n[vary]\n"ring.laminate_theory" = ["first-order", "zigzag"]\n[outputs]\n'
+        'keys = ["hub_deflection"]\nload = "1 kN"\n',
+        encoding="utf-8",
+    )
+    study = read_study(tmp_path / "study.toml")
+    values = design_values(study)
+    first, zz = (study.case({k: v[i] for k, v in values.items()}).tire.ring for i in range(2))
+    assert (first.laminate_theory, zz.laminate_theory) == ("first-order", "zigzag")
+    assert first.shear_factor == pytest.approx(0.539, abs=1e-3) and zz.shear_factor == 1.0

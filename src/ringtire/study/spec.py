@@ -222,8 +222,8 @@ class Study:
             if part is None or not hasattr(part, "__dataclass_fields__") or a.name not in part.__dataclass_fields__:
                 return False
             meta = field_specs(type(part)).get(a.name, {})
-            if meta.get("or") or meta.get("path") or meta.get("array") or meta.get("text"):
-                return False
+            if meta.get("or") or meta.get("path") or meta.get("array") or meta.get("text") or meta.get("defaults"):
+                return False  # converted by more than a unit, or setting another field's default: read as a file
         return True
 
 
