@@ -272,3 +272,22 @@ def test_a_ply_layup_has_inputs_per_ply_and_a_change_gives_that_layups_stiffness
     assert "not an input of this design" in s.change("ring.thickness", 0.01)
     assert isinstance(s.design.case.tire.ring.plies[0], Ply)
     s.close()
+
+
+def test_a_ply_layup_switches_its_laminate_theory():
+    from ringtire.params import Ring
+
+    s = Session("examples/cases/layup_sandwich_zigzag.toml")
+    assert "ring.laminate_theory" in [spec.key for spec in s.design.inputs]
+    assert s.design.value("ring.laminate_theory") == "zigzag"
+    zigzag = s.numbers()["vertical_stiffness"]
+    assert s.change("ring.laminate_theory", "first-order") is None
+    ring = s.design.case.tire.ring
+    assert ring.laminate_theory == "first-order" and ring.shear_factor == pytest.approx(0.539, abs=1e-3)
+    first = Ring.from_plies(plies=ring.plies, radius=ring.radius, width=ring.width)  # the layup's own κ again
+    assert ring.shear_factor == first.shear_factor
+    assert s.numbers()["vertical_stiffness"] < zigzag  # the first-order sandwich is too soft (docs/model.md §20)
+    assert s.change("ring.laminate_theory", "zigzag") is None
+    assert s.design.case.tire.ring.shear_factor == 1.0
+    assert s.numbers()["vertical_stiffness"] == pytest.approx(zigzag, rel=SAME)
+    s.close()

@@ -28,6 +28,7 @@ from ..io.case import Case
 from ..io.case_reading import default_contact_case, parse_case, read_case
 from ..io.case_toml import case_to_toml
 from ..io.case_writing import case_to_dict
+from ..model.laminate import THEORIES
 from ..params import FOUNDATION_KINDS, Foundation, Ply, Ring, Tread
 from ..roads import Cleat
 
@@ -115,6 +116,8 @@ INPUTS: tuple[Input, ...] = (
 )
 #: The homogeneous ring's inputs that a ply layup replaces (the section comes from the plies).
 LAYUP_REPLACES = ("ring.thickness", "ring.E_theta", "ring.G", "ring.density")
+#: A layup's section theory (docs/model.md §20), after its plies' inputs: the zig-zag for a sandwich band.
+THEORY_INPUT = Input("ring.laminate_theory", "laminate theory", "-", choices=THEORIES)
 
 
 def ply_inputs(index: int, materials: tuple[str, ...]) -> tuple[Input, ...]:
@@ -206,6 +209,7 @@ class Design:
         else:
             self._data["materials"] = {**kept, **self._data.get("materials", {})}
             layup = [spec for k in range(len(plies)) for spec in ply_inputs(k, tuple(self._data["materials"]))]
+            layup.append(THEORY_INPUT)
             inputs: list[Input] = []
             for spec in INPUTS:  # the plies' inputs after the ring's width, in place of those the layup gives
                 if spec.key not in LAYUP_REPLACES:
@@ -229,6 +233,8 @@ class Design:
             return self._data.get("roll", {}).get("speed", 0.0)
         if key == "rotation.hoop_tension":
             return self.case.hoop_tension
+        if key == THEORY_INPUT.key:
+            return self.case.tire.ring.laminate_theory or THEORIES[0]
         return self._data.get(section, {}).get(name)
 
     def tables(self) -> dict[str, Any]:
