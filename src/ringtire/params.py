@@ -69,9 +69,6 @@ THIN_SECTION_LIMIT = 0.25
 LAYUP_KEYS = ("thickness", "E_theta", "G", "density", "E_r")
 #: Relative difference within which a ring's thickness, E_θ, G and ρ agree with those of its plies.
 LAYUP_MATCH = 1e-12
-#: Least max/min of the plies' shear moduli for which the zig-zag section is meant (a sandwich core): below it the
-#: zig-zag's mode is the theory's degenerate one, whose effect does not vanish as the moduli approach (§20).
-ZIGZAG_CONTRAST = 2.0
 _ISOTROPIC_KEYS = ("E", "nu")
 _INF = math.inf
 _SET = object.__setattr__  # of a frozen dataclass
@@ -224,7 +221,7 @@ def _check_plies(plies: Any, reduction: Any) -> tuple[Ply, ...]:
 def layup_fields(plies: Any, reduction: Any = "plane-stress", theory: Any = "first-order") -> dict[str, Any]:
     """The fields of :class:`Ring` that a layup gives: ``plies`` (a tuple), ``thickness``, ``E_theta``,
     ``G`` and ``density`` (the thickness averages, density None if a ply's material has none), and the
-    defaults ``shear_factor`` (the layup's κ; 1 for the zig-zag ``theory``) and ``section = "exact"``
+    defaults ``shear_factor`` (the layup's κ; 1 for the layerwise ``theory``) and ``section = "exact"``
     (docs/model.md §20)."""
     plies = _check_plies(plies, reduction)
     return _fields_of(plies, _layup(plies, reduction), theory)
@@ -233,7 +230,7 @@ def layup_fields(plies: Any, reduction: Any = "plane-stress", theory: Any = "fir
 def _fields_of(plies: tuple[Ply, ...], layup: Layup, theory: Any) -> dict[str, Any]:
     """:func:`layup_fields` of checked ``plies`` and their ``layup``."""
     E, G, rho = layup.averages
-    kappa = 1.0 if theory == "zigzag" else layup.shear_factor  # the zig-zag's ply-wise shear needs no correction
+    kappa = 1.0 if theory == "layerwise" else layup.shear_factor  # resolved through the plies: no correction
     return dict(plies=plies, thickness=layup.thickness, E_theta=E, G=G, density=rho, shear_factor=kappa,
                 section="exact")  # fmt: skip
 
@@ -278,9 +275,10 @@ class Ring:
         (default, free lateral faces) or ``"plane-strain"`` (the width held), docs/model.md §20.
     laminate_theory
         A laminated ring's section: ``"first-order"`` (None, the default: one section rotation for all plies,
-        with the layup's shear correction) or ``"zigzag"`` (the refined zig-zag theory: each ply also shears by its own
-        share, as a sandwich's faces and core do; shear factor 1 by default), docs/model.md §20. The default shear
-        factor follows it in :meth:`from_plies` and a case file, not in ``dataclasses.replace`` (give it there).
+        with the layup's shear correction) or ``"layerwise"`` (u_θ resolved through the plies, piecewise linear on
+        sub-layers of each: a sandwich's faces bend on their own and its core shears; shear factor 1 by default),
+        docs/model.md §20. The default shear factor follows it in :meth:`from_plies` and a case file, not in
+        ``dataclasses.replace`` (give it there).
     loss_factor
         Hysteretic (frequency-independent) loss factor η of the ring material, in [0, 2): the complex moduli
         E_θ (1 + iη), G (1 + iη) at every frequency, the usual model of filled rubber. Applied where a
@@ -319,7 +317,7 @@ class Ring:
         """A laminated ring: ``radius``, ``width`` and the other keywords of :class:`Ring`, but not
         thickness, E_theta, G, density or E_r, which come from ``plies`` (docs/model.md §20).
 
-        ``shear_factor`` defaults to the layup's energy-consistent κ (1 with ``laminate_theory = "zigzag"``)
+        ``shear_factor`` defaults to the layup's energy-consistent κ (1 with ``laminate_theory = "layerwise"``)
         and ``section`` to ``"exact"`` (the curvature weight over the plies).
         """
         given = [k for k in LAYUP_KEYS if k in kwargs]
@@ -342,8 +340,11 @@ class Ring:
         validate(self)
         if self.plies is not None and getattr(self, "_laminate", None) is None:  # from_plies has set it
             self._attach_layup()
-        if self.laminate_theory == "zigzag":
-            self._check_zigzag()
+        if self.laminate_theory == "layerwise" and self.plies is None:
+            raise ParameterError(
+                "Ring.laminate_theory = 'layerwise' needs plies: the section is resolved through the plies "
+                "(docs/model.md §20); give a homogeneous ring as one ply"
+            )
         if not (self.thickness < 2 * self.radius):
             raise ParameterError(
                 f"Ring.thickness = {self.thickness!r} m: must be < 2 × radius = {2 * self.radius!r} m "
@@ -354,24 +355,6 @@ class Ring:
             warnings.warn(
                 f"Ring.thickness/radius = {ratio:.3f} > {THIN_SECTION_LIMIT}: the thin-section constants of "
                 "Eq. (2.11) lose accuracy (error O(h²/R²)); consider section='exact'",
-                ModelValidityWarning,
-                stacklevel=3,
-            )
-
-    def _check_zigzag(self) -> None:
-        """The zig-zag section needs plies, and is meant for plies of contrasting shear moduli (a warning else)."""
-        if self.plies is None:
-            raise ParameterError(
-                "Ring.laminate_theory = 'zigzag' needs plies: the zig-zag section follows the plies' shear moduli "
-                "(docs/model.md §20); a homogeneous ring has one section rotation"
-            )
-        shear = self.laminate.shear
-        contrast = max(shear) / min(shear)
-        if contrast < ZIGZAG_CONTRAST:
-            warnings.warn(
-                f"Ring.laminate_theory = 'zigzag' with plies whose shear moduli differ by a factor {contrast:.3g} "
-                f"< {ZIGZAG_CONTRAST:g}: the zig-zag is meant for a shear contrast (a sandwich core); here its mode is "
-                "the theory's degenerate one (none at equal G, the same whatever small contrast; docs/model.md §20)",
                 ModelValidityWarning,
                 stacklevel=3,
             )

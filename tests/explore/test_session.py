@@ -277,17 +277,17 @@ def test_a_ply_layup_has_inputs_per_ply_and_a_change_gives_that_layups_stiffness
 def test_a_ply_layup_switches_its_laminate_theory():
     from ringtire.params import Ring
 
-    s = Session("examples/cases/layup_sandwich_zigzag.toml")
+    s = Session("examples/cases/layup_sandwich_layerwise.toml")
     assert "ring.laminate_theory" in [spec.key for spec in s.design.inputs]
-    assert s.design.value("ring.laminate_theory") == "zigzag"
-    zigzag = s.numbers()["vertical_stiffness"]
+    assert s.design.value("ring.laminate_theory") == "layerwise"
+    layered = s.numbers()["vertical_stiffness"]
     assert s.change("ring.laminate_theory", "first-order") is None
     ring = s.design.case.tire.ring
     assert ring.laminate_theory == "first-order" and ring.shear_factor == pytest.approx(0.539, abs=1e-3)
     first = Ring.from_plies(plies=ring.plies, radius=ring.radius, width=ring.width)  # the layup's own κ again
     assert ring.shear_factor == first.shear_factor
-    assert s.numbers()["vertical_stiffness"] < zigzag  # the first-order sandwich is too soft (docs/model.md §20)
-    assert s.change("ring.laminate_theory", "zigzag") is None
+    assert s.numbers()["vertical_stiffness"] < layered  # the first-order sandwich is too soft (docs/model.md §20)
+    assert s.change("ring.laminate_theory", "layerwise") is None
     assert s.design.case.tire.ring.shear_factor == 1.0
-    assert s.numbers()["vertical_stiffness"] == pytest.approx(zigzag, rel=SAME)
+    assert s.numbers()["vertical_stiffness"] == pytest.approx(layered, rel=SAME)
     s.close()

@@ -24,7 +24,7 @@ import functools
 import numpy as np
 import pytest
 
-from ringtire import Foundation, GaussianLoad, ModelValidityWarning, PointLoad, Tire, solve_static
+from ringtire import Foundation, GaussianLoad, PointLoad, Tire, solve_static
 from ringtire.model.ring import ring_section
 from ringtire.params import Material, Ply, Ring
 from ringtire.validation import ccx
@@ -39,8 +39,6 @@ HARMONIC_TOLERANCE = 0.02
 #: The cross-ply's point-load peak: the first-order-shear gap measured and explained in docs/model.md §20
 #: (2.70 % with the converged series) with a margin of 0.3 %: a regression guard, not the acceptance.
 CROSS_PLY_POINT_GUARD = 0.03
-#: The zig-zag cross-ply's peaks (−2.17 % point, −2.37 % Gaussian, docs/model.md §20) with a margin: a guard.
-ZIGZAG_CROSS_PLY_GUARD = 0.03
 #: Beam range: a half wavelength πR/n of at least 5 thicknesses (the usual slenderness of beam theory) ...
 SLENDERNESS = 5.0
 #: ... and a shear flexibility at most the bending one, ψ(n) = n² EI / (R² κGA) ≤ 1 (beyond, the response is
@@ -146,21 +144,14 @@ def test_cross_ply_point_load_peak_stays_at_the_documented_first_order_shear_gap
     assert abs(peak_error("cross-ply", "point")) <= CROSS_PLY_POINT_GUARD
 
 
+@pytest.mark.parametrize("band", [*BANDS, *SANDWICH])
 @pytest.mark.parametrize("load", LOADS)
-def test_zigzag_sandwich_band_matches_the_layered_continuum(load):
-    # The first-order section is 5-8 % too soft for it (docs/model.md §20): its faces bend on their own.
-    assert abs(peak_error("sandwich", load, theory="zigzag")) <= PEAK_TOLERANCE
-    assert peak_error("sandwich", load) > 2 * PEAK_TOLERANCE
-
-
-@pytest.mark.parametrize("band, load", [("angle-ply", "gaussian"), ("angle-ply", "point"), ("cross-ply", "point"),
-                                        ("cross-ply", "gaussian")])  # fmt: skip
-def test_zigzag_laminates_stay_at_their_documented_agreement(band, load):
-    # Equal shear moduli (angle-ply): no zig-zag, κ = 1 instead of 5/6; cross-ply (10.2 and 9.92 MPa): −2.2 %
-    # (point), −2.4 % (Gaussian), the theory's degenerate mode (§20). Neither is what the zig-zag is for: it warns.
-    with pytest.warns(ModelValidityWarning, match="degenerate"):
-        error = peak_error(band, load, theory="zigzag")
-    assert abs(error) <= (PEAK_TOLERANCE if band == "angle-ply" else ZIGZAG_CROSS_PLY_GUARD)
+def test_layerwise_section_matches_the_layered_continuum(band, load):
+    # u_θ resolved through the plies: the cross-ply's point load and the sandwich, which one section rotation
+    # misses by 2.7 % and 5-8 % (docs/model.md §20), within the 2 % like the rest.
+    assert abs(peak_error(band, load, theory="layerwise")) <= PEAK_TOLERANCE
+    if band == "sandwich":
+        assert peak_error(band, load) > 2 * PEAK_TOLERANCE
 
 
 @pytest.mark.parametrize("band", BANDS)
@@ -204,14 +195,14 @@ def test_the_thickness_average_is_exact_for_a_quadratic_profile():
 
 
 if __name__ == "__main__":
-    print(f"{'band':>10} {'load':>9} {'kappa':>7} {'u_FE mm':>9} {'error %':>8} {'vs avg %':>8} {'zigzag %':>8}")
+    print(f"{'band':>10} {'load':>9} {'kappa':>7} {'u_FE mm':>9} {'error %':>8} {'vs avg %':>8} {'layerwise %':>11}")
     for band in {**BANDS, **SANDWICH, **MECHANISM}:
         for load in LOADS:
             u_fe = fe(band, load).centroid.u_r.min() * 1e3
             print(
                 f"{band:>10} {load:>9} {tire(band).ring.shear_factor:>7.3f} {u_fe:>9.4f} "
                 f"{100 * peak_error(band, load):>8.2f} {100 * peak_error(band, load, 'average'):>8.2f} "
-                f"{100 * peak_error(band, load, theory='zigzag'):>8.2f}"
+                f"{100 * peak_error(band, load, theory='layerwise'):>11.2f}"
             )
     for band in BANDS:
         n, err = beam_range(band), harmonic_errors(band)

@@ -116,7 +116,7 @@ INPUTS: tuple[Input, ...] = (
 )
 #: The homogeneous ring's inputs that a ply layup replaces (the section comes from the plies).
 LAYUP_REPLACES = ("ring.thickness", "ring.E_theta", "ring.G", "ring.density")
-#: A layup's section theory (docs/model.md §20), after its plies' inputs: the zig-zag for a sandwich band.
+#: A layup's section theory (docs/model.md §20), after its plies' inputs: the layerwise one for a sandwich band.
 THEORY_INPUT = Input("ring.laminate_theory", "laminate theory", "-", choices=THEORIES)
 
 

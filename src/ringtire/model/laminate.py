@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import lru_cache
 from itertools import accumulate
 from operator import mul, sub
 from typing import Any
@@ -47,7 +46,8 @@ __all__ = [
     "Layup",
     "shear_correction",
     "section_integrals",
-    "zigzag_integrals",
+    "layerwise_matrices",
+    "LAYERWISE_SUBLAYERS",
     "THEORIES",
     "EquivalentSection",
     "equivalent_section",
@@ -57,8 +57,8 @@ __all__ = [
 #: ``"plane-stress"``: σ_yy = τ_θy = τ_ry = 0 in every ply (free lateral faces, the default);
 #: ``"plane-strain"``: ε_yy = γ_θy = γ_ry = 0 (the width held, a band much wider than it bends).
 REDUCTIONS = ("plane-stress", "plane-strain")
-#: The theories of a layup's section: one section rotation for all plies, or with the refined zig-zag (docs/model.md §20).
-THEORIES = ("first-order", "zigzag")
+#: The theories of a layup's section: one section rotation for all plies, or u_θ resolved through the plies (docs/model.md §20).
+THEORIES = ("first-order", "layerwise")
 #: The nine constants of an orthotropic material, in the order of a ply's ``constants``.
 ORTHOTROPIC_KEYS = ("E1", "E2", "E3", "nu12", "nu13", "nu23", "G12", "G13", "G23")
 #: Half-thickness over mid-radius τ of a ply below which φ(τ) = atanh(τ)/τ − 1 is summed as its series
@@ -251,14 +251,16 @@ def section_integrals(
     return b * dm, b * dmb, b * db, shear_factor * b * ds, b * m0, b * m1, b * m2
 
 
-#: Gauss-Legendre points per ply for the zig-zag integrals: their integrands are polynomials times R/r, whose
-#: expansion in s/R converges like (t/2R)^k; 8 points are exact for degree 15, far below round-off for t < R.
-ZIGZAG_GAUSS = 8
-#: Relative spread of the plies' shear moduli below which the zig-zag function vanishes (φ ≡ 0, equal G_k).
-ZIGZAG_EQUAL_SHEAR = 1e-12
+#: Sub-layers per ply of the layerwise section (u_θ linear on each): the cross-ply's peak moves by 0.24 % from 8
+#: to 32 of them, the sandwich's by 0.03 % (docs/model.md §20).
+LAYERWISE_SUBLAYERS = 8
+#: Gauss-Legendre points per sub-layer: its integrands are polynomials times powers of R/r, whose expansion in s/R
+#: converges like (t/2R)^k; 6 points are exact for degree 11, far below round-off for t < R.
+LAYERWISE_GAUSS = 6
+_GAUSS = np.polynomial.legendre.leggauss(LAYERWISE_GAUSS)
 
 
-def zigzag_integrals(
+def layerwise_matrices(
     bounds: tuple[float, ...],
     modulus: tuple[float, ...],
     shear: tuple[float, ...],
@@ -267,42 +269,61 @@ def zigzag_integrals(
     width: float,
     section: str,
     shear_factor: float,
-) -> tuple[float, float, float, float, float] | None:
-    """(D_mφ [N m], D_bφ [N m²], D_φφ [N m²], D_sψ [N m], D_ψψ [N m²]) of the refined zig-zag section
-    (docs/model.md §20), None where the plies' shear moduli are equal (the zig-zag function φ is then 0).
+    sublayers: int | None = LAYERWISE_SUBLAYERS,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """(P0, P1, P2), real (k, k), of the ring's own stiffness P0 + in P1 + n² P2 per harmonic on the degrees of
+    freedom (w, v, β, u_1 .. u_{k−3}) of the layerwise section (docs/model.md §20).
 
-    φ is piecewise linear through the plies, 0 on both faces, with slope β_k = G_h/G_k − 1 in ply k (G_h the
-    harmonic mean h / Σ t_k/G_k; Tessler, Di Sciuva & Gherlone 2009). With r = R + s (``"thin"``: r → R):
-    D_mφ, D_bφ, D_φφ = b R Σ E_k ∫ (φ, s φ, φ²) ds/r and D_sψ, D_ψψ = κ b R Σ G_k ∫ (r β_k − φ, (r β_k − φ)²) ds/r.
+    u_θ is piecewise linear through the thickness on ``sublayers`` equal sub-layers of each ply (nodal values
+    u_0 .. u_m, the faces' u_0 = v − (h/2)β and u_m = v + (h/2)β, so that the foundation and the loads see the
+    ring's own edges), u_r = w; the strains are those of §2, ε = (∂u_θ/∂θ + w)/r and γ = ∂u_θ/∂r + (∂w/∂θ − u_θ)/r
+    (``"thin"``: r → R), and the energy (b/2)∫∫(E_k ε² + κ G_k γ²) r dr is integrated sub-layer by sub-layer.
+    ``sublayers`` None is one element through the whole thickness: the first-order section (k = 3), by the same
+    quadrature.
     """
-    h = bounds[-1] - bounds[0]
-    t = np.diff(bounds)
-    g_h = h / float(np.sum(t / np.asarray(shear)))
-    slopes = g_h / np.asarray(shear) - 1.0
-    if np.all(np.abs(slopes) <= ZIGZAG_EQUAL_SHEAR):
-        return None
-    x, w = _gauss()
-    at = np.concatenate([[0.0], np.cumsum(slopes * t)])  # φ at the interfaces (0 on both faces)
-    s = 0.5 * (np.asarray(bounds[:-1])[:, None] + np.asarray(bounds[1:])[:, None]) + 0.5 * t[:, None] * x  # (k, g)
-    wq = 0.5 * t[:, None] * w
-    phi = at[:-1, None] + slopes[:, None] * (s - np.asarray(bounds[:-1])[:, None])
+    edges = np.asarray(bounds, dtype=float)
+    plies = len(modulus)
+    per = 1 if sublayers is None else int(sublayers)
+    cells = np.concatenate([np.linspace(edges[k], edges[k + 1], per + 1)[:-1] for k in range(plies)] + [edges[-1:]])
+    nodes = cells if sublayers is not None else edges[[0, -1]]
+    x, w = _GAUSS
+    lo, t = cells[:-1, None], np.diff(cells)[:, None]
+    s = (lo + 0.5 * t * (1 + x)).ravel()  # the quadrature points, cell by cell
+    ws = (0.5 * t * w).ravel()
+    ply = np.repeat(np.repeat(np.arange(plies), per), x.size)
+    E, G = np.asarray(modulus, dtype=float)[ply], np.asarray(shear, dtype=float)[ply]
     r = np.full_like(s, radius) if section == "thin" else radius + s
-    weight = wq * radius / r  # b R ∫ ds / r (thin: ∫ ds)
-    shear_strain = r * slopes[:, None] - phi  # r φ' − φ
-    E, G = np.asarray(modulus)[:, None], np.asarray(shear)[:, None]
-    b, kappa = width, shear_factor
-    return (
-        b * float(np.sum(E * phi * weight)),
-        b * float(np.sum(E * s * phi * weight)),
-        b * float(np.sum(E * phi * phi * weight)),
-        kappa * b * float(np.sum(G * shear_strain * weight)),
-        kappa * b * float(np.sum(G * shear_strain * shear_strain * weight)),
-    )
+    # u_θ at a point from its element's two nodes: shape functions and their slope in r.
+    elem = np.clip(np.searchsorted(nodes, s, side="right") - 1, 0, nodes.size - 2)
+    length = nodes[elem + 1] - nodes[elem]
+    xi = (s - nodes[elem]) / length
+    k = nodes.size + 1  # w, u_0 .. u_m
+    rows = np.arange(s.size)
+    shape = np.zeros((s.size, k))
+    shape[rows, 1 + elem], shape[rows, 2 + elem] = 1 - xi, xi
+    slope = np.zeros((s.size, k))
+    slope[rows, 1 + elem], slope[rows, 2 + elem] = -1 / length, 1 / length
+    unit_w = np.zeros((s.size, k))
+    unit_w[:, 0] = 1.0
+    # ε = a0 + in a1 and γ = c0 + in c1 on the nodal unknowns; conj(a) ⊗ a = a0a0 + in (a0a1 − a1a0) + n² a1a1.
+    a0, a1 = unit_w / r[:, None], shape / r[:, None]
+    c0, c1 = slope - shape / r[:, None], unit_w / r[:, None]
+    weight = width * ws * r
+    e_w, g_w = weight * E, weight * shear_factor * G
 
+    def form(p: NDArray[np.float64], q: NDArray[np.float64], f: NDArray[np.float64]) -> NDArray[np.float64]:
+        return (p * f[:, None]).T @ q  # Σ over the points of f pᵢ qⱼ
 
-@lru_cache(maxsize=1)
-def _gauss() -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    return np.polynomial.legendre.leggauss(ZIGZAG_GAUSS)
+    p0 = form(a0, a0, e_w) + form(c0, c0, g_w)
+    p1 = form(a0, a1, e_w) - form(a1, a0, e_w) + form(c0, c1, g_w) - form(c1, c0, g_w)
+    p2 = form(a1, a1, e_w) + form(c1, c1, g_w)
+    basis = np.zeros((k, k))  # (w, u_0 .. u_m) = basis (w, v, β, u_1 .. u_{m−1})
+    h = edges[-1] - edges[0]
+    basis[0, 0] = 1.0
+    basis[1, 1], basis[1, 2] = 1.0, -h / 2
+    basis[k - 1, 1], basis[k - 1, 2] = 1.0, h / 2
+    basis[2 : k - 1, 3:] = np.eye(k - 3)
+    return basis.T @ p0 @ basis, basis.T @ p1 @ basis, basis.T @ p2 @ basis
 
 
 def _reduced(
@@ -423,11 +444,18 @@ class Layup:
             radius=radius, width=width, section=section, shear_factor=shear_factor,
         )  # fmt: skip
 
-    def zigzag(self, radius: float, width: float, section: str, shear_factor: float) -> tuple[float, ...] | None:
-        """The zig-zag constants of the layup (:func:`zigzag_integrals`), None for plies of one shear modulus."""
-        return zigzag_integrals(
+    def layerwise(
+        self,
+        radius: float,
+        width: float,
+        section: str,
+        shear_factor: float,
+        sublayers: int | None = LAYERWISE_SUBLAYERS,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """The layerwise stiffness matrices of the layup (:func:`layerwise_matrices`)."""
+        return layerwise_matrices(
             self.bounds, self.modulus, self.shear,
-            radius=radius, width=width, section=section, shear_factor=shear_factor,
+            radius=radius, width=width, section=section, shear_factor=shear_factor, sublayers=sublayers,
         )  # fmt: skip
 
 

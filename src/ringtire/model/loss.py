@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..params import Tire
-from .ring import operator_matrices, zigzag_softening
+from .ring import layerwise_correction, operator_matrices
 
 __all__ = ["material_stiffness", "hysteretic_matrix"]
 
@@ -45,8 +45,8 @@ def material_stiffness(tire: Tire, n: ArrayLike) -> NDArray[np.complex128]:
     nn = np.asarray(n, dtype=float).reshape(-1)
     s = 1j * nn.reshape(-1, 1, 1)
     k = a0 + s * a1 + s**2 * a2
-    zigzag = zigzag_softening(tire.ring, nn)
-    return k if zigzag is None else k - zigzag
+    layers = layerwise_correction(tire.ring, nn)
+    return k if layers is None else k + layers
 
 
 def hysteretic_matrix(tire: Tire, n: ArrayLike, frequency: ArrayLike) -> NDArray[np.complex128]:

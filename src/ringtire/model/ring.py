@@ -37,7 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError
 from ..params import Ring, Tire
-from .laminate import EquivalentSection, equivalent_section, section_integrals
+from .laminate import LAYERWISE_SUBLAYERS, EquivalentSection, equivalent_section, section_integrals
 
 __all__ = [
     "UR",
@@ -49,7 +49,7 @@ __all__ = [
     "operator_matrices",
     "stiffness",
     "stiffness_stack",
-    "zigzag_softening",
+    "layerwise_correction",
     "compliance_stack",
     "compliance",
     "rigid_modes",
@@ -156,8 +156,8 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     """
     nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
     k = _tensioned(_polynomial(operator_matrices(tire), nn), tire, nn, tension)
-    zigzag = zigzag_softening(tire.ring, nn[:, 0, 0])
-    return k if zigzag is None else k - zigzag
+    layers = layerwise_correction(tire.ring, nn[:, 0, 0])
+    return k if layers is None else k + layers
 
 
 def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
@@ -168,30 +168,77 @@ def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0
     for d, tire in enumerate(tires):
         if tension or tire.inflation_tension:
             k[d] = _tensioned(k[d], tire, nn, tension)
-        zigzag = zigzag_softening(tire.ring, nn[:, 0, 0])
-        if zigzag is not None:
-            k[d] -= zigzag
+        layers = layerwise_correction(tire.ring, nn[:, 0, 0])
+        if layers is not None:
+            k[d] += layers
     return k
 
 
-def zigzag_softening(ring: Ring, n: NDArray[np.float64]) -> NDArray[np.complex128] | None:
-    """K_uψ K_ψψ⁻¹ K_ψu, (len(n), 3, 3): what condensing the zig-zag amplitude ψ out of the (w, v, β, ψ) stiffness
-    takes off K(n) (docs/model.md §20), None for a ring without the zig-zag (first-order, or equal G_k).
+def layerwise_correction(
+    ring: Ring, n: NDArray[np.float64], sublayers: int = LAYERWISE_SUBLAYERS
+) -> NDArray[np.complex128] | None:
+    """What the layerwise section changes in K(n), (len(n), 3, 3): the ring's stiffness with u_θ resolved through the
+    plies, its inner nodes condensed out per harmonic, less the first-order one by the same quadrature (docs/model.md
+    §20); None for a first-order ring.
 
-    From the energy (1/2R)∫[2 D_mφ e ψ' + 2 D_bφ β' ψ' + D_φφ ψ'² + 2 D_sψ g ψ + D_ψψ ψ²] dθ with e = w + v',
-    g = w' − v + Rβ: K_uψ = (in (D_mφ − D_sψ), n² D_mφ − D_sψ, n² D_bφ + R D_sψ)/R, K_ψψ = (n² D_φφ + D_ψψ)/R.
-    Statically exact; in dynamics ψ carries no inertia of its own (the warping's kinetic energy is left out).
+    Statically exact for the model; in dynamics the inner nodes carry no inertia of their own (the mass stays the
+    first-order section's).
     """
-    if ring.laminate_theory != "zigzag" or ring.laminate is None:
+    if ring.laminate_theory != "layerwise" or ring.laminate is None:
         return None
-    z = ring.laminate.zigzag(ring.radius, ring.width, ring.section, ring.shear_factor)
-    if z is None:
-        return None
-    d_mphi, d_bphi, d_phiphi, d_spsi, d_psipsi = z
-    R, n2 = ring.radius, n * n
-    k_u = np.stack([1j * n * (d_mphi - d_spsi), n2 * d_mphi - d_spsi + 0j, n2 * d_bphi + R * d_spsi + 0j], axis=-1) / R
-    k_psi = (n2 * d_phiphi + d_psipsi) / R
-    return k_u[:, :, None] * np.conj(k_u)[:, None, :] / k_psi[:, None, None]
+    n = np.ascontiguousarray(n, dtype=float)
+    return _layerwise_correction(ring, sublayers, n.tobytes())
+
+
+@lru_cache(maxsize=64)
+def _layerwise_correction(ring: Ring, sublayers: int, wave_numbers: bytes) -> NDArray[np.complex128]:
+    """:func:`layerwise_correction` at the wave numbers given as bytes (a Campbell diagram asks for the same n at
+    every speed); read-only."""
+    n = np.frombuffer(wave_numbers, dtype=float)
+    fine, coarse = _layerwise_matrices(ring, sublayers)
+    i_n = (1j * n)[:, None, None]
+    k = fine[0] + i_n * fine[1] + (n * n)[:, None, None] * fine[2]
+    outer, inner = slice(0, 3), slice(3, None)
+    # The inner nodes couple only with their neighbours: K_ii is tridiagonal (and Hermitian positive definite).
+    k_ii = k[:, inner, inner]
+    solved = _tridiagonal_solve(
+        np.diagonal(k_ii, -1, 1, 2), np.diagonal(k_ii, 0, 1, 2), np.diagonal(k_ii, 1, 1, 2), k[:, inner, outer]
+    )
+    condensed = k[:, outer, outer] - k[:, outer, inner] @ solved
+    first = coarse[0] + i_n * coarse[1] + (n * n)[:, None, None] * coarse[2]
+    out = condensed - first
+    out.flags.writeable = False
+    return out
+
+
+@lru_cache(maxsize=64)
+def _layerwise_matrices(
+    ring: Ring, sublayers: int
+) -> tuple[tuple[NDArray[np.float64], ...], tuple[NDArray[np.float64], ...]]:
+    """The ring's layerwise matrices and those of one element through its thickness; cached (Ring is immutable)."""
+    args = (ring.radius, ring.width, ring.section, ring.shear_factor)
+    return ring.laminate.layerwise(*args, sublayers=sublayers), ring.laminate.layerwise(*args, sublayers=None)
+
+
+def _tridiagonal_solve(
+    lower: NDArray[np.complex128],
+    diag: NDArray[np.complex128],
+    upper: NDArray[np.complex128],
+    rhs: NDArray[np.complex128],
+) -> NDArray[np.complex128]:
+    """x of A x = rhs for tridiagonal A (…, m, m) given by its sub-, main and super-diagonals (…, m−1), (…, m),
+    (…, m−1), rhs (…, m, r): elimination without pivoting (A Hermitian positive definite), a loop over m."""
+    m = diag.shape[-1]
+    d = diag.astype(complex)
+    x = rhs.astype(complex)
+    for i in range(1, m):
+        w = lower[..., i - 1] / d[..., i - 1]
+        d[..., i] -= w * upper[..., i - 1]
+        x[..., i, :] -= w[..., None] * x[..., i - 1, :]
+    x[..., m - 1, :] /= d[..., m - 1, None]
+    for i in range(m - 2, -1, -1):
+        x[..., i, :] = (x[..., i, :] - upper[..., i, None] * x[..., i + 1, :]) / d[..., i, None]
+    return x
 
 
 def _polynomial(a: Sequence[NDArray[np.float64]], nn: NDArray[np.float64]) -> NDArray[np.complex128]:
