@@ -233,3 +233,22 @@ def test_a_study_varying_the_theory_gives_each_design_its_default_shear_factor(t
     first, lw = (study.case({k: v[i] for k, v in values.items()}).tire.ring for i in range(2))
     assert (first.laminate_theory, lw.laminate_theory) == ("first-order", "layerwise")
     assert first.shear_factor == pytest.approx(0.539, abs=1e-3) and lw.shear_factor == 1.0
+
+
+def test_rigid_modes_stay_free_of_the_correction_so_a_soft_foundation_balances_the_load():
+    # A 10 µm steel skin on a rubber band: sub-layer stiffnesses ~1e8 times the foundation's, whose round-off would
+    # otherwise hold the ring like a foundation (the hub force 1e-5 off the load: an equilibrium error).
+    steel = Material(name="steel", E=2e11, nu=0.3, density=7800.0)
+    plies = [
+        Ply(material=steel, thickness=1e-5),
+        Ply(material=RUBBER, thickness=0.005),
+        Ply(material=CORD, thickness=1e-3),
+    ]
+    ring = Ring.from_plies(radius=0.3, width=0.1, plies=plies, laminate_theory="layerwise")
+    correction = layerwise_correction(ring, np.array([0.0, 1.0]))
+    rotation, translation = np.array([0.0, 0.3, 1.0]), np.array([1.0, 1j, 0.0])
+    assert np.abs(correction[0] @ rotation).max() <= 1e-15 * np.abs(correction[0]).max()
+    assert np.abs(correction[1] @ translation).max() <= 1e-15 * np.abs(correction[1]).max()
+    tire = Tire(ring=ring, foundation=Foundation(k_r=2e4, k_theta=1e4, kind="collapsible"))
+    res = solve_static(tire, LOAD, harmonics=40)
+    assert res.hub_force[1] == pytest.approx(res.load_resultant[1], rel=1e-9)

@@ -207,6 +207,13 @@ def _layerwise_correction(ring: Ring, sublayers: int, wave_numbers: bytes) -> ND
     condensed = k[:, outer, outer] - k[:, outer, inner] @ solved
     first = coarse[0] + i_n * coarse[1] + (n * n)[:, None, None] * coarse[2]
     out = condensed - first
+    # The ring's rigid modes, the rotation (n = 0) and the translation (n = 1), strain it at no energy in both
+    # sections: the change is exactly zero on them, and is projected so, lest its round-off (a thin stiff ply's
+    # sub-layer stiffnesses are 1e8 times a soft foundation's) hold the ring as a foundation would.
+    for mode, at in (((0.0, ring.radius, 1.0), 0.0), ((1.0, 1j, 0.0), 1.0)):
+        z = np.asarray(mode, dtype=complex) / np.linalg.norm(mode)
+        project = np.eye(3) - np.outer(z, z.conj())
+        out[n == at] = project @ out[n == at] @ project
     out.flags.writeable = False
     return out
 
