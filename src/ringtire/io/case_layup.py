@@ -105,7 +105,7 @@ def ring_tables(ring: Ring) -> dict[str, Any]:
     """
     table = {f.name: getattr(ring, f.name) for f in dataclasses.fields(ring)}
     if ring.plies is None:
-        return {"ring": {k: v for k, v in table.items() if k not in ("plies", "ply_reduction")}}
+        return {"ring": {k: v for k, v in table.items() if k not in ("plies", "ply_reduction", "laminate_theory")}}
     materials: dict[str, Material] = {}
     for ply in ring.plies:
         known = materials.setdefault(ply.material.name, ply.material)

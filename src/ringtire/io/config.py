@@ -14,7 +14,8 @@ of the field's :func:`ringtire.params.spec` metadata. No key is handled by hand:
 .. code-block:: toml
 
     [ring]        # radius, thickness, width, E_theta, G, E_r, density, shear_factor, section
-                  # or radius, width and [[ring.plies]] (material, thickness, angle), ply_reduction:
+                  # or radius, width and [[ring.plies]] (material, thickness, angle), ply_reduction,
+                  # laminate_theory ("first-order" | "layerwise"):
     [materials.NAME]  # E1, E2, E3, nu12, nu13, nu23, G12, G13, G23 or E, nu; density (ringtire.io.case_layup)
     [foundation]  # k_r, k_theta, kind, k_r_compression (kind = "bilinear"), pre_deformation
     [[loads]]     # type = "gaussian" | "point" | "distributed", then that load's fields
