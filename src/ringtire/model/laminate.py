@@ -444,20 +444,6 @@ class Layup:
             radius=radius, width=width, section=section, shear_factor=shear_factor,
         )  # fmt: skip
 
-    def layerwise(
-        self,
-        radius: float,
-        width: float,
-        section: str,
-        shear_factor: float,
-        sublayers: int | None = LAYERWISE_SUBLAYERS,
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-        """The layerwise stiffness matrices of the layup (:func:`layerwise_matrices`)."""
-        return layerwise_matrices(
-            self.bounds, self.modulus, self.shear,
-            radius=radius, width=width, section=section, shear_factor=shear_factor, sublayers=sublayers,
-        )  # fmt: skip
-
 
 def _out(unit: str, description: str) -> Any:
     return field(metadata=output(unit, description, kind="real"))

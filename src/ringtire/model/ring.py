@@ -37,7 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..exceptions import ParameterError
 from ..params import Ring, Tire
-from .laminate import LAYERWISE_SUBLAYERS, EquivalentSection, equivalent_section, section_integrals
+from .laminate import LAYERWISE_SUBLAYERS, EquivalentSection, equivalent_section, layerwise_matrices, section_integrals
 
 __all__ = [
     "UR",
@@ -48,7 +48,6 @@ __all__ = [
     "ring_section",
     "operator_matrices",
     "stiffness",
-    "stiffness_stack",
     "layerwise_correction",
     "compliance_stack",
     "compliance",
@@ -154,24 +153,12 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     geometric stiffness of U_G = (N0/2R)∫(w' − v)² dθ, and with inflation the follower-pressure term of
     U_p = −(N_p/2R)∫(w² + v² − 2vw') dθ (docs/model.md §3, §13).
     """
+    a0, a1, a2 = operator_matrices(tire)
     nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
-    k = _tensioned(_polynomial(operator_matrices(tire), nn), tire, nn, tension)
+    s = 1j * nn
+    k = _tensioned(a0 + s * a1 + s**2 * a2, tire, nn, tension)
     layers = layerwise_correction(tire.ring, nn[:, 0, 0])
     return k if layers is None else k + layers
-
-
-def stiffness_stack(tires: Sequence[Tire], n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
-    """:func:`stiffness` of every tire, shape (len(tires), len(n), 3, 3): the same arithmetic on a stack."""
-    nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
-    a = [np.stack(m)[:, None] for m in zip(*(operator_matrices(tire) for tire in tires), strict=True)]
-    k = _polynomial(a, nn) if tires else np.zeros((0, nn.shape[0], 3, 3), dtype=complex)
-    for d, tire in enumerate(tires):
-        if tension or tire.inflation_tension:
-            k[d] = _tensioned(k[d], tire, nn, tension)
-        layers = layerwise_correction(tire.ring, nn[:, 0, 0])
-        if layers is not None:
-            k[d] += layers
-    return k
 
 
 def layerwise_correction(
@@ -196,8 +183,11 @@ def _layerwise_correction(ring: Ring, sublayers: int, wave_numbers: bytes) -> ND
     every speed); read-only."""
     n = np.frombuffer(wave_numbers, dtype=float)
     fine, coarse = _layerwise_matrices(ring, sublayers)
-    i_n = (1j * n)[:, None, None]
-    k = fine[0] + i_n * fine[1] + (n * n)[:, None, None] * fine[2]
+
+    def per_harmonic(p: tuple[NDArray[np.float64], ...]) -> NDArray[np.complex128]:
+        return p[0] + (1j * n)[:, None, None] * p[1] + (n * n)[:, None, None] * p[2]  # P0 + in P1 + n² P2
+
+    k = per_harmonic(fine)
     outer, inner = slice(0, 3), slice(3, None)
     # The inner nodes couple only with their neighbours: K_ii is tridiagonal (and Hermitian positive definite).
     k_ii = k[:, inner, inner]
@@ -205,8 +195,7 @@ def _layerwise_correction(ring: Ring, sublayers: int, wave_numbers: bytes) -> ND
         np.diagonal(k_ii, -1, 1, 2), np.diagonal(k_ii, 0, 1, 2), np.diagonal(k_ii, 1, 1, 2), k[:, inner, outer]
     )
     condensed = k[:, outer, outer] - k[:, outer, inner] @ solved
-    first = coarse[0] + i_n * coarse[1] + (n * n)[:, None, None] * coarse[2]
-    out = condensed - first
+    out = condensed - per_harmonic(coarse)
     # The ring's rigid modes, the rotation (n = 0) and the translation (n = 1), strain it at no energy in both
     # sections: the change is exactly zero on them, and is projected so, lest its round-off (a thin stiff ply's
     # sub-layer stiffnesses are 1e8 times a soft foundation's) hold the ring as a foundation would.
@@ -223,8 +212,10 @@ def _layerwise_matrices(
     ring: Ring, sublayers: int
 ) -> tuple[tuple[NDArray[np.float64], ...], tuple[NDArray[np.float64], ...]]:
     """The ring's layerwise matrices and those of one element through its thickness; cached (Ring is immutable)."""
-    args = (ring.radius, ring.width, ring.section, ring.shear_factor)
-    return ring.laminate.layerwise(*args, sublayers=sublayers), ring.laminate.layerwise(*args, sublayers=None)
+    lam = ring.laminate
+    args = (lam.bounds, lam.modulus, lam.shear)
+    kw = {"radius": ring.radius, "width": ring.width, "section": ring.section, "shear_factor": ring.shear_factor}
+    return layerwise_matrices(*args, sublayers=sublayers, **kw), layerwise_matrices(*args, sublayers=None, **kw)
 
 
 def _tridiagonal_solve(
@@ -246,13 +237,6 @@ def _tridiagonal_solve(
     for i in range(m - 2, -1, -1):
         x[..., i, :] = (x[..., i, :] - upper[..., i, None] * x[..., i + 1, :]) / d[..., i, None]
     return x
-
-
-def _polynomial(a: Sequence[NDArray[np.float64]], nn: NDArray[np.float64]) -> NDArray[np.complex128]:
-    """A0 + (in) A1 + (in)² A2 for the wave numbers ``nn`` (len(n), 1, 1)."""
-    a0, a1, a2 = a
-    s = 1j * nn
-    return a0 + s * a1 + s**2 * a2
 
 
 def _tensioned(
@@ -340,23 +324,18 @@ def reduced_inverse(
     zs = {}
     for i, mode in (modes or {}).items():
         z = mode.copy() if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
-        zs[i] = _shift_mode(red, i, z)
+        z = z / np.sqrt(np.vdot(z, z).real)
+        # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
+        s = np.abs(red[i]).max() or np.abs(red).max()
+        # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
+        red[i] = red[i] + s * np.outer(z, z.conj())
+        zs[i] = (z, s)
     # numpy's batched LU: a compiled Gauss-Jordan took a quarter of the time (7 against 30 µs for N = 50) but
     # cost ~3 s of first compile in each process that builds a compliance, more than a design study saves.
     inv = np.linalg.inv(red)
     for i, (z, s) in zs.items():
         inv[i] -= np.outer(z, z.conj()) / s
     return inv if square else basis @ inv @ th
-
-
-def _shift_mode(red: NDArray[np.complex128], i: int, z: NDArray[np.complex128]) -> tuple[NDArray[np.complex128], float]:
-    """Add s z z* to block i of ``red`` (n, 3, 3), in place, for the null vector z of that block: (A + s z z*)⁻¹ −
-    z z*/s is then the Moore-Penrose inverse of A (A z = 0, A Hermitian). Returns (z normalised, s)."""
-    z = z / np.sqrt(np.vdot(z, z).real)
-    # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
-    s = np.abs(red[i]).max() or np.abs(red).max()
-    red[i] = red[i] + s * np.outer(z, z.conj())
-    return z, s
 
 
 @lru_cache(maxsize=64)
@@ -389,9 +368,9 @@ def compliance(tire: Tire, n_max: int, rotation: Any = None) -> NDArray[np.compl
 def compliance_stack(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128]:
     """:func:`compliance` of every tire at rest, (len(tires), n_max+1, 3, 3), as one batched inverse (a design study).
 
-    For unconstrained rings (T = I), where compliance is K(n)⁻¹, or its pseudo-inverse on the blocks of a free
-    rigid mode: the same matrices, the same shift of those blocks and the same LAPACK inverse per matrix, so that
-    each design's block equals its :func:`compliance`.
+    For unconstrained rings (T = I): their K(n) stacked into one :func:`reduced_inverse`, each free rigid mode
+    keyed by its block in the stack, so that each design's blocks are its :func:`compliance` (the same matrices,
+    shift and LAPACK inverse per matrix).
     """
     for tire in tires:
         if constrained(tire.ring):
@@ -399,17 +378,11 @@ def compliance_stack(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128
                 f"compliance_stack: a {tire.ring.beam} ring with extensible = {tire.ring.extensible} is constrained "
                 "(a basis T per harmonic): use compliance(), design by design"
             )
-    k = stiffness_stack(tires, np.arange(n_max + 1))
+    per = n_max + 1
+    k = np.stack([stiffness(tire, np.arange(per)) for tire in tires]) if tires else np.zeros((0, per, 3, 3), complex)
     k[:, 0] = k[:, 0].real  # the n = 0 block is real, as in compliance()
-    shifted = [
-        (d, i, _shift_mode(k[d], i, mode.copy()))
-        for d, tire in enumerate(tires)
-        for i, mode in rigid_modes(tire).items()
-    ]
-    inv = np.linalg.inv(k)
-    for d, i, (z, s) in shifted:
-        inv[d, i] -= np.outer(z, z.conj()) / s
-    return inv
+    modes = {d * per + i: mode for d, tire in enumerate(tires) for i, mode in rigid_modes(tire).items()}
+    return reduced_inverse(k.reshape(-1, 3, 3), None, modes).reshape(k.shape)
 
 
 def mass_matrix(ring: Ring) -> NDArray[np.float64]:

@@ -47,6 +47,7 @@ from ..model.ring import UR, compliance, rigid_modes
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
+from .static_result import hub_resultant
 
 __all__ = [
     "solve_static",
@@ -369,9 +370,8 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
                 "radius; the loads are outside any physical range"
             )
         elif fnd[i].unilateral or st.rotating[i]:
-            balance.append(
-                i
-            )  # a linear solve at rest is not: its hub force and load resultant come from exact harmonics
+            # (a linear solve at rest is not: its hub force and load resultant come from the same exact harmonics)
+            balance.append(i)
     if not balance:
         return errors
     if st.springs is None:
@@ -394,10 +394,7 @@ def _unbalance(st: SolvedStates, abs_d: NDArray[np.float64]) -> tuple[NDArray[np
     k_r = np.array([t.foundation.k_r for t in st.tires])
     m = abs_d.shape[1]
     gross = np.abs(st.springs).sum(axis=(1, 2)) + np.abs(st.loads).sum(axis=(1, 2)) + k_r * abs_d.sum(axis=1)
-    s, c = fourier.grid_trig(m)
-    f = st.hub_springs
-    hx = 2 * np.pi / m * (f[:, :, 0] * s + f[:, :, 1] * c).sum(axis=1)
-    hz = 2 * np.pi / m * (-f[:, :, 0] * c + f[:, :, 1] * s).sum(axis=1)
+    hx, hz = hub_resultant(st.hub_springs)
     qx, qz = resultant(st.load_coeffs)
     return np.maximum(np.abs(hx - qx), np.abs(hz - qz)), 2 * np.pi / m * gross
 

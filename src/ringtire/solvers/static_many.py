@@ -83,9 +83,10 @@ def _load_harmonics(
     """The generalised forces of every design that passes the input checks; the others' errors go to ``out``."""
     forces, shared = {}, {}
     for i, tire in enumerate(tires):
+        if not isinstance(tire, Tire):  # solve_static's error names it
+            out[i] = _solve_one(tire, load_sets[i], options)
+            continue
         try:
-            if not isinstance(tire, Tire):
-                raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
             check_resolvable(tire)
             lever = edge_lever(tire)
             key = (id(load_sets[i]), *lever.values())  # a study's designs share their loads: their harmonics once
@@ -109,27 +110,21 @@ def _solve(
     load_sets: list[tuple[Any, ...]],
     options: dict[str, Any],
 ) -> dict[int, tuple[Any, ...]]:
-    """Per design (compliance, coefficients, reduced set, history) of its solve; refused designs go to ``out``."""
+    """Per design (coefficients, reduced set, history) of its solve; refused designs go to ``out``."""
     stacked = [i for i in forces if not constrained(tires[i].ring)]
     comp = dict(zip(stacked, compliance_stack([tires[i] for i in stacked], opts.harmonics), strict=True))
     comp.update((i, compliance(tires[i], opts.harmonics)) for i in forces if i not in comp)  # a basis T of its own
-    x = {}
-    if stacked:
-        x.update(zip(stacked, np.einsum("dnij,dnj->dni", np.stack([comp[i] for i in stacked]),
-                                         np.stack([forces[i] for i in stacked])), strict=True))  # fmt: skip
-    x.update((i, np.einsum("nij,nj->ni", comp[i], forces[i])) for i in forces if i not in x)
     m = opts.grid_size
     solved = {}
     for i in sorted(forces):
         tire, c = tires[i], comp[i]
+        x = np.einsum("nij,nj->ni", c, forces[i])  # the response with the linear foundation, as static_harmonics
         if not tire.foundation.unilateral:
-            solved[i] = (x[i], np.zeros(m, dtype=bool), [])
+            solved[i] = (x, np.zeros(m, dtype=bool), [])
             continue
         try:
             op = foundation_operator(tire.foundation, c[:, UR, UR], m)
-            solved[i] = unilateral_response(
-                tire, c, x[i], op, method=opts.method, rtol=opts.rtol, max_iter=opts.max_iter
-            )
+            solved[i] = unilateral_response(tire, c, x, op, method=opts.method, rtol=opts.rtol, max_iter=opts.max_iter)
         except RingtireError:
             out[i] = _solve_one(tire, load_sets[i], options)
     return solved

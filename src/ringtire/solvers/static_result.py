@@ -21,7 +21,7 @@ from ..params import Tire
 from ..schema import Output, derived, output
 from .result_common import ARCS, BETA, SUMMARY, THETA, U_R, U_THETA, XZ, collapsed_arcs, edge_lever
 
-__all__ = ["StaticResult", "spring_forces"]
+__all__ = ["StaticResult", "spring_forces", "hub_resultant"]
 
 
 def spring_forces(
@@ -54,6 +54,16 @@ def spring_forces(
     if reduced.any():
         np.multiply(tension, retained, out=tension, where=reduced)  # a reduced spring keeps the law's fraction
     return out
+
+
+def hub_resultant(f: NDArray[np.float64]) -> tuple[Any, Any]:
+    """(F_x, F_z) [N] on the hub of force densities f (..., M, 2) = (f_r, f_θ) [N/rad] on the grid, F = ∫ (f_r e_r +
+    f_θ e_θ) dθ by the trapezoid rule (docs/model.md §7); over the leading axes of a stack of designs."""
+    s, c = harmonics.grid_trig(f.shape[-2])
+    wq = 2 * np.pi / s.size
+    fx = wq * np.sum(f[..., 0] * s + f[..., 1] * c, axis=-1)
+    fz = wq * np.sum(-f[..., 0] * c + f[..., 1] * s, axis=-1)
+    return fx, fz
 
 
 @dataclass(frozen=True, eq=False)
@@ -271,10 +281,7 @@ class StaticResult:
         f = self.spring_force()
         if self.rotation is not None:
             f = f + self.ring_damping_force()
-        s, c = harmonics.grid_trig(self.theta.size)
-        wq = 2 * np.pi / s.size
-        fx = wq * np.sum(f[:, 0] * s + f[:, 1] * c)
-        fz = wq * np.sum(-f[:, 0] * c + f[:, 1] * s)
+        fx, fz = hub_resultant(f)
         return float(fx), float(fz)
 
     @property

@@ -226,7 +226,7 @@ def load_outputs(case: Any, load: float, contact: bool, load_scale: float) -> di
 
 def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) -> list[dict[str, float] | Exception]:
     """:func:`load_outputs` of static designs (no tread) that share their solver options, solved together by
-    :func:`~ringtire.solvers.static.solve_static_many` (the per-harmonic inverses stacked across the designs):
+    :func:`~ringtire.solvers.static_many.solve_static_many` (the per-harmonic inverses stacked across the designs):
     per design its outputs, or the library error that its loads or its solve raise."""
     from ..solvers.static_many import solve_static_many
 
