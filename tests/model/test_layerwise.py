@@ -19,6 +19,8 @@ from ringtire.model.laminate import layerwise_matrices
 from ringtire.model.ring import layerwise_correction, mass_matrix, stiffness
 from ringtire.params import Material, Ply
 
+from .test_laminate import CORD, RUBBER
+
 #: Quadrature energies vs ½ zᴴ K z: Gauss-Legendre per sub-layer (exact for polynomials, 1e-15 for the 1/r terms).
 ENERGY_RTOL = 1e-10
 #: The first-order ring from its section constants (closed-form log integrals) vs by the layerwise quadrature.
@@ -27,11 +29,6 @@ SAME_RTOL = 1e-12
 CONVERGED = 3e-3
 RNG_SEED = 20261218
 
-CORD = Material(
-    name="cord", E1=20.4e9, E2=30.2e6, E3=30.2e6, nu12=0.39, nu13=0.39, nu23=0.52,
-    G12=10.2e6, G13=10.2e6, G23=9.92e6, density=1150.0,
-)  # fmt: skip
-RUBBER = Material(name="rubber", E=4.8e6, nu=0.45, density=1100.0)
 LOAD = GaussianLoad(radial=-1000.0, sigma=0.02, edge="outer")
 
 
@@ -147,56 +144,30 @@ def test_the_layerwise_sandwich_is_stiffer_than_its_first_order_ring_and_keeps_t
     assert layerwise_correction(first, np.arange(5.0)) is None
 
 
-CASE = """
-[materials.cord]
-E1 = 20.4e9
-E2 = 30.2e6
-E3 = 30.2e6
-nu12 = 0.39
-nu13 = 0.39
-nu23 = 0.52
-G12 = 10.2e6
-G13 = 10.2e6
-G23 = 9.92e6
-density = 1150.0
-[materials.rubber]
-E = 4.8e6
-nu = 0.45
-density = 1100.0
-[ring]
-radius = 0.30
-width = 0.18
-{theory}
-[[ring.plies]]
-material = "cord"
-thickness = 0.001
-[[ring.plies]]
-material = "rubber"
-thickness = 0.01
-[[ring.plies]]
-material = "cord"
-thickness = 0.001
-[foundation]
-k_r = 1e5
-[[loads]]
-type = "gaussian"
-radial = -1000.0
-"""
+#: The sandwich band's case file; its [ring] line ``laminate_theory = "layerwise"`` is what the tests change.
+EXAMPLE = Path(__file__).parents[2] / "examples" / "cases" / "layup_sandwich_layerwise.toml"
+THEORY_LINE = 'laminate_theory = "layerwise"'
+
+
+def _case_text(theory: str) -> str:
+    text = EXAMPLE.read_text(encoding="utf-8")
+    assert THEORY_LINE in text
+    return text.replace(THEORY_LINE, theory)
 
 
 def test_a_case_file_reads_and_writes_the_theory():
-    case = parse_case(tomllib.loads(CASE.format(theory='laminate_theory = "layerwise"')))
+    case = parse_case(tomllib.loads(_case_text(THEORY_LINE)))
     assert case.tire.ring.laminate_theory == "layerwise" and case.tire.ring.shear_factor == 1.0
     assert case.tire.ring == _sandwich()
     back = parse_case(case_to_dict(case))
     assert back.tire == case.tire
-    assert parse_case(tomllib.loads(CASE.format(theory=""))).tire.ring.laminate_theory is None
+    assert parse_case(tomllib.loads(_case_text(""))).tire.ring.laminate_theory is None
 
 
 @pytest.mark.parametrize("theory", ['laminate_theory = "zigzag"', "laminate_theory = 1"])
 def test_a_bad_theory_names_the_key(theory):
     with pytest.raises(ParameterError, match="laminate_theory"):
-        parse_case(tomllib.loads(CASE.format(theory=theory)))
+        parse_case(tomllib.loads(_case_text(theory)))
 
 
 def test_a_layerwise_section_needs_plies():
@@ -209,7 +180,7 @@ def test_the_example_sandwich_band_runs_with_its_layerwise_section():
     from ringtire.contact import solve_contact
     from ringtire.io.config import read_case
 
-    case = read_case(Path(__file__).parents[2] / "examples" / "cases" / "layup_sandwich_layerwise.toml")
+    case = read_case(EXAMPLE)
     assert case.tire.ring.laminate_theory == "layerwise" and len(case.tire.ring.plies) == 3
     res = solve_contact(case.tire, case.road, **case.contact_kwargs())
     first = solve_contact(
@@ -222,7 +193,7 @@ def test_the_example_sandwich_band_runs_with_its_layerwise_section():
 def test_a_study_varying_the_theory_gives_each_design_its_default_shear_factor(tmp_path):
     from ringtire.study import design_values, read_study
 
-    (tmp_path / "base.toml").write_text(CASE.format(theory=""), encoding="utf-8")
+    (tmp_path / "base.toml").write_text(_case_text(""), encoding="utf-8")
     (tmp_path / "study.toml").write_text(
         'base = "base.toml"\n[vary]\n"ring.laminate_theory" = ["first-order", "layerwise"]\n[outputs]\n'
         'keys = ["hub_deflection"]\nload = "1 kN"\n',
