@@ -78,27 +78,20 @@ def solve_sets(
     cache = op.schur
     entry = cache.get(key)
     if entry is None:
-        a_ii = op.block(act, act)
-        a_ii.flat[:: act.size + 1] += 1.0 / pb.k_t
-        fac = y = h_ic = None
-        if cidx.size:
-            # Eq. C: (I − Ĥ_CC) f_C + Ĥ_CI P_I = law(w_lin)_C + β; Eq. I: −H_IC f_C + (H_II + I/K_t) P_I = w_lin,I − g0_I.
-            fac = op.factor(chi, cidx)
-            if fac is None:
-                raise EquilibriumError(
-                    f"contact: the {cidx.size} collapsed grid points leave the ring unsupported "
-                    "(I − K_r H_CC is not positive definite)"
-                )
-            if act.size:
-                y = op.solve(fac, op.block(cidx, act, slope=True))  # S⁻¹ Ĥ_CI
-                h_ic = op.block(act, cidx)
-                a_ii = a_ii + h_ic @ y
-        a_fac = _factor_block(a_ii, op.symmetric) if act.size else None
-        entry = cache.put(key, (fac, y, h_ic, a_fac))
+        entry = cache.put(key, _set_factors(pb, chi, cidx, act))
     fac, y, h_ic, a_fac = entry
     if cidx.size:
         beta_c = pb.beta[cidx] if np.ndim(pb.beta) else pb.beta
-        s_rhs = op.solve(fac, op.slope(pb.w_lin)[cidx] + beta_c)
+        r_c = op.slope(pb.w_lin)[cidx] + beta_c
+        if fac[0] == "fourier-lu":  # in the Fourier coordinates of the factorisation (:func:`_fourier_sets`)
+            lu, piv, fc, _ = fac[1]
+            z = dgetrs(lu, piv, fc.T @ r_c)[0]
+            if act.size:
+                p[act] = p_i = _solve_factored(a_fac, rhs_i + h_ic @ z)
+                z = z - y @ p_i
+            f[cidx] = r_c + fc @ op.times_blocks(z, slope=True, transpose=True)
+            return f, p
+        s_rhs = op.solve(fac, r_c)
         if act.size:
             p_i = _solve_factored(a_fac, rhs_i + h_ic @ s_rhs)
             p[act] = p_i
@@ -108,6 +101,54 @@ def solve_sets(
     elif act.size:
         p[act] = _solve_factored(a_fac, rhs_i)
     return f, p
+
+
+def _set_factors(
+    pb: ContactProblem, chi: NDArray[np.bool_], cidx: NDArray[np.intp], act: NDArray[np.intp]
+) -> tuple[Any, ...]:
+    """(factorisation of S = I − Ĥ_CC, Y, H_IC, factorisation of the contact set's matrix) of :func:`solve_sets`."""
+    op = pb.op
+    if not cidx.size:
+        a_ii = op.block(act, act)
+        a_ii.flat[:: act.size + 1] += 1.0 / pb.k_t
+        return None, None, None, (_factor_block(a_ii, op.symmetric) if act.size else None)
+    # Eq. C: (I − Ĥ_CC) f_C + Ĥ_CI P_I = law(w_lin)_C + β; Eq. I: −H_IC f_C + (H_II + I/K_t) P_I = w_lin,I − g0_I.
+    fac = op.factor(chi, cidx)
+    if fac is None:
+        raise EquilibriumError(
+            f"contact: the {cidx.size} collapsed grid points leave the ring unsupported "
+            "(I − K_r H_CC is not positive definite)"
+        )
+    if fac[0] == "fourier-lu":
+        return _fourier_sets(op, fac, act, pb.k_t)
+    y = h_ic = None
+    a_ii = op.block(act, act)
+    a_ii.flat[:: act.size + 1] += 1.0 / pb.k_t
+    if act.size:
+        y = op.solve(fac, op.block(cidx, act, slope=True))  # S⁻¹ Ĥ_CI
+        h_ic = op.block(act, cidx)
+        a_ii = a_ii + h_ic @ y
+    return fac, y, h_ic, (_factor_block(a_ii, op.symmetric) if act.size else None)
+
+
+def _fourier_sets(op: GridOperator, fac: tuple[str, Any], act: NDArray[np.intp], k_t: float) -> tuple[Any, ...]:
+    """The contact set's part of :func:`solve_sets` in the Fourier coordinates of a non-symmetric set's factorisation.
+
+    With Ĥ = F B Fᵀ, H = F T Fᵀ and M = I − G B (G = Fᵀ_C F_C, the k × k matrix ``fac`` holds the LU of), the
+    push-through identities S⁻¹ F_C = F_C (I − B G)⁻¹ and Fᵀ_C S⁻¹ = M⁻¹ Fᵀ_C turn the Schur complement into
+    H_II + I/K_t + H_IC S⁻¹ Ĥ_CI = I/K_t + F_I T M⁻¹ Fᵀ_I and the solve into k-vectors: with z = M⁻¹ Fᵀ_C r_C,
+    P_I = A⁻¹ (r_I + F_I T z) and f_C = r_C + F_C B (z − M⁻¹ Fᵀ_I P_I). No |C| × |I| block nor its solve with S:
+    O(k² |I|) per set pair instead of O(|C| k |I|) and their gathers. Returns (fac, M⁻¹ Fᵀ_I, F_I T, LU of A).
+    """
+    if not act.size:
+        return fac, None, None, None
+    lu, piv = fac[1][:2]
+    f_i = op.fourier_columns()[act]
+    t_i = op.times_blocks(f_i, slope=False)  # F_I T
+    y = dgetrs(lu, piv, f_i.T)[0]  # M⁻¹ Fᵀ_I
+    a_ii = t_i @ y
+    a_ii.flat[:: act.size + 1] += 1.0 / k_t
+    return fac, y, t_i, _factor_block(a_ii, False)
 
 
 def _factor_block(a: NDArray[np.float64], symmetric: bool) -> tuple[str, Any]:

@@ -106,6 +106,7 @@ class GridOperator:
         self.slope_spectrum, self.kernel, self.slope_kernel = sp[:3]
         self.gain, self.contraction, self.symmetric = sp[3:]
         self._doubled: dict[bool, NDArray[np.float64]] = {}
+        self._mixings: dict[bool, tuple[NDArray[Any], ...]] = {}
 
     @property
     def harmonics(self) -> int:
@@ -199,14 +200,30 @@ class GridOperator:
         ("mix", (t_r, ∓t_i, partner)) per column, X B = X t_r + X[:, partner] (∓t_i) (:func:`_mix_columns`; the
         partner is the other column of the same harmonic)."""
         if "_blocks" not in self.__dict__:
-            harm, is_sin, _ = self.columns()
-            t = (self.slope_spectrum * self.transfer)[harm]
+            t = (self.slope_spectrum * self.transfer)[self.columns()[0]]
             if self.symmetric and np.all(t.real > 0):
                 self._blocks = ("root", np.sqrt(t.real))
             else:
-                partner = np.arange(harm.size) + np.where(is_sin, -1, 1) * (harm > 0)
-                self._blocks = ("mix", (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner))
+                self._blocks = ("mix", self._mixing(slope=True))
         return self._blocks
+
+    def _mixing(self, *, slope: bool) -> tuple[NDArray[Any], ...]:
+        """(t_r, ∓t_i, partner) of the block-diagonal B of Ĥ = F B Fᵀ (``slope``, t = (α + iγn) T_n) or of H (t = T_n)
+        on the Fourier columns, cached."""
+        mixings = self._mixings
+        if slope not in mixings:
+            harm, is_sin, _ = self.columns()
+            t = (self.slope_spectrum * self.transfer if slope else self.transfer)[harm]
+            partner = np.arange(harm.size) + np.where(is_sin, -1, 1) * (harm > 0)
+            mixings[slope] = (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner)
+        return mixings[slope]
+
+    def times_blocks(self, x: NDArray[np.float64], *, slope: bool, transpose: bool = False) -> NDArray[np.float64]:
+        """X B for rows X on the Fourier columns, B the block-diagonal matrix of Ĥ = F B Fᵀ (``slope``) or of H; X Bᵀ
+        with ``transpose`` (B v for a vector v is v Bᵀ): the contact solves a non-symmetric operator's sets in these
+        coordinates (:func:`ringtire.engine.contact.solve_sets`)."""
+        real, cross, partner = self._mixing(slope=slope)
+        return _mix_columns(x, (real, -cross, partner) if transpose else (real, cross, partner))
 
     def basis(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """H = F Λ Fᵀ: orthonormal real Fourier columns F (m, k) of the harmonics H carries and their Λ (k,).
