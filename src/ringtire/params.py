@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from operator import attrgetter
 from typing import Any
 
@@ -462,9 +462,10 @@ class Foundation:
                 "keeps a fraction of K_r where compressed; docs/model.md §6.6)"
             )
 
-    @property
+    @cached_property
     def law(self) -> FoundationLaw:
-        """The radial spring law of :attr:`kind` for this foundation (:mod:`ringtire.engine.laws`)."""
+        """The radial spring law of :attr:`kind` for this foundation (:mod:`ringtire.engine.laws`); built once
+        (the foundation is immutable; every solve and its checks ask for it several times)."""
         law = LAWS[self.kind]
         return law if law.stiffness_key is None else law.of(self.k_r, getattr(self, law.stiffness_key))
 

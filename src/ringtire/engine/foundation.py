@@ -22,6 +22,7 @@ References
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
@@ -175,7 +176,7 @@ def solve_foundation(
 def _active_set_budget(op: GridOperator) -> float:
     """Conjugate-gradient products the active set may spend before the energy descent takes over."""
     k = float(op.unknowns)  # the descent's unknowns
-    return max(ACTIVE_SET_BUDGET * k**3 / 3, ACTIVE_SET_FLOOR) / (PRODUCT_FLOPS * op.m * np.log2(op.m))
+    return max(ACTIVE_SET_BUDGET * k**3 / 3, ACTIVE_SET_FLOOR) / (PRODUCT_FLOPS * op.m * math.log2(op.m))
 
 
 def _compensation_hopeless(op: GridOperator, rtol: float, limit: int) -> ConvergenceError | None:
@@ -218,12 +219,13 @@ def check_support(foundation: object, reduced: NDArray[np.bool_]) -> None:
     ``reduced`` marks the reduced springs on the quadrature grid (:func:`ringtire.model.harmonics.grid`).
     """
     k_r, k_theta = foundation.k_r, foundation.k_theta  # type: ignore[attr-defined]
-    if k_theta > 0:
+    retained = foundation.law.retained  # type: ignore[attr-defined]  # a reduced spring keeps this fraction
+    if k_theta > 0 or retained >= SUPPORT_TOL:  # (every spring then keeps >= retained of the full K_r π)
         return
     active = ~reduced
     m = reduced.size
     wq = 2 * np.pi / m
-    weight = np.where(active, 1.0, foundation.law.retained)  # type: ignore[attr-defined]  # a reduced spring keeps this
+    weight = active.astype(float) if retained == 0 else np.where(active, 1.0, retained)
     # The translation stiffness k_r wq Σ weight [[s², −sc], [−sc, c²]]; its smaller eigenvalue in closed form.
     a, b, d = (_translation_rows(m) @ weight).tolist()
     lowest = k_r * wq * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))

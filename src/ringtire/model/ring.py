@@ -323,18 +323,19 @@ def reduced_inverse(
     red = a.copy() if square else th @ a @ basis
     zs = {}
     for i, mode in (modes or {}).items():
-        z = mode.copy() if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
+        z = mode if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
         z = z / np.sqrt(np.vdot(z, z).real)
+        zz = np.outer(z, z.conj())
         # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
         s = np.abs(red[i]).max() or np.abs(red).max()
         # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
-        red[i] = red[i] + s * np.outer(z, z.conj())
-        zs[i] = (z, s)
+        red[i] += s * zz
+        zs[i] = (zz, s)
     # numpy's batched LU: a compiled Gauss-Jordan took a quarter of the time (7 against 30 µs for N = 50) but
     # cost ~3 s of first compile in each process that builds a compliance, more than a design study saves.
     inv = np.linalg.inv(red)
-    for i, (z, s) in zs.items():
-        inv[i] -= np.outer(z, z.conj()) / s
+    for i, (zz, s) in zs.items():
+        inv[i] -= zz / s
     return inv if square else basis @ inv @ th
 
 

@@ -43,7 +43,7 @@ from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError, RingtireError
 from ..loads import fourier_sum, resultant
 from ..model import harmonics as fourier
-from ..model.ring import UR, compliance, rigid_modes
+from ..model.ring import UR, UT, compliance, rigid_modes
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
@@ -354,7 +354,9 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     """
     fnd = [t.foundation for t in st.tires]
     finite = np.isfinite(st.coeffs).all(axis=(1, 2)) & np.isfinite(st.load_coeffs).all(axis=(1, 2))
-    worst = np.abs(st.fields[:, :, :2]).max(axis=(1, 2))
+    u_r = st.fields[:, :, UR]
+    largest_r = np.abs(u_r).max(axis=1)
+    worst = np.maximum(largest_r, np.abs(st.fields[:, :, UT]).max(axis=1))
     errors: list[RingtireError | None] = [None] * len(fnd)
     balance = []  # the designs whose hub force and springs' law are checked
     for i, tire in enumerate(st.tires):
@@ -377,10 +379,10 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     if st.springs is None:
         raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
     u0 = np.array([f.pre_deformation for f in fnd])
-    d = st.fields[:, :, UR] + u0[:, None]
+    d = u_r + u0[:, None]
     abs_d = np.abs(d)
     unbalance, scale = _unbalance(st, abs_d)
-    size = np.maximum(np.abs(st.fields[:, :, UR]).max(axis=1), np.abs(u0))
+    size = np.maximum(largest_r, np.abs(u0))
     for i in balance:
         errors[i] = _balance_error(st, i, d[i], abs_d[i], float(unbalance[i]), float(scale[i]), float(size[i]), rtol)
     return errors
@@ -392,8 +394,10 @@ def _unbalance(st: SolvedStates, abs_d: NDArray[np.float64]) -> tuple[NDArray[np
     # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
     # spring force, but its compensation cancels K_r u0 at every point).
     k_r = np.array([t.foundation.k_r for t in st.tires])
-    m = abs_d.shape[1]
-    gross = np.abs(st.springs).sum(axis=(1, 2)) + np.abs(st.loads).sum(axis=(1, 2)) + k_r * abs_d.sum(axis=1)
+    d, m = abs_d.shape
+    gross = np.abs(st.springs).reshape(d, -1).sum(axis=1)
+    gross += np.abs(st.loads).reshape(d, -1).sum(axis=1)
+    gross += k_r * abs_d.sum(axis=1)
     hx, hz = hub_resultant(st.hub_springs)
     qx, qz = resultant(st.load_coeffs)
     return np.maximum(np.abs(hx - qx), np.abs(hz - qz)), 2 * np.pi / m * gross
