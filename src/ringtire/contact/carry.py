@@ -1,0 +1,121 @@
+"""A load search's first deflection: the contact sets and the deflection that carries the load, iterated together.
+
+On fixed contact and collapsed sets the contact is linear in the axle deflection δ, which enters through the
+road's gap g0(δ) alone (affine on a flat road): each update of the sets can also solve for the δ whose F_z is
+the load, with one more solve on the sets' cached factorisation (the rates of the contact driver's warm start).
+Updating the sets and δ together reaches the load's sets and deflection in about the updates one contact solve
+at a fixed deflection takes: the demo tire rolling at 60 km/h under 2000 N in 4 from 0.02 R_t, where the search
+of contact solves took three of 5, 3 and 1 updates. A rolling ring's rotation follows δ (Ω = V/(R_t − δ)): its
+operator is rebuilt when R_t − δ has moved by more than :data:`RADIUS_RTOL`, so the prediction's load error from
+the rotation is far below a load search's tolerance.
+
+It is a prediction: :func:`~ringtire.contact.load.deflection_for_load` then solves the contact there, from the
+predicted sets, and takes its own steps from it; None where the prediction fails (its sets do not hold the
+ring, a deflection out of range, no convergence), and the search starts as it would without it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..engine.contact import ContactProblem, contact_state, solve_sets
+from ..engine.operator import static_operator
+from ..engine.threads import single_threaded
+from ..exceptions import RingtireError
+from ..model import harmonics as fourier
+from ..params import Tire
+from ..roads.geometry import road_distance
+from ..solvers.options import harmonics_grid_size
+
+__all__ = ["predict_deflection", "PREDICTION_UPDATES", "RADIUS_RTOL"]
+
+#: Set updates of a prediction at most (the demo tire's take 4 from a cold start, 1-2 from a neighbour's sets).
+PREDICTION_UPDATES = 12
+#: Relative change of the rolling radius R_t − δ after which the prediction rebuilds the rotating operator: the
+#: load at fixed δ changes by ~1.3e-4 per unit of relative change of Ω at 60 km/h (the demo tire, ∝ V²), so
+#: the prediction's own is ~1e-7 at 60 and ~1e-6 at 200 km/h, against a load tolerance of 1e-5.
+RADIUS_RTOL = 1e-3
+#: Relative step of δ below which δ has settled and the rotating operator follows it (where R_t − δ has moved).
+SETTLED = 0.1
+#: Step of the road height, relative to it, by which the road's gap is differentiated in δ (exact on a flat road).
+SLOPE_STEP = 1e-7
+
+
+@single_threaded
+def predict_deflection(
+    tire: Tire, road: Any, load: float, *, rotation_at: Callable[[float], Any], harmonics: int, grid_points: int | None,
+    start: float, limit: float, warm: dict[str, Any],
+) -> float | None:  # fmt: skip
+    """The deflection δ [m] at which the contact carries ``load`` [N] on the sets it then has, from ``start`` [m]
+    (and ``warm``'s contact and collapsed sets where it has them, a sweep's), with the ring rotating at
+    ``rotation_at(δ)`` (a Rotation or None); None where the prediction fails. On success the sets are left in
+    ``warm`` for the contact solve at δ to start from; ``limit`` is the largest deflection allowed [m]. Bad options
+    and tires give None: the contact solves that follow refuse them with their own messages."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the solves at the prediction issue what is to be said
+        try:
+            m = harmonics_grid_size(harmonics, grid_points)
+            found = _iterate(tire, road, float(load), rotation_at, harmonics, m, start, limit, warm)
+        except (RingtireError, np.linalg.LinAlgError):
+            return None
+    if found is None:
+        return None
+    delta, chi, act = found
+    warm.update(chi=chi, act=act, rate=None)
+    return delta
+
+
+def _iterate(
+    tire: Tire, road: Any, load: float, rotation_at: Callable[[float], Any], harmonics: int, m: int, start: float,
+    limit: float, warm: dict[str, Any],
+) -> tuple[float, NDArray[np.bool_], NDArray[np.bool_]] | None:  # fmt: skip
+    """The joint iteration of :func:`predict_deflection`: (δ, collapsed set, contact set) or None."""
+    theta = fourier.grid(m)
+    weight = 2 * np.pi / m * fourier.grid_trig(m)[1]  # F_z = ∫ P cos θ dθ, as ContactResult.force
+    r_t, k_t, unilateral = tire.outer_radius, tire.tread_stiffness, tire.foundation.unilateral
+    delta, zeros = float(start), np.zeros(m)
+    radius = r_t - delta  # the rolling radius of the operator's rotation
+    op = static_operator(tire, harmonics, m, rotation_at(delta))
+    rho = road_distance(road, theta, r_t - delta)
+    pb = ContactProblem(op=op, k_t=k_t, w_lin=zeros, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
+    chi, act = warm.get("chi"), warm.get("act")
+    if chi is None or chi.size != m or act is None or act.size != m:
+        chi, act = (pb.op.reduced(zeros) if unilateral else np.zeros(m, bool)), pb.g0 < 0
+    for _ in range(PREDICTION_UPDATES):
+        idx = np.flatnonzero(act)
+        if not idx.size:
+            return None
+        f, p = solve_sets(pb, chi, idx)
+        h = SLOPE_STEP * (r_t - delta)
+        rate = np.zeros(m)
+        rate[idx] = (road_distance(road, theta[idx], r_t - delta - h) - rho[idx]) / h  # ∂g0/∂δ on the contact set
+        df, dp = solve_sets(dataclasses.replace(pb, g0=rate, beta=0.0), chi, idx)
+        slope = float(weight[idx] @ dp[idx])
+        if not slope > 0:
+            return None
+        step = (load - float(weight[idx] @ p[idx])) / slope
+        delta += step
+        if not (0 < delta < limit):
+            return None
+        f, p = f + step * df, p + step * dp  # exact on the sets at the new δ
+        rho = road_distance(road, theta, r_t - delta)
+        w = contact_state(pb, f, p)
+        new_chi = pb.op.reduced(w) if unilateral else chi
+        gap = rho - r_t - w + p / k_t
+        new_act = np.isfinite(gap) & (p / k_t - gap > 0)
+        held = np.array_equal(new_chi, chi) and np.array_equal(new_act, act)
+        # The rotation follows δ once δ settles: while it moves by more, the sets are far from the load's.
+        turn = abs(r_t - delta - radius) > RADIUS_RTOL * radius and (held or abs(step) < SETTLED * delta)
+        if held and not turn:
+            return delta, chi, act
+        chi, act = new_chi, new_act
+        if turn:
+            radius, op = r_t - delta, static_operator(tire, harmonics, m, rotation_at(delta))
+        pb = ContactProblem(op=op, k_t=k_t, w_lin=zeros, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
+    return None
