@@ -100,15 +100,22 @@ def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha,
     """f ← χ((α + γ∂θ)(w_lin + H f) + β) on a fixed set: a contraction by ρ = ‖Ĥ‖ (a Newmark step).
 
     Stops when ‖Δf‖² <= tol, the square of the bound that keeps w within rtol · max|w| (see
-    :func:`active_set`). Returns (ok, f, w), w that of the previous iterate.
+    :func:`active_set`). Returns (ok, f, w), w that of the previous iterate. An iteration is one transform
+    pair and single passes over the grid (the array expressions' operations, without their temporaries).
     """
     f = np.where(chi, f, 0.0)
     w = w_lin.copy()
+    delta = np.empty(m)
     for _ in range(max_iter):
-        w = w_lin + apply(f, transfer, m)
-        f_new = np.where(chi, slope(w, alpha, gamma, slope_spectrum, m) + beta, 0.0)
-        delta = f_new - f
-        f = f_new
+        hf = apply(f, transfer, m)
+        for j in range(m):
+            w[j] = w_lin[j] + hf[j]
+        dw = w if gamma == 0.0 else slope(w, alpha, gamma, slope_spectrum, m)
+        for j in range(m):
+            law = (alpha * w[j] if gamma == 0.0 else dw[j]) + beta[j]
+            f_new = law if chi[j] else 0.0
+            delta[j] = f_new - f[j]
+            f[j] = f_new
         if delta @ delta <= tol:
             return True, f, w
     return False, f, w
@@ -119,7 +126,11 @@ def _set_product(p, idx, slope_transfer, m):
     """(I − Ĥ_CC) p by two FFTs."""
     full = np.zeros(m)
     scatter(full, idx, p)
-    return p - gather(np.fft.irfft(np.fft.rfft(full) * slope_transfer, m), idx)
+    h = np.fft.irfft(np.fft.rfft(full) * slope_transfer, m)
+    out = np.empty(idx.size)
+    for k in range(idx.size):
+        out[k] = p[k] - h[idx[k]]
+    return out
 
 
 @njit(cache=True, inline="always")
@@ -127,14 +138,17 @@ def _conjugate_gradients(idx, rhs, x, slope_transfer, m):
     """Solve (I − Ĥ_CC) x = rhs matrix-free (symmetric Ĥ); its condition number is at most 1/(1 − ρ).
 
     Returns (status, x, relative residual, products): UNSUPPORTED when a curvature is not positive (the set
-    does not hold the ring); ``products`` counts the matrix-vector products (two FFTs each).
+    does not hold the ring); ``products`` counts the matrix-vector products (two FFTs each). The vector
+    updates are single passes (the same operations as the array expressions, without their temporaries).
     """
+    n = idx.size
+    x = x.copy()
     r = rhs - _set_product(x, idx, slope_transfer, m)
     p = r.copy()
     rr = r @ r
     norm = max(rhs @ rhs, 1e-300)
     stop = CG_RTOL**2 * norm
-    for k in range(max(50, 2 * idx.size)):
+    for k in range(max(50, 2 * n)):
         if rr <= stop:
             return OK, x, np.sqrt(rr / norm), k + 1
         ap = _set_product(p, idx, slope_transfer, m)
@@ -142,12 +156,15 @@ def _conjugate_gradients(idx, rhs, x, slope_transfer, m):
         if not curvature > 0:
             return UNSUPPORTED, x, np.sqrt(rr / norm), k + 2
         step = rr / curvature
-        x = x + step * p
-        r = r - step * ap
+        for j in range(n):
+            x[j] = x[j] + step * p[j]
+            r[j] = r[j] - step * ap[j]
         rr_new = r @ r
-        p = r + (rr_new / rr) * p
+        ratio = rr_new / rr
+        for j in range(n):
+            p[j] = r[j] + ratio * p[j]
         rr = rr_new
-    return INNER_FAIL, x, np.sqrt(rr / norm), max(50, 2 * idx.size) + 1
+    return INNER_FAIL, x, np.sqrt(rr / norm), max(50, 2 * n) + 1
 
 
 @njit(cache=True, inline="always")
@@ -317,22 +334,37 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
     window predicts the iterations left to rtol; when that exceeds ``limit`` (or the change stopped
     decreasing) the iteration ends at once with NO_CONVERGENCE (a caller with a fallback; 0 never predicts).
     Returns (status, f, chi, other, iterations): on CYCLE (two sets alternate), ``chi`` and ``other``.
+
+    An iteration is one transform pair; the set, the force and the change are each one pass over the grid
+    (the same operations as the array expressions, without their temporaries: ~45 % of a static iteration).
     """
     f = f0.copy()
     w = w_lin + apply(f, transfer, m) if f.any() else w_lin.copy()
+    chi = np.zeros(m, dtype=np.bool_)
     chi_old = np.zeros(m, dtype=np.bool_)
     chi_older = np.zeros(m, dtype=np.bool_)
     for it in range(limit):
-        chi = reduced_set(side, w + u0, max(np.abs(w).max(), abs(u0)))
+        _reduced_into(chi, side, w, u0)
         if it >= 2 and np.all(chi == chi_older) and np.any(chi != chi_old):
             return CYCLE, f, chi, chi_old, it
-        f = np.where(chi, slope(w, alpha, gamma, slope_spectrum, m) + beta, 0.0)
-        w_new = w_lin + apply(f, transfer, m)
-        change = np.abs(w_new - w).max() / max(np.abs(w_new).max(), 1e-300)
+        if gamma == 0.0:
+            for j in range(m):
+                f[j] = alpha * w[j] + beta[j] if chi[j] else 0.0
+        else:
+            dw = slope(w, alpha, gamma, slope_spectrum, m)
+            for j in range(m):
+                f[j] = dw[j] + beta[j] if chi[j] else 0.0
+        hf = apply(f, transfer, m)
+        change = 0.0
+        largest = 0.0
+        for j in range(m):
+            w_new = w_lin[j] + hf[j]
+            change = _nan_max(change, abs(w_new - w[j]))
+            largest = _nan_max(largest, abs(w_new))
+            w[j] = w_new
+        change = change / max(largest, 1e-300)
         history[it] = change
-        w = w_new
-        chi_older = chi_old
-        chi_old = chi
+        chi_older, chi_old, chi = chi_old, chi, chi_older  # (the oldest buffer takes the next set)
         if change <= rtol:
             return OK, f, reduced_set(side, w + u0, max(np.abs(w).max(), abs(u0))), chi_old, it + 1
         if window > 0 and it >= 2 * window and it % window == 0:
@@ -340,6 +372,23 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
             if not change < past or it + window * np.log(rtol / change) / np.log(change / past) > limit:
                 return NO_CONVERGENCE, f, chi_old, chi_old, it + 1
     return NO_CONVERGENCE, f, chi_old, chi_old, limit
+
+
+@njit(cache=True, inline="always")
+def _nan_max(a, b):
+    """max(a, b) that keeps a NaN, as numpy's max does (a diverging iteration must not look converged)."""
+    return b if b > a or b != b else a
+
+
+@njit(cache=True, inline="always")
+def _reduced_into(out, side, w, u0):
+    """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
+    largest = 0.0
+    for j in range(w.size):
+        largest = _nan_max(largest, abs(w[j]))
+    limit = -THRESHOLD_RTOL * max(largest, abs(u0))
+    for j in range(w.size):
+        out[j] = side * (w[j] + u0) < limit
 
 
 @njit(cache=True)
