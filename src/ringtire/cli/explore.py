@@ -62,6 +62,9 @@ def check_port(host: str, port: int) -> None:
 def cmd_explore(args: argparse.Namespace) -> int:
     """Serve the explorer until interrupted (Ctrl-C)."""
     check_port(args.host, args.port)
+    from ..explore.startup import views_ahead  # no Panel: it starts before Panel's import, in a second process
+
+    views = views_ahead(args.case_file)
     try:
         from ..explore.app import serve
     except ImportError as err:
@@ -70,7 +73,7 @@ def cmd_explore(args: argparse.Namespace) -> int:
     out(f"ringtire explore: http://{shown}:{args.port}/ (Ctrl-C stops the server)")
     sys.stdout.flush()
     try:
-        serve(args.case_file, host=args.host, port=args.port, show=not args.no_browser)
+        serve(args.case_file, host=args.host, port=args.port, show=not args.no_browser, views=views)
     except KeyboardInterrupt:
         pass
     return EXIT_OK

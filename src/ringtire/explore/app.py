@@ -11,34 +11,46 @@ busy indicator, and are handed to the page on Bokeh's next tick.
 from __future__ import annotations
 
 import html
-import io
 import math
 import threading
 import time
+from collections.abc import Callable
+from concurrent.futures import Future
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import panel as pn
+from bokeh.models import Button, Select, Slider, TextInput
 from bokeh.models import Column as BkColumn
-from bokeh.models import ColumnDataSource, Select, Slider, Span, TextInput
-from bokeh.plotting import figure
+from bokeh.models import Row as BkRow
+from bokeh.settings import settings as bokeh_settings
 from panel.models import HTML as HTMLModel
+from tornado.ioloop import IOLoop
 
-from ..io.units import unit_registry
 from .design import Input
+from .figures import COLORS, GREY, Figures
 from .session import Session
+from .startup import warm_up
 from .views import NUMBERS, ContactView, RollingView
+from .widgets import TextBox, UploadBox, download_button
 
-__all__ = ["build_page", "serve", "css_class"]
+__all__ = ["Page", "Spares", "serve", "css_class"]
 
-GREY = "#9a9a9a"
 #: Delay between a redraw and the start of the slow views' background run [ms].
 SLOW_DELAY_MS = 150
-#: The figures' tools: pan and zoom to read a footprint, reset, save (fewer models per figure than Bokeh's default
-#: set, which a new page builds and the browser draws).
-TOOLS = "pan,wheel_zoom,reset,save"
-COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2")
+#: Delay between a page's first drawing in the browser and the building of the next spare page [s] (it shares
+#: Python's lock with the server: not while the page's first views and changes come), and the longest wait for
+#: that drawing.
+REFILL_DELAY_S = 1.5
+REFILL_LATEST_S = 8.0
+#: Delay between a page's filling and the start of the server's warm-up (:func:`~ringtire.explore.startup.warm_up`,
+#: once per server) [s]: the browser then has BokehJS and the page's document, and builds and draws it for ~1 s,
+#: a time in which the server has nothing else to do.
+WARM_UP_DELAY_S = 0.6
+#: How often a page's request looks whether its page is built [ms].
+FILL_POLL_MS = 20
+TITLE = "ringtire explore"
 #: Display units of the key numbers: name -> (factor from SI, unit shown).
 SHOWN = {"contact_length": (1e3, "mm"), "deflection": (1e3, "mm"), "peak_pressure": (1e-3, "kPa"),
          "collapsed_arc": (180 / math.pi, "°"), "critical_speed": (3.6, "km/h")}  # fmt: skip
@@ -53,27 +65,6 @@ def _fmt(value: float | None) -> str:
     if value is None or not math.isfinite(value):
         return "—" if value is None or math.isnan(value) else "none below the search bound"
     return f"{value:.6g}"
-
-
-class TextBox:
-    """A box of HTML that changes with the design, as Panel's own HTML model (``.model``, placed in the layout)
-    without its pane: a pane's first change after the page is drawn sends its stylesheets anew, and Bokeh then
-    re-collects every model of the document (0.1-0.2 s on the server and in the browser on a page's first
-    change); Bokeh's own ``Div`` re-lays out the whole page on every change of its text (~0.15 s in the browser).
-    The model's text is HTML-escaped, as the pane sends it (the browser side decodes it)."""
-
-    def __init__(self, text: str, *css_classes: str, **kwargs: Any) -> None:
-        self.model = HTMLModel(text=html.escape(text), css_classes=list(css_classes), **kwargs)
-
-    @property
-    def text(self) -> str:
-        return html.unescape(self.model.text)
-
-    @text.setter
-    def text(self, value: str) -> None:
-        escaped = html.escape(value)
-        if escaped != self.model.text:  # an unchanged text is no message to the browser
-            self.model.text = escaped
 
 
 def _error_html(message: str | None) -> str:
@@ -99,11 +90,12 @@ def _numbers_html(numbers: dict[str, float], reference: dict[str, float] | None,
 
 
 class Page:
-    """The widgets, figures and sources of one browser session, bound to its :class:`Session`."""
+    """The widgets, figures and sources of one browser session, bound to its :class:`Session`: built without a
+    document (ahead of its request, see :class:`Spares`), then :meth:`attach` ed to the session's."""
 
     def __init__(self, session: Session) -> None:
         self.session = session
-        self.doc = pn.state.curdoc
+        self.doc: Any = None
         self._syncing = False
         self._drawn_reference: Any = None  # the Snapshot whose grey lines the sources hold
         self._drawn_rolling_reference: Any = None  # the RollingView whose grey Campbell lines they hold
@@ -117,17 +109,20 @@ class Page:
         self.busy = False
         self.busy_pane = TextBox("", "rt-busy", width=170, height=24)
         self.numbers = TextBox("", "rt-numbers-pane", width=460, height=420)
-        self._make_figures()
+        self.figures = Figures()
+        self.src, self.critical = self.figures.src, self.figures.critical
         # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each on
         # every new page), scrolled within the page's height.
         self.controls = BkColumn(children=self._inputs(), width=300, height=900, styles={"overflow-y": "auto"})
         self.draw_contact()
         self.draw_curve()
-        if self.doc is not None and self.doc.session_context is not None:
-            self._mark_busy()
-            pn.state.onload(self.start_rolling)  # once the page is in the browser: its result has a page to go to
-        else:
-            self.start_rolling()
+        self._mark_busy()
+        self.root = self.layout()
+
+    def attach(self, doc: Any) -> BkColumn:
+        """Bind the page to ``doc``, the document of its server session (None: none); its root, to add to it."""
+        self.doc = doc
+        return self.root
 
     # ---------------------------------------------------------------- inputs
     def _inputs(self) -> list[Any]:
@@ -260,48 +255,6 @@ class Page:
         return "<br>".join(f"<span class='rt-notice-line'>{line}</span>" for line in lines)
 
     # ---------------------------------------------------------------- figures
-    def _make_figures(self) -> None:
-        def src(name: str) -> ColumnDataSource:  # named: the browser tests find a view's source by its name
-            return ColumnDataSource({"x": [], "y": []}, name=f"rt-{name}")
-
-        def multi() -> ColumnDataSource:
-            return ColumnDataSource({"xs": [], "ys": []})
-
-        self.src = {k: src(k) for k in ("tread", "inner", "outer", "undeformed", "road", "pressure", "curve", "point",
-                                       "ref_tread", "ref_pressure", "ref_curve", "ref_point")}  # fmt: skip
-        self.src.update({k: multi() for k in ("collapsed", "footprint", "forward", "backward", "ref_forward")})
-        self.src["forward"].data = {"xs": [], "ys": [], "color": []}
-        self.src["backward"].data = {"xs": [], "ys": [], "color": []}
-        ring = figure(tools=TOOLS, title="deformed ring (true scale)", match_aspect=True, width=480, height=480,
-                      x_axis_label="x [m]", y_axis_label="z [m]")  # fmt: skip
-        ring.line("x", "y", source=self.src["undeformed"], color=GREY, line_dash="dashed")
-        ring.line("x", "y", source=self.src["ref_tread"], color=GREY, line_width=2)
-        ring.line("x", "y", source=self.src["road"], color="black")
-        for k in ("inner", "outer"):
-            ring.line("x", "y", source=self.src[k], color=COLORS[0])
-        ring.line("x", "y", source=self.src["tread"], color=COLORS[1], line_width=2, legend_label="tread")
-        ring.multi_line("xs", "ys", source=self.src["collapsed"], color="red", line_width=4,
-                        legend_label="collapsed arc")  # fmt: skip
-        ring.multi_line("xs", "ys", source=self.src["footprint"], color="green", line_width=6, legend_label="footprint")
-        pressure = figure(tools=TOOLS, title="contact pressure", width=480, height=300, x_axis_label="road x [mm]",
-                          y_axis_label="p [kPa]")  # fmt: skip
-        pressure.line("x", "y", source=self.src["ref_pressure"], color=GREY, line_width=2)
-        pressure.line("x", "y", source=self.src["pressure"], color=COLORS[0], line_width=2)
-        curve = figure(tools=TOOLS, title="force-deflection", width=480, height=300, x_axis_label="δ [mm]",
-                       y_axis_label="F_z [N]")  # fmt: skip
-        curve.line("x", "y", source=self.src["ref_curve"], color=GREY, line_width=2)
-        curve.scatter("x", "y", source=self.src["ref_point"], color=GREY, size=9)
-        curve.line("x", "y", source=self.src["curve"], color=COLORS[0], line_width=2)
-        curve.scatter("x", "y", source=self.src["point"], color="red", size=10)
-        camp = figure(tools=TOOLS, title="Campbell diagram (flexural pairs; solid forward, dashed backward)", width=480, height=360,
-                      x_axis_label="road speed [km/h]", y_axis_label="frequency [Hz]")  # fmt: skip
-        camp.multi_line("xs", "ys", source=self.src["ref_forward"], color=GREY)
-        camp.multi_line("xs", "ys", source=self.src["forward"], color="color")
-        camp.multi_line("xs", "ys", source=self.src["backward"], color="color", line_dash="dashed")
-        self.critical = Span(location=0, dimension="height", line_color="red", line_dash="dotted", visible=False)
-        camp.add_layout(self.critical)
-        self.figures = {"ring": ring, "pressure": pressure, "curve": curve, "campbell": camp}
-
     def draw_contact(self) -> None:
         view, ref = self.session.contact, self.session.reference
         ring = view.ring
@@ -415,11 +368,9 @@ class Page:
         self.draw_curve()
         self.draw_rolling(self.session.rolling)
 
-    def upload(self, event: Any) -> None:
-        if not event.new:
-            return
-        message = self.session.upload(event.new, self.upload_widget.filename or "upload.toml")
-        self.upload_error.text = _error_html(message)
+    def upload(self, content: bytes, name: str) -> None:
+        message = self.session.upload(content, name)
+        self.upload_box.error.text = _error_html(message)
         if message is None:
             self._on_doc(self._show_upload)
         self.notice.text = self._notice_html()
@@ -430,46 +381,113 @@ class Page:
             self.controls.children = self._inputs()
         self._show_change("upload", None, None, time.perf_counter())
 
-    def layout(self) -> pn.viewable.Viewable:
-        pin = pn.widgets.Button(name="pin as reference", button_type="primary", css_classes=["rt-pin"])
+    def layout(self) -> BkColumn:
+        """The page as Bokeh's own layouts and widgets (Panel's are a second object per model, built anew on
+        every page, with stylesheets of their own)."""
+        pin = Button(label="pin as reference", button_type="primary", css_classes=["rt-pin"])
         pin.on_click(self.pin)
-        unpin = pn.widgets.Button(name="clear reference", css_classes=["rt-unpin"])
+        unpin = Button(label="clear reference", css_classes=["rt-unpin"])
         unpin.on_click(self.unpin)
-        case = pn.widgets.FileDownload(callback=lambda: io.StringIO(self.session.case_file()), filename="design.toml",
-                                       label="download case file", css_classes=["rt-download-case"])  # fmt: skip
-        results = pn.widgets.FileDownload(callback=lambda: io.StringIO(self.session.results_json()),
-                                          filename="results.json", label="download results (JSON)",
-                                          css_classes=["rt-download-results"])  # fmt: skip
-        self.upload_widget = pn.widgets.FileInput(accept=".toml", css_classes=["rt-upload"])
-        self.upload_widget.param.watch(self.upload, "value")
-        self.upload_error = TextBox("", "rt-upload-error", styles={"color": "#c00"})
-        bar = pn.Row(
-            pin, unpin, case, results, pn.Column("upload a case file", self.upload_widget, self.upload_error.model)
+        case = download_button("download case file", "design.toml", self.session.case_file, "rt-download-case")
+        results = download_button("download results (JSON)", "results.json", self.session.results_json,
+                                  "rt-download-results")  # fmt: skip
+        self.upload_box = UploadBox(self.upload, self._on_doc)
+        bar = BkRow(children=[pin, unpin, case, results, self.upload_box.model])
+        fig = self.figures
+        head = BkRow(
+            children=[HTMLModel(text=html.escape("<b>key numbers</b>")), self.busy_pane.model, self.status.model]
         )
-        views = pn.Column(
-            pn.Row(self.figures["ring"], pn.Column(self.figures["pressure"], self.figures["curve"])),
-            pn.Row(self.figures["campbell"], pn.Column(pn.Row("**key numbers**", self.busy_pane.model,
-                                                              self.status.model), self.numbers.model)),
-        )  # fmt: skip
-        title = pn.pane.HTML(f"<h2>ringtire explore</h2><span class='rt-source'>{self.session.design.source}</span>")
-        return pn.Column(title, self.notice.model, bar, pn.Row(self.controls, views))
+        views = BkColumn(children=[
+            BkRow(children=[fig.ring, BkColumn(children=[fig.pressure, fig.curve])]),
+            BkRow(children=[fig.campbell, BkColumn(children=[head, self.numbers.model])]),
+        ])  # fmt: skip
+        source = html.escape(self.session.design.source)
+        title = HTMLModel(text=html.escape(f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>"))
+        return BkColumn(children=[title, self.notice.model, bar, BkRow(children=[self.controls, views])])
 
 
-def build_page(case_path: str | Path | None = None) -> pn.viewable.Viewable:
-    """A new session's page (one per browser tab)."""
-    page = Page(Session(case_path))
-    pn.state.on_session_destroyed(lambda _ctx: page.session.close())
-    return page.layout()
+class Spares:
+    """Pages built ahead of their requests, each in a background thread (its models belong to no document yet, so
+    no other thread sees them): building the ~300 Bokeh models and the first design's numbers into them takes
+    0.3-0.5 s, in which the server would answer nothing, not even the browser's requests for BokehJS. The first
+    is started with the server (``first()`` before it: the first views, see :func:`serve`); the next a while
+    after the page just handed out is drawn, so that the page's first changes are not held up by it."""
+
+    def __init__(self, case_path: str | Path | None, first: Callable[[], None] = lambda: None) -> None:
+        self.case_path = case_path
+        self.spare: Future | None = None
+        self.refill(first)
+
+    def build(self, before: Callable[[], None] = lambda: None) -> Page:
+        before()
+        return Page(Session(self.case_path))
+
+    def refill(self, before: Callable[[], None] = lambda: None) -> None:
+        if self.spare is None:
+            self.spare = Future()
+            threading.Thread(
+                target=self._build_into, args=(self.spare, before), name="ringtire-page", daemon=True
+            ).start()
+
+    def _build_into(self, future: Future, before: Callable[[], None]) -> None:
+        try:
+            future.set_result(self.build(before))
+        except BaseException as err:  # the request that takes it raises it
+            future.set_exception(err)
+
+    def page(self) -> None:
+        """A new session's page (one per browser tab), into Panel's current document: an empty root at once, for
+        the answer to the browser's request, and the spare page in it on a later tick of the server, once built
+        (attaching ~300 models to the document takes 0.05-0.1 s, and Panel's look for stylesheets among them at
+        the answer as much again), while the browser loads BokehJS; the browser then asks for the document and
+        mostly gets it whole."""
+        doc = pn.state.curdoc
+        self.refill()
+        built, self.spare = self.spare, None
+        doc.title = TITLE
+        root = BkColumn(children=[])
+        doc.add_root(root)
+        if doc.session_context is None:
+            page = built.result()
+            root.children = [page.attach(None)]
+            page.start_rolling()
+            return
+
+        def fill() -> None:
+            if not built.done():
+                doc.add_timeout_callback(fill, FILL_POLL_MS)
+                return
+            page = built.result()
+            # A closed tab does not hold the server until its background step ends (up to seconds).
+            doc.on_session_destroyed(lambda _ctx: page.session.close(wait=False))
+            root.children = [page.attach(doc)]
+            loop.call_later(WARM_UP_DELAY_S, lambda: warm_up(page.session.design))
+            pages.append(page)
+
+        def drawn() -> None:  # the page is in the browser: its slow views have a page to go to
+            if pages:
+                pages[0].start_rolling()
+            loop.call_later(REFILL_DELAY_S, self.refill)
+
+        loop, pages = IOLoop.current(), []
+        doc.add_next_tick_callback(fill)
+        pn.state.onload(drawn)
+        loop.call_later(REFILL_LATEST_S, self.refill)  # a page that never loads
 
 
-def serve(case_path: str | Path | None, *, host: str, port: int, show: bool) -> None:
-    """Serve the page until interrupted (Ctrl-C)."""
+def serve(
+    case_path: str | Path | None, *, host: str, port: int, show: bool, views: Callable[[], None] = lambda: None
+) -> None:
+    """Serve the page until interrupted (Ctrl-C); ``views()`` first, the first views computed ahead
+    (:func:`~ringtire.explore.startup.views_ahead`)."""
     pn.extension(notifications=False)
-    Session(case_path).close()  # loads the compiled kernels and computes the first views before the first page
-    # The unit parser, built while the server starts and the browser loads: else the first typed "22 mm" waits
-    # for it (0.4-1.1 s).
-    threading.Thread(target=unit_registry, name="ringtire-units", daemon=True).start()
+    # Bokeh checks every model of a new page for mistakes of the page's author (0.1-0.2 s a page): the page's
+    # models are the same on every page, and the browser tests draw them.
+    bokeh_settings.perform_document_validation.set_value(False)
+    # The first page is built while the server starts, after the first design's views, which are computed
+    # meanwhile in a second process (ringtire.explore.startup).
+    spares = Spares(case_path, first=views)
     pn.serve(
-        {"/": lambda: build_page(case_path)}, address=host, port=port, show=show, title="ringtire explore",
+        {"/": spares.page}, address=host, port=port, show=show, title=TITLE,
         websocket_origin=[f"{host}:{port}", f"localhost:{port}", f"127.0.0.1:{port}"], print_url=False,
     )  # fmt: skip

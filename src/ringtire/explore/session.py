@@ -26,7 +26,7 @@ from ..io.results import contact_result_to_json
 from .design import Design, parse_upload
 from .views import NUMBERS, Cancelled, ContactView, RollingView, contact_view, rolling_view
 
-__all__ = ["Session", "LatestOnly", "Snapshot", "REFUSED"]
+__all__ = ["Session", "LatestOnly", "Snapshot", "REFUSED", "first_views", "keep_first_views"]
 
 #: What a change may raise and be a refused value rather than a broken page: the library's own errors and
 #: the numerical ones (as a design study counts a failed design).
@@ -80,10 +80,12 @@ class LatestOnly:
     def generation(self) -> int:
         return self._generation
 
-    def shutdown(self) -> None:
+    def shutdown(self, wait: bool = True) -> None:
+        """Stop: whatever runs is stale, and is waited for unless ``wait`` is false (it then ends at its next
+        check, in its thread)."""
         with self._lock:
-            self._generation += 1  # whatever runs is stale now
-        self._pool.shutdown(wait=True, cancel_futures=True)
+            self._generation += 1
+        self._pool.shutdown(wait=wait, cancel_futures=True)
 
 
 def _warned(fn: Callable[[Any], Any], arg: Any) -> tuple[Any, tuple[str, ...]]:
@@ -101,13 +103,20 @@ _FIRST_VIEWS: dict[str, tuple[ContactView, tuple[str, ...]]] = {}
 _FIRST_VIEWS_KEPT = 4
 
 
-def _first_views(design: Design) -> tuple[ContactView, tuple[str, ...]]:
+def first_views(design: Design) -> tuple[ContactView, tuple[str, ...]]:
+    """The first views of ``design`` and the model's warnings on it, computed once per starting design."""
     key = design.to_toml()
     if key not in _FIRST_VIEWS:
-        if len(_FIRST_VIEWS) >= _FIRST_VIEWS_KEPT:
-            _FIRST_VIEWS.pop(next(iter(_FIRST_VIEWS)))
-        _FIRST_VIEWS[key] = _warned(contact_view, design.case)
+        keep_first_views(key, _warned(contact_view, design.case))
     return _FIRST_VIEWS[key]
+
+
+def keep_first_views(key: str, views: tuple[ContactView, tuple[str, ...]]) -> None:
+    """Keep the first views of the design whose case-file text is ``key`` (computed elsewhere: in a process started
+    with the server, see :mod:`ringtire.explore.startup`)."""
+    if key not in _FIRST_VIEWS and len(_FIRST_VIEWS) >= _FIRST_VIEWS_KEPT:
+        _FIRST_VIEWS.pop(next(iter(_FIRST_VIEWS)))
+    _FIRST_VIEWS[key] = views
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,7 +137,7 @@ class Session:
         #: The model's warnings on the present design (e.g. a deflection beyond the small-displacement range).
         self.warnings: tuple[str, ...] = ()
         self.contact: ContactView
-        self.contact, self.warnings = _first_views(self.design)
+        self.contact, self.warnings = first_views(self.design)
         self.rolling: RollingView | None = None
         self.rolling_error: str | None = None
         self.reference: Snapshot | None = None
@@ -219,5 +228,6 @@ class Session:
             }
         return json.dumps(jsonable(doc), indent=1, allow_nan=False)
 
-    def close(self) -> None:
-        self.runner.shutdown()
+    def close(self, wait: bool = True) -> None:
+        """End the background work (see :meth:`LatestOnly.shutdown`)."""
+        self.runner.shutdown(wait)
