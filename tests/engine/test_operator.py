@@ -69,3 +69,36 @@ def test_both_forms_refuse_a_set_that_does_not_hold_the_ring(symmetric):
     assert op.symmetric is symmetric
     idx = np.arange(m)
     assert op._dense_factor(idx) is None and op._fourier_factor(idx) is None
+
+
+def test_a_slope_spectrum_with_a_zero_factorises_a_large_set_on_its_points():
+    """Without radial springs (α = 0) the rolling ring's slope spectrum iγn vanishes at n = 0: B has no inverse, and
+    a set of more points than the Fourier columns is factorised as the dense system, which solves I − Ĥ_CC."""
+    op = static_operator(TIRE, 32, 264, Rotation(speed=-50.0, hoop_tension="consistent"))
+    bare = GridOperator(transfer=op.transfer, alpha=0.0, law=op.law, u0=0.0, gamma=op.gamma)
+    idx = np.arange(0, int(bare.unknowns * FOURIER_SET_RATIO) + 20)
+    chi = np.zeros(bare.m, bool)
+    chi[idx] = True
+    fac = bare.factor(chi, idx)
+    assert fac[0] == "lu"
+    rhs = np.random.default_rng(4).standard_normal(idx.size)
+    x = bare.solve(fac, rhs)
+    np.testing.assert_allclose(
+        x - bare.block(idx, idx, slope=True) @ x, rhs, rtol=0, atol=SOLVE_RTOL * np.abs(rhs).max()
+    )
+
+
+@pytest.mark.parametrize("size", [10, 200])
+def test_a_block_and_its_transpose_are_the_circulant_on_the_rows_and_columns(size):
+    """Small blocks are gathered through an array of indices, large ones from the circulant's strided view."""
+    op = static_operator(TIRE, 32, 264, Rotation(speed=-50.0, hoop_tension="consistent"))
+    full = np.fft.irfft(
+        np.fft.rfft(np.eye(op.m), axis=0) * op.slope_spectrum[:, None] * op.transfer[:, None], op.m, axis=0
+    )
+    rng = np.random.default_rng(6)
+    rows, cols = rng.choice(op.m, size, replace=False), rng.choice(op.m, size + 3, replace=False)
+    scale = np.abs(full).max()
+    np.testing.assert_allclose(op.block(rows, cols, slope=True), full[np.ix_(rows, cols)], rtol=0, atol=1e-14 * scale)
+    np.testing.assert_allclose(
+        op.block(rows, cols, slope=True, transposed=True), full[np.ix_(rows, cols)].T, rtol=0, atol=1e-14 * scale
+    )

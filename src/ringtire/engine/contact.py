@@ -82,14 +82,16 @@ def solve_sets(
     fac, y, h_ic, a_fac = entry
     if cidx.size:
         beta_c = pb.beta[cidx] if np.ndim(pb.beta) else pb.beta
-        r_c = op.slope(pb.w_lin)[cidx] + beta_c
+        # (α + γ∂θ) w_lin + β on C; without other loads w_lin = 0 and its transform pair is saved.
+        r_c = (op.slope(pb.w_lin)[cidx] if pb.w_lin.any() else np.zeros(cidx.size)) + beta_c
         if fac[0] == "fourier-lu":  # in the Fourier coordinates of the factorisation (:func:`_fourier_sets`)
-            lu, piv, fc, _ = fac[1]
-            z = dgetrs(lu, piv, fc.T @ r_c)[0]
+            lu, piv, _, fourier = fac[1]
+            f[cidx] = r_c
+            z = dgetrs(lu, piv, fourier.T @ f)[0]  # Q⁻¹ Fᵀ_C r_C: all of F on the grid, no gather of its rows
             if act.size:
                 p[act] = p_i = _solve_factored(a_fac, rhs_i + h_ic @ z)
-                z = z - y @ p_i
-            f[cidx] = r_c + fc @ op.times_blocks(z, slope=True, transpose=True)
+                z -= y @ p_i
+            f[cidx] += (fourier @ z)[cidx]
             return f, p
         s_rhs = op.solve(fac, r_c)
         if act.size:
@@ -134,21 +136,22 @@ def _set_factors(
 def _fourier_sets(op: GridOperator, fac: tuple[str, Any], act: NDArray[np.intp], k_t: float) -> tuple[Any, ...]:
     """The contact set's part of :func:`solve_sets` in the Fourier coordinates of a non-symmetric set's factorisation.
 
-    With Ĥ = F B Fᵀ, H = F T Fᵀ and M = I − G B (G = Fᵀ_C F_C, the k × k matrix ``fac`` holds the LU of), the
-    push-through identities S⁻¹ F_C = F_C (I − B G)⁻¹ and Fᵀ_C S⁻¹ = M⁻¹ Fᵀ_C turn the Schur complement into
-    H_II + I/K_t + H_IC S⁻¹ Ĥ_CI = I/K_t + F_I T M⁻¹ Fᵀ_I and the solve into k-vectors: with z = M⁻¹ Fᵀ_C r_C,
-    P_I = A⁻¹ (r_I + F_I T z) and f_C = r_C + F_C B (z − M⁻¹ Fᵀ_I P_I). No |C| × |I| block nor its solve with S:
-    O(k² |I|) per set pair instead of O(|C| k |I|) and their gathers. Returns (fac, M⁻¹ Fᵀ_I, F_I T, LU of A).
+    With Ĥ = F B Fᵀ, H = F T Fᵀ (T B⁻¹ = D, the blocks of 1/(α + iγn)) and Q = B⁻¹ − G (G = Fᵀ_C F_C, ``fac``
+    holds Q's LU: S⁻¹ = I + F_C Q⁻¹ Fᵀ_C), the push-through identities S⁻¹ F_C B = F_C Q⁻¹ and Fᵀ_C S⁻¹ = B Q⁻¹ Fᵀ_C
+    turn the Schur complement into H_II + I/K_t + H_IC S⁻¹ Ĥ_CI = I/K_t + F_I D Q⁻¹ Fᵀ_I and the solve into
+    k-vectors: with z = Q⁻¹ Fᵀ_C r_C, P_I = A⁻¹ (r_I + F_I D z) and f_C = r_C + F_C (z − Q⁻¹ Fᵀ_I P_I). No |C| × |I|
+    block nor its solve with S: O(k² |I|) per set pair instead of O(|C| k |I|) and their gathers. Returns (fac,
+    Q⁻¹ Fᵀ_I, F_I D, LU of A).
     """
     if not act.size:
         return fac, None, None, None
-    lu, piv = fac[1][:2]
-    f_i = op.fourier_columns()[act]
-    t_i = op.times_blocks(f_i, slope=False)  # F_I T
-    y = dgetrs(lu, piv, f_i.T)[0]  # M⁻¹ Fᵀ_I
-    a_ii = t_i @ y
+    lu, piv, _, fourier = fac[1]
+    f_i = fourier[act]
+    d_i = op.times_blocks(f_i, "inverse slope")  # F_I D = F_I T B⁻¹
+    y = dgetrs(lu, piv, f_i.T)[0]  # Q⁻¹ Fᵀ_I
+    a_ii = d_i @ y
     a_ii.flat[:: act.size + 1] += 1.0 / k_t
-    return fac, y, t_i, _factor_block(a_ii, False)
+    return fac, y, d_i, _factor_block(a_ii, False)
 
 
 def _factor_block(a: NDArray[np.float64], symmetric: bool) -> tuple[str, Any]:

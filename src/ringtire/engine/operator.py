@@ -22,6 +22,7 @@ from functools import lru_cache
 from typing import Any
 
 import numpy as np
+from numpy.lib.stride_tricks import as_strided
 from numpy.typing import NDArray
 from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 
@@ -46,6 +47,10 @@ FACTOR_CACHE_SIZE = 64
 FOURIER_SET_RATIO = 1.25
 #: Largest table of Fourier columns kept for reuse across operators [bytes] (larger ones are built per operator).
 FOURIER_CACHE_BYTES = 2**23
+#: Entries of a block above which it is gathered from the circulant's strided view (:meth:`GridOperator.block`), not
+#: from an array of its indices: slower per entry (3 against 2 ns) but without the index array's fresh pages (a
+#: 160 × 160 block 85 against 270 µs, a 110 × 110 one 39 against 23 µs).
+BLOCK_GATHER_ENTRIES = 128 * 128
 #: Bytes a dense set system takes per entry of its block: the block's index (8) and values (8), and the
 #: system or factorisation assembled from it (8).
 BLOCK_BYTES_PER_ENTRY = 24
@@ -106,7 +111,7 @@ class GridOperator:
         self.slope_spectrum, self.kernel, self.slope_kernel = sp[:3]
         self.gain, self.contraction, self.symmetric = sp[3:]
         self._doubled: dict[bool, NDArray[np.float64]] = {}
-        self._mixings: dict[bool, tuple[NDArray[Any], ...]] = {}
+        self._mixings: dict[str, tuple[NDArray[Any], ...] | None] = {}
 
     @property
     def harmonics(self) -> int:
@@ -128,8 +133,11 @@ class GridOperator:
             return self.alpha * w
         return np.fft.irfft(np.fft.rfft(w) * self.slope_spectrum, self.m)
 
-    def block(self, rows: NDArray[np.intp], cols: NDArray[np.intp], *, slope: bool = False) -> NDArray[np.float64]:
-        """H (or Ĥ = (α + γ∂θ)H) restricted to grid rows × cols; refused beyond the memory limit
+    def block(
+        self, rows: NDArray[np.intp], cols: NDArray[np.intp], *, slope: bool = False, transposed: bool = False
+    ) -> NDArray[np.float64]:
+        """H (or Ĥ = (α + γ∂θ)H) restricted to grid rows × cols, or its transpose (``transposed``: cols × rows, whose
+        C-order array is the block in Fortran order); refused beyond the memory limit
         (:func:`~ringtire.solvers.limits.check_memory`, :data:`BLOCK_BYTES_PER_ENTRY`)."""
         nbytes = BLOCK_BYTES_PER_ENTRY * rows.size * cols.size
         if nbytes > 2**20:  # (the check reads the limit's setting: not for the many small blocks)
@@ -141,6 +149,14 @@ class GridOperator:
         doubled = self._doubled.get(slope)
         if doubled is None:  # each kernel twice over: h[i − j + m] needs no modulo (6× faster for a block)
             doubled = self._doubled[slope] = np.concatenate([self.slope_kernel if slope else self.kernel] * 2)
+        if rows.size * cols.size > BLOCK_GATHER_ENTRIES:  # one gather of rows and columns, no array of indices
+            # The circulant H[i, j] read from h[m] with strides (+1, −1), its transpose with (−1, +1).
+            sign = -1 if transposed else 1
+            step = sign * doubled.strides[0]
+            view = as_strided(doubled[self.m :], shape=(self.m, self.m), strides=(step, -step), writeable=False)
+            return view[cols[:, None], rows] if transposed else view[rows[:, None], cols]
+        if transposed:
+            return np.take(doubled, (rows + self.m)[None, :] - cols[:, None])
         return np.take(doubled, (rows + self.m)[:, None] - cols[None, :])
 
     def factor(self, chi: NDArray[np.bool_], idx: NDArray[np.intp]) -> tuple[str, object] | None:
@@ -159,16 +175,18 @@ class GridOperator:
         return None if fac is None else self.factors.put(key, fac)
 
     def _dense_factor(self, idx: NDArray[np.intp]) -> tuple[str, object] | None:
-        a = self.block(idx, idx, slope=True)
-        np.negative(a, out=a)
-        a.flat[:: a.shape[0] + 1] += 1.0
         if self.symmetric:
+            a = self.block(idx, idx, slope=True)
+            np.negative(a, out=a)
+            a.flat[:: a.shape[0] + 1] += 1.0
             c, info = dpotrf(a, lower=True, overwrite_a=True, clean=False)
             return None if info != 0 else ("cholesky", c)
-        lu, piv, info = dgetrf(a, overwrite_a=True)
-        if info < 0 or not np.all(np.abs(np.diag(lu)) > 1e-13 * np.abs(lu).max()):
-            return None
-        return ("lu", (lu, piv))
+        # S built as its transpose in C order, whose transpose LAPACK takes in place (no Fortran-order copy).
+        a = self.block(idx, idx, slope=True, transposed=True)
+        np.negative(a, out=a)
+        a.flat[:: a.shape[0] + 1] += 1.0
+        lu, piv, info = dgetrf(a.T, overwrite_a=True)
+        return ("lu", (lu, piv)) if _regular(lu, info) else None
 
     def _fourier_factor(self, idx: NDArray[np.intp]) -> tuple[str, object] | None:
         """S = I − F_C B Fᵀ_C in Woodbury form: Ĥ = F B Fᵀ with F the k orthonormal Fourier columns (:meth:`columns`)
@@ -176,24 +194,38 @@ class GridOperator:
         (cos, sin)); F_C its rows on the set. Then S⁻¹ = I + F_C B (I − G B)⁻¹ Fᵀ_C with the Gram matrix
         G = Fᵀ_C F_C from one FFT (:meth:`gram`): a k × k factorisation and O(|C| k) products instead of the
         |C| × |C| block and its factorisation. Symmetric (γ = 0, real t̂ > 0), with W = F_C B^½ it is
-        S⁻¹ = I + W (I − B^½ G B^½)⁻¹ Wᵀ, positive definite exactly when S is (the same non-unit eigenvalues)."""
-        fc = self.fourier_columns()[idx]
+        S⁻¹ = I + W (I − B^½ G B^½)⁻¹ Wᵀ, positive definite exactly when S is (the same non-unit eigenvalues).
+
+        Non-symmetric, B (I − G B)⁻¹ = (B⁻¹ − G)⁻¹ = Q⁻¹, B⁻¹ the blocks of 1/t̂: S⁻¹ = I + F_C Q⁻¹ Fᵀ_C. Q is G
+        negated with B⁻¹ added on its diagonal blocks, formed in G's own array (as Qᵀ, whose transpose LAPACK
+        factors in place): no k × k temporary (fresh pages cost ~4 µs each here, more than the arithmetic). Q is
+        singular exactly when S is: refused with a pivot below 1e-13 of its column's largest entry or of |1/t̂|
+        (B⁻¹ scales the columns of Q = (I − G B) B⁻¹). A slope spectrum with a zero (α = 0, no radial springs)
+        has no B⁻¹: the set is factorised on its points. The data are (LU of Q, pivots, the set, F)."""
+        kind, mixing = self._slope_blocks()
+        inverse = None if kind == "root" else self._mixing("inverse")
+        if kind != "root" and inverse is None:
+            return self._dense_factor(idx)
         indicator = np.zeros(self.m)
         indicator[idx] = 1.0
         g = self.gram(indicator)
-        kind, mixing = self._slope_blocks()
         if kind == "root":  # symmetric: B = diag(t_r) > 0, ``mixing`` its square root
             root = mixing
             inner = np.negative(root[:, None] * g * root[None, :])
             inner.flat[:: inner.shape[0] + 1] += 1.0
             c, info = dpotrf(inner, lower=True, overwrite_a=True, clean=False)
-            return None if info != 0 else ("fourier-cholesky", (c, fc * root))
-        inner = np.negative(_mix_columns(g, mixing))
-        inner.flat[:: inner.shape[0] + 1] += 1.0
-        lu, piv, info = dgetrf(inner, overwrite_a=True)
-        if info < 0 or not np.all(np.abs(np.diag(lu)) > 1e-13 * np.abs(lu).max()):
+            return None if info != 0 else ("fourier-cholesky", (c, self.fourier_columns()[idx] * root))
+        real, cross, partner = inverse
+        k = g.shape[0]
+        np.negative(g, out=g)  # Qᵀ = B⁻ᵀ − G (G is symmetric): Qᵀ[j, j] += (1/t̂)_r, Qᵀ[j, partner] the cross term
+        g.flat[:: k + 1] += real
+        g.flat[np.arange(k) * k + partner] += cross
+        # The pivots' scale: Q's column maxima, and at least |1/t̂| (Q = M B⁻¹, M = I − G B has a unit diagonal part).
+        scale = np.maximum(np.maximum(g.max(axis=1), -g.min(axis=1)), np.hypot(real, cross))
+        lu, piv, info = dgetrf(g.T, overwrite_a=True)
+        if info < 0 or not np.all(np.abs(np.diag(lu)) > 1e-13 * scale):
             return None
-        return ("fourier-lu", (lu, piv, fc, mixing))
+        return ("fourier-lu", (lu, piv, idx, self.fourier_columns()))
 
     def _slope_blocks(self) -> tuple[str, Any]:
         """B of :meth:`_fourier_factor`, cached: ("root", √t_r) when B = diag(t_r) with t_r > 0 (symmetric), else
@@ -204,26 +236,34 @@ class GridOperator:
             if self.symmetric and np.all(t.real > 0):
                 self._blocks = ("root", np.sqrt(t.real))
             else:
-                self._blocks = ("mix", self._mixing(slope=True))
+                self._blocks = ("mix", self._mixing("slope"))
         return self._blocks
 
-    def _mixing(self, *, slope: bool) -> tuple[NDArray[Any], ...]:
-        """(t_r, ∓t_i, partner) of the block-diagonal B of Ĥ = F B Fᵀ (``slope``, t = (α + iγn) T_n) or of H (t = T_n)
-        on the Fourier columns, cached."""
-        mixings = self._mixings
-        if slope not in mixings:
+    def _mixing(self, kind: str) -> tuple[NDArray[Any], ...] | None:
+        """(t_r, ∓t_i, partner) of a block-diagonal matrix on the Fourier columns, cached: per harmonic the blocks
+        of t = (α + iγn) T_n (``"slope"``: B of Ĥ = F B Fᵀ), of 1/t (``"inverse"``: B⁻¹) or of 1/(α + iγn)
+        (``"inverse slope"``: B⁻¹ times the blocks of H); None for an inverse of a zero."""
+        if kind not in self._mixings:
             harm, is_sin, _ = self.columns()
-            t = (self.slope_spectrum * self.transfer if slope else self.transfer)[harm]
+            s = self.slope_spectrum[harm]
+            t = s * self.transfer[harm]
+            if kind != "slope" and not np.all(s):
+                self._mixings[kind] = None
+                return None
+            if kind != "slope":
+                t = 1 / t if kind == "inverse" else 1 / s
             partner = np.arange(harm.size) + np.where(is_sin, -1, 1) * (harm > 0)
-            mixings[slope] = (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner)
-        return mixings[slope]
+            self._mixings[kind] = (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner)
+        return self._mixings[kind]
 
-    def times_blocks(self, x: NDArray[np.float64], *, slope: bool, transpose: bool = False) -> NDArray[np.float64]:
-        """X B for rows X on the Fourier columns, B the block-diagonal matrix of Ĥ = F B Fᵀ (``slope``) or of H; X Bᵀ
-        with ``transpose`` (B v for a vector v is v Bᵀ): the contact solves a non-symmetric operator's sets in these
-        coordinates (:func:`ringtire.engine.contact.solve_sets`)."""
-        real, cross, partner = self._mixing(slope=slope)
-        return _mix_columns(x, (real, -cross, partner) if transpose else (real, cross, partner))
+    def times_blocks(self, x: NDArray[np.float64], kind: str) -> NDArray[np.float64]:
+        """X D for rows X on the Fourier columns and D the block-diagonal matrix of :meth:`_mixing`'s ``kind``: the
+        contact solves a non-symmetric operator's sets in the coordinates of its factorisation (:meth:`_fourier_factor`,
+        :func:`ringtire.engine.contact.solve_sets`)."""
+        mixing = self._mixing(kind)
+        if mixing is None:
+            raise ValueError(f"times_blocks: the slope spectrum has a zero, no {kind!r} blocks")
+        return _mix_columns(x, mixing)
 
     def basis(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """H = F Λ Fᵀ: orthonormal real Fourier columns F (m, k) of the harmonics H carries and their Λ (k,).
@@ -287,9 +327,14 @@ class GridOperator:
         if kind == "fourier-cholesky":
             c, w = data
             return rhs + w @ dpotrs(c, w.T @ rhs, lower=True)[0]
-        lu, piv, fc, (real, cross, partner) = data
-        z = dgetrs(lu, piv, fc.T @ rhs)[0]
-        return rhs + fc @ _mix_columns(z.T, (real, -cross, partner)).T  # F_C B z = F_C (zᵀ Bᵀ)ᵀ; Bᵀ flips ∓t_i
+        lu, piv, idx, fourier = data
+        fc = fourier[idx]
+        return rhs + fc @ dgetrs(lu, piv, fc.T @ rhs)[0]  # I + F_C Q⁻¹ Fᵀ_C
+
+
+def _regular(lu: NDArray[np.float64], info: int) -> bool:
+    """Whether an LU factorisation has no pivot below 1e-13 of its largest entry (the set holds the ring)."""
+    return info >= 0 and bool(np.all(np.abs(np.diag(lu)) > 1e-13 * max(lu.max(), -lu.min())))
 
 
 def _mix_columns(x: NDArray[np.float64], mixing: tuple[NDArray[np.float64], ...]) -> NDArray[np.float64]:
