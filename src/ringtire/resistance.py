@@ -64,7 +64,8 @@ RESISTANCE_HARMONICS = 64
 #: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F): D/V grows
 #: about as F_z^1.5, so it is then within 1.5e-5 of its value at the exact load, below its discretisation
 #: error (3e-5 on a linear, 0.6 % on a collapsible foundation at the default grid, docs/model.md §18.2); the
-#: reported load and coefficient use the F_z actually carried. A sweep's neighbour start then needs 2-3 solves.
+#: reported load and coefficient use the F_z actually carried. From the predicted sets and δ (:func:`_load_search`)
+#: the search mostly ends with its first contact solve, which carries the load to ~1e-7.
 LOAD_RTOL = 1e-5
 
 
