@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
@@ -190,11 +191,31 @@ class DistributedLoad:
 
 
 def fourier_sum(loads: Sequence[Load], n_max: int, lever: dict[str, float]) -> NDArray[np.complex128]:
-    """Generalised force per harmonic, (n_max+1, 3) on (w, v, β), of a sum of loads, Eq. (2.15).
+    """Generalised force per harmonic, (n_max+1, 3) on (w, v, β), of a sum of loads, Eq. (2.15); read-only.
 
     A tangential force F_θ at an edge a distance ``lever[edge]`` from the centroid (+h/2 outer,
-    −h/2 inner) also drives β with the moment lever·F_θ (docs/model.md §3).
+    −h/2 inner) also drives β with the moment lever·F_θ (docs/model.md §3). Cached for loads that hash
+    and are frozen dataclasses (every built-in load but a sampled DistributedLoad): a design sweep applies the
+    same loads to each design.
     """
+    key = (tuple(loads), int(n_max), tuple(sorted(lever.items())))
+    if not all(_immutable(load) for load in key[0]):  # a load object that may change between calls
+        return _fourier_sum.__wrapped__(*key)
+    try:
+        return _fourier_sum(*key)
+    except TypeError:  # an unhashable load (a DistributedLoad holding arrays)
+        return _fourier_sum.__wrapped__(*key)
+
+
+def _immutable(load: Any) -> bool:
+    """Whether ``load`` is a frozen dataclass (its harmonics may be cached by its value)."""
+    params = getattr(type(load), "__dataclass_params__", None)
+    return bool(params is not None and params.frozen)
+
+
+@lru_cache(maxsize=64)
+def _fourier_sum(loads: tuple[Load, ...], n_max: int, lever: tuple[tuple[str, float], ...]) -> NDArray[np.complex128]:
+    arms = dict(lever)
     q = np.zeros((n_max + 1, 3), dtype=complex)
     for load in loads:
         if not (callable(getattr(load, "fourier", None)) and hasattr(load, "edge")):  # the Load protocol
@@ -202,7 +223,8 @@ def fourier_sum(loads: Sequence[Load], n_max: int, lever: dict[str, float]) -> N
         f = load.fourier(n_max)
         q[:, 0] += f[:, 0]
         q[:, 1] += f[:, 1]
-        q[:, 2] += lever[load.edge] * f[:, 1]
+        q[:, 2] += arms[load.edge] * f[:, 1]
+    q.flags.writeable = False
     return q
 
 
