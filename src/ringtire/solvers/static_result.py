@@ -61,9 +61,14 @@ def hub_resultant(f: NDArray[np.float64]) -> tuple[Any, Any]:
     f_θ e_θ) dθ by the trapezoid rule (docs/model.md §7); over the leading axes of a stack of designs."""
     s, c = harmonics.grid_trig(f.shape[-2])
     wq = 2 * np.pi / s.size
-    fx = wq * np.sum(f[..., 0] * s + f[..., 1] * c, axis=-1)
-    fz = wq * np.sum(-f[..., 0] * c + f[..., 1] * s, axis=-1)
-    return fx, fz
+    fr, ft = f[..., 0], f[..., 1]
+    # f_r s + f_θ c and f_θ s − f_r c, each summed: written in place (this runs in every solve's check), the same
+    # operations as the expressions (−a + b is b − a exactly), so the same sums.
+    ex = fr * s
+    ex += ft * c
+    ez = ft * s
+    ez -= fr * c
+    return wq * np.sum(ex, axis=-1), wq * np.sum(ez, axis=-1)
 
 
 @dataclass(frozen=True, eq=False)
