@@ -59,7 +59,7 @@ __all__ = [
 
 #: Harmonics of a rolling-resistance solve by default: the dissipation converges fast in N (the demo tire's
 #: D/V at N = 64 is within 2e-4 of N = 128 at 2000 N, docs/model.md §18.2); the contact needs N >= ~20 to
-#: resolve its patch, and N = 64 gives the grid (M = 520) that resolves the collapsed arc to ~0.6 % in D/V.
+#: resolve its patch, and N = 64 gives the grid (M = 540) that resolves the collapsed arc to ~0.6 % in D/V.
 RESISTANCE_HARMONICS = 64
 #: Relative tolerance on the vertical load of a load-controlled solve (|F_z − F| <= LOAD_RTOL F): D/V grows
 #: about as F_z^1.5, so it is then within 1.5e-5 of its value at the exact load, below its discretisation
