@@ -397,10 +397,7 @@ class Page:
         head = BkRow(
             children=[HTMLModel(text=html.escape("<b>key numbers</b>")), self.busy_pane.model, self.status.model]
         )
-        views = BkColumn(children=[
-            BkRow(children=[fig.ring, BkColumn(children=[fig.pressure, fig.curve])]),
-            BkRow(children=[fig.campbell, BkColumn(children=[head, self.numbers.model])]),
-        ])  # fmt: skip
+        views = fig.grid(BkColumn(children=[head, self.numbers.model]))
         source = html.escape(self.session.design.source)
         title = HTMLModel(text=html.escape(f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>"))
         return BkColumn(children=[title, self.notice.model, bar, BkRow(children=[self.controls, views])])

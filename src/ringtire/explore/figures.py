@@ -3,6 +3,9 @@ to create and serialise and for the browser to build on each new page.
 
 * Glyph renderers are made directly (``add_glyph``), not by the plotting API, which gives each one a
   non-selection and a muted copy of its glyph: the explorer selects and mutes nothing.
+* The four figures share one toolbar (a grid of them, the tools of a kind merged: one pan, one zoom, one
+  reset for all, one save of the whole grid): each toolbar and each of its buttons is a view of its own that
+  the browser builds and lays out, 0.3-0.4 s of a new page's ~1.2 s in the browser with one per figure.
 * The auto-fitting ranges are not synchronised back to the server: after every redraw the browser would
   otherwise send each figure's new bounds, a message the server decodes and applies while the next view
   waits for it.
@@ -12,7 +15,20 @@ from __future__ import annotations
 
 from typing import Any
 
-from bokeh.models import ColumnDataSource, Legend, LegendItem, Line, MultiLine, Scatter, Span
+from bokeh.layouts import group_tools
+from bokeh.models import (
+    ColumnDataSource,
+    GridPlot,
+    LayoutDOM,
+    Legend,
+    LegendItem,
+    Line,
+    MultiLine,
+    SaveTool,
+    Scatter,
+    Span,
+    Toolbar,
+)
 from bokeh.plotting import figure
 
 __all__ = ["Figures", "GREY", "COLORS", "TOOLS"]
@@ -35,6 +51,11 @@ def _figure(title: str, width: int, height: int, x_label: str, y_label: str, **k
     fig.x_range.syncable = False
     fig.y_range.syncable = False
     return fig
+
+
+def _one_save(cls: type, _tools: list[Any]) -> Any:
+    """The merged tool of a kind (None: a proxy for all of them): one save, of the whole grid."""
+    return cls() if issubclass(cls, SaveTool) else None
 
 
 class Figures:
@@ -76,6 +97,17 @@ class Figures:
         self.critical = Span(location=0, dimension="height", line_color="red", line_dash="dotted", visible=False)
         camp.add_layout(self.critical)
         self.ring, self.pressure, self.curve, self.campbell = ring, pressure, curve, camp
+
+    def grid(self, beside_campbell: LayoutDOM) -> GridPlot:
+        """The figures in a grid with one toolbar: the ring left of the pressure and the curve, the Campbell diagram
+        under it, ``beside_campbell`` right of that."""
+        figures = (self.ring, self.pressure, self.curve, self.campbell)
+        for fig in figures:
+            fig.toolbar_location = None
+        tools = group_tools([t for fig in figures for t in fig.toolbar.tools], merge=_one_save)
+        children = [(self.ring, 0, 0, 2, 1), (self.pressure, 0, 1), (self.curve, 1, 1), (self.campbell, 2, 0),
+                    (beside_campbell, 2, 1)]  # fmt: skip
+        return GridPlot(children=children, toolbar=Toolbar(tools=tools), toolbar_location="right")
 
     def _line(self, fig: Any, name: str, *, color: str, width: float = 1, line_dash: str = "solid") -> Any:
         return fig.add_glyph(
