@@ -115,3 +115,29 @@ def test_a_ring_that_contracts_off_the_road_is_refused_and_a_load_still_found():
         solve_contact(tire, Flat(), deflection=5e-6, harmonics=32)
     res = solve_contact(tire, Flat(), load=50.0, harmonics=32)
     assert res.force[1] == pytest.approx(50.0, rel=LOAD_RTOL) and res.deflection > contraction
+
+
+def test_a_predicted_first_deflection_replaces_the_first_trial_and_a_failed_one_is_ignored():
+    """``predict`` turns the first trial into its own: near the root the search ends with its first solve; None or
+    a deflection outside (touch, limit) leaves the first trial as it was."""
+    root = 0.003 + (1500.0 / 2e6) ** (1 / 1.5)
+    kw = {"touch": 0.003, "limit": 0.3, "scale": 0.3}
+    starts: list[float] = []
+
+    def predict(value):
+        def given(start: float) -> float | None:
+            starts.append(start)
+            return value
+
+        return given
+
+    calls: list[float] = []
+    res = deflection_for_load(power_law(2e6, 1.5, 0.003, calls), 1500.0, predict=predict(root), **kw)
+    assert calls == [root] and res.force[1] == pytest.approx(1500.0, rel=LOAD_RTOL)
+    assert starts == [pytest.approx(0.003 + 0.02 * 0.3)]  # from the trial it replaces
+    alone: list[float] = []
+    deflection_for_load(power_law(2e6, 1.5, 0.003, alone), 1500.0, **kw)
+    for failed in (None, 0.002, 0.3, 0.5):
+        calls.clear()
+        res = deflection_for_load(power_law(2e6, 1.5, 0.003, calls), 1500.0, predict=predict(failed), **kw)
+        assert calls == alone and res.force[1] == pytest.approx(1500.0, rel=LOAD_RTOL)

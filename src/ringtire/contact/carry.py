@@ -7,10 +7,14 @@ Updating the sets and δ together reaches the load's sets and deflection in abou
 at a fixed deflection takes: the demo tire rolling at 60 km/h under 2000 N in 4 from 0.02 R_t, where the search
 of contact solves took three of 5, 3 and 1 updates. A rolling ring's rotation follows δ (Ω = V/(R_t − δ)): its
 operator is rebuilt when R_t − δ has moved by more than :data:`RADIUS_RTOL`, so the prediction's load error from
-the rotation is far below a load search's tolerance.
+the rotation is far below a load search's tolerance. A rotation that does not follow δ (none, or a contact's
+own) keeps the operator: on a flat road the prediction is then exact on its sets, the contact solve at it
+carries the load to round-off (~1e-13), within :data:`ringtire.contact.load.LOAD_RTOL`.
 
-It is a prediction: :func:`~ringtire.contact.load.deflection_for_load` then solves the contact there, from the
-predicted sets, and takes its own steps from it; None where the prediction fails (its sets do not hold the
+It is a prediction, the first step of every load search (``predict`` of
+:func:`~ringtire.contact.load.deflection_for_load`: :func:`~ringtire.contact.solve_contact` with ``load=``, and so
+the design studies and the rig tests, and the rolling resistance): the search solves the contact there, from
+the predicted sets, and takes its own steps from it; None where the prediction fails (its sets do not hold the
 ring, a deflection out of range, no convergence), and the search starts as it would without it.
 """
 
@@ -50,18 +54,21 @@ SLOPE_STEP = 1e-7
 @single_threaded
 def predict_deflection(
     tire: Tire, road: Any, load: float, *, rotation_at: Callable[[float], Any], harmonics: int, grid_points: int | None,
-    start: float, limit: float, warm: dict[str, Any],
+    start: float, limit: float, warm: dict[str, Any], touch: float = 0.0, w_lin: NDArray[np.float64] | None = None,
 ) -> float | None:  # fmt: skip
     """The deflection δ [m] at which the contact carries ``load`` [N] on the sets it then has, from ``start`` [m]
     (and ``warm``'s contact and collapsed sets where it has them, a sweep's), with the ring rotating at
     ``rotation_at(δ)`` (a Rotation or None); None where the prediction fails. On success the sets are left in
-    ``warm`` for the contact solve at δ to start from; ``limit`` is the largest deflection allowed [m]. Bad options
-    and tires give None: the contact solves that follow refuse them with their own messages."""
+    ``warm`` for the contact solve at δ to start from; δ must lie between ``touch`` (the first contact's
+    deflection) and ``limit`` (the largest allowed) [m]. ``w_lin`` is the ring's radial displacement under
+    further loads on the grid (zero without). Bad options and tires give None: the contact solves that follow
+    refuse them with their own messages."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the solves at the prediction issue what is to be said
         try:
             m = harmonics_grid_size(harmonics, grid_points)
-            found = _iterate(tire, road, float(load), rotation_at, harmonics, m, start, limit, warm)
+            w0 = np.zeros(m) if w_lin is None else w_lin
+            found = _iterate(tire, road, float(load), rotation_at, harmonics, m, (start, touch, limit), warm, w0)
         except (RingtireError, np.linalg.LinAlgError):
             return None
     if found is None:
@@ -72,21 +79,22 @@ def predict_deflection(
 
 
 def _iterate(
-    tire: Tire, road: Any, load: float, rotation_at: Callable[[float], Any], harmonics: int, m: int, start: float,
-    limit: float, warm: dict[str, Any],
+    tire: Tire, road: Any, load: float, rotation_at: Callable[[float], Any], harmonics: int, m: int,
+    bounds: tuple[float, float, float], warm: dict[str, Any], w_lin: NDArray[np.float64],
 ) -> tuple[float, NDArray[np.bool_], NDArray[np.bool_]] | None:  # fmt: skip
-    """The joint iteration of :func:`predict_deflection`: (δ, collapsed set, contact set) or None."""
+    """The joint iteration of :func:`predict_deflection` from ``bounds`` = (start, touch, limit): (δ, collapsed set,
+    contact set) or None."""
     theta = fourier.grid(m)
     weight = 2 * np.pi / m * fourier.grid_trig(m)[1]  # F_z = ∫ P cos θ dθ, as ContactResult.force
     r_t, k_t, unilateral = tire.outer_radius, tire.tread_stiffness, tire.foundation.unilateral
-    delta, zeros = float(start), np.zeros(m)
-    radius = r_t - delta  # the rolling radius of the operator's rotation
-    op = static_operator(tire, harmonics, m, rotation_at(delta))
+    (delta, touch, limit), zeros = map(float, bounds), np.zeros(m)
+    radius, rotation = r_t - delta, rotation_at(delta)  # the operator's rotation and the rolling radius it is at
+    op = static_operator(tire, harmonics, m, rotation)
     rho = road_distance(road, theta, r_t - delta)
-    pb = ContactProblem(op=op, k_t=k_t, w_lin=zeros, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
+    pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
     chi, act = warm.get("chi"), warm.get("act")
     if chi is None or chi.size != m or act is None or act.size != m:
-        chi, act = (pb.op.reduced(zeros) if unilateral else np.zeros(m, bool)), pb.g0 < 0
+        chi, act = (pb.op.reduced(w_lin) if unilateral else np.zeros(m, bool)), pb.g0 < 0
     for _ in range(PREDICTION_UPDATES):
         idx = np.flatnonzero(act)
         if not idx.size:
@@ -95,13 +103,13 @@ def _iterate(
         h = SLOPE_STEP * (r_t - delta)
         rate = np.zeros(m)
         rate[idx] = (road_distance(road, theta[idx], r_t - delta - h) - rho[idx]) / h  # ∂g0/∂δ on the contact set
-        df, dp = solve_sets(dataclasses.replace(pb, g0=rate, beta=0.0), chi, idx)
+        df, dp = solve_sets(dataclasses.replace(pb, w_lin=zeros, g0=rate, beta=0.0), chi, idx)
         slope = float(weight[idx] @ dp[idx])
         if not slope > 0:
             return None
         step = (load - float(weight[idx] @ p[idx])) / slope
         delta += step
-        if not (0 < delta < limit):
+        if not (touch < delta < limit):
             return None
         f, p = f + step * df, p + step * dp  # exact on the sets at the new δ
         rho = road_distance(road, theta, r_t - delta)
@@ -110,12 +118,16 @@ def _iterate(
         gap = rho - r_t - w + p / k_t
         new_act = np.isfinite(gap) & (p / k_t - gap > 0)
         held = np.array_equal(new_chi, chi) and np.array_equal(new_act, act)
-        # The rotation follows δ once δ settles: while it moves by more, the sets are far from the load's.
-        turn = abs(r_t - delta - radius) > RADIUS_RTOL * radius and (held or abs(step) < SETTLED * delta)
+        # The rotation follows δ once δ settles: while it moves by more, the sets are far from the load's. A
+        # rotation that does not follow δ (none, or a contact's own) leaves the operator as it is.
+        moved = abs(r_t - delta - radius) > RADIUS_RTOL * radius and (held or abs(step) < SETTLED * (delta - touch))
+        turned = rotation_at(delta) if moved else rotation
+        turn = turned != rotation
         if held and not turn:
             return delta, chi, act
         chi, act = new_chi, new_act
         if turn:
-            radius, op = r_t - delta, static_operator(tire, harmonics, m, rotation_at(delta))
-        pb = ContactProblem(op=op, k_t=k_t, w_lin=zeros, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
+            radius, rotation = r_t - delta, turned
+            op = static_operator(tire, harmonics, m, rotation)
+        pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
     return None

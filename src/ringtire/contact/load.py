@@ -7,9 +7,11 @@ build (bisection where a step leaves it), until |F_z − W| <= ``rtol`` W: a few
 bracketing search to a tight tolerance on δ needs tens (the set changes make F_z only piecewise smooth).
 Where the solve also gives the slope dF_z/dδ of its solution (a contact on its sets: linear in δ there), the
 exponent is the local one, p = x F'/F, and near the load the step is Newton's, exact while the sets hold;
-otherwise p comes from the secant of the last two points. It is generic in the force:
-:func:`~ringtire.contact.solve_contact` with ``load=``, the design studies and the rolling resistance (whose
-rotation follows δ) all call it.
+otherwise p comes from the secant of the last two points. A caller that can update the contact sets and δ
+together (:func:`ringtire.contact.carry.predict_deflection`) predicts the first deflection (``predict``): the first
+solve then mostly carries the load, where the steps from a small indentation took three. It is generic in the
+force: :func:`~ringtire.contact.solve_contact` with ``load=``, the design studies and the rig tests through it,
+and the rolling resistance (whose rotation follows δ) all call it.
 """
 
 from __future__ import annotations
@@ -46,14 +48,17 @@ def deflection_for_load(
     guess: float | None = None,
     rtol: float = LOAD_RTOL,
     slope: Callable[[Any], float | None] | None = None,
+    predict: Callable[[float], float | None] | None = None,
 ) -> Any:
     """The result of ``solve(δ)`` whose ``force[1]`` (F_z [N]) carries ``load`` [N].
 
     ``touch`` is the deflection of the first contact [m] (F_z = 0 there), ``limit`` the largest allowed
     (bottoming on the rim) [m], ``scale`` the tread radius [m] for the first step, ``guess`` a first
-    deflection (e.g. a neighbouring load's), ``slope`` gives dF_z/dδ [N/m] of a solution (or None). Only the
-    solution's warnings are issued: a trial far beyond the root may leave the small-displacement range where
-    the solution does not.
+    deflection (e.g. a neighbouring load's), ``slope`` gives dF_z/dδ [N/m] of a solution (or None).
+    ``predict(δ)`` turns the first deflection into a better one, or None to keep it: the contact's sets and δ
+    updated together (:func:`ringtire.contact.carry.predict_deflection`), after which the first solve mostly
+    carries the load. Only the solution's warnings are issued: a trial far beyond the root may leave the
+    small-displacement range where the solution does not.
 
     Raises
     ------
@@ -68,6 +73,9 @@ def deflection_for_load(
     points: list[tuple[float, float, float | None]] = []  # (x, F_z, dF_z/dδ or None)
     x = guess - touch if guess is not None and touch < guess < limit else FIRST_INDENTATION * scale
     x = min(x, 0.5 * hi)
+    predicted = None if predict is None else predict(touch + x)
+    if predicted is not None and touch < predicted < limit:
+        x = predicted - touch
     for _ in range(MAX_LOAD_SOLVES):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")

@@ -21,7 +21,7 @@ force of a unilateral foundation (:mod:`ringtire.engine.foundation`). Two method
   the penetration grows.
 
 Both solve the same discrete problem. A prescribed vertical load is met by a bracketed root search on
-the axle deflection δ.
+the axle deflection δ, whose first deflection the contact sets predict (:mod:`ringtire.contact.carry`).
 
 Notes
 -----
@@ -60,6 +60,7 @@ from ..roads.geometry import road_distance
 from ..solvers.options import CONTACT_METHODS, ContactOptions, checked, harmonics_grid_size
 from ..solvers.results import ContactResult, StaticResult, edge_lever
 from ..solvers.static import check_resolvable, check_solution
+from .carry import predict_deflection
 from .load import deflection_for_load
 
 __all__ = ["ContactResult", "solve_contact", "stiffness_curve", "cleat_pass", "CONTACT_METHODS"]
@@ -306,15 +307,23 @@ def _contact_problem(
             f"deflection = {delta:g} m lifts the tire off the road: the closest road point is {float(np.min(g0)):.4g} m "
             "below the tread (no contact); increase the deflection"
         )
-    c = compliance(tire, n_max, rotation)
-    q_ext = fourier_sum(loads, n_max, edge_lever(tire))
-    w_lin = fourier.synthesize(np.einsum("nj,nj->n", c[:, UR, :], q_ext), m) if loads else np.zeros(m)
+    c, q_ext, w_lin = _linear_part(tire, n_max, m, loads, rotation)
     fnd = tire.foundation
     op = static_operator(tire, n_max, m, rotation)
     pb = ContactProblem(
         op=op, k_t=tire.tread_stiffness, w_lin=w_lin, g0=g0, beta=op.alpha * op.u0, unilateral=fnd.unilateral
     )
     return pb, c, q_ext
+
+
+def _linear_part(
+    tire: Tire, n_max: int, m: int, loads: tuple[Any, ...], rotation: Any
+) -> tuple[NDArray[np.complex128], NDArray[np.complex128], NDArray[np.float64]]:
+    """The ring's compliance, the further loads' harmonics and the radial displacement w_lin they give on the grid."""
+    c = compliance(tire, n_max, rotation)
+    q_ext = fourier_sum(loads, n_max, edge_lever(tire))
+    w_lin = fourier.synthesize(np.einsum("nj,nj->n", c[:, UR, :], q_ext), m) if loads else np.zeros(m)
+    return c, q_ext, w_lin
 
 
 def _solve_in_window(
@@ -447,7 +456,14 @@ def _resolution(g0: np.ndarray, n_max: int) -> str:
 
 
 def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactResult:
-    """δ with F_z(δ) = load (:func:`ringtire.contact.load.deflection_for_load`), each solve warm-started."""
+    """δ with F_z(δ) = load (:func:`ringtire.contact.load.deflection_for_load`), each solve warm-started.
+
+    The search's first deflection is predicted with the contact sets (:func:`ringtire.contact.carry.predict_deflection`:
+    on fixed sets F_z is linear in δ, so the sets and the δ that carries the load are updated together): the
+    contact solve there, from the predicted sets, carries the load within the search's tolerance on a flat road
+    and the search ends with it, where it took three solves from a small indentation. The P-controller's sets
+    are not exact: its search starts as it would without the prediction, as it does where the prediction fails.
+    """
     if not (isinstance(load, (int, float)) and math.isfinite(load) and load > 0):
         raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
     warm: dict[str, Any] = {"rates": True}
@@ -458,11 +474,24 @@ def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactRes
         return solved[-1]
 
     # The lowest deflection with contact: the road's highest point touches the undeformed tread.
-    theta = fourier.grid(harmonics_grid_size(int(kw["harmonics"]), kw.get("grid_points")))
+    n_max, m = int(kw["harmonics"]), harmonics_grid_size(int(kw["harmonics"]), kw.get("grid_points"))
     r_t = tire.outer_radius
-    touch = float(np.min(road_distance(road, theta, r_t) - r_t))  # gap at δ = 0
+    touch = float(np.min(road_distance(road, fourier.grid(m), r_t) - r_t))  # gap at δ = 0
     limit = r_t - _rim_limit(tire, kw.get("rim_radius"))
-    res = deflection_for_load(solve, load, touch=touch, limit=limit, scale=r_t, slope=lambda _res: warm.get("slope"))
+    rotation, loads = kw.get("rotation"), tuple(kw.get("loads", ()))
+
+    def predict(start: float) -> float | None:
+        if kw.get("method", "lcp") != "lcp":
+            return None
+        w_lin = _linear_part(tire, n_max, m, loads, rotation)[2] if loads else None
+        return predict_deflection(
+            tire, road, load, rotation_at=lambda _delta: rotation, harmonics=n_max, grid_points=kw.get("grid_points"),
+            start=start, touch=touch, limit=limit, warm=warm, w_lin=w_lin,
+        )  # fmt: skip
+
+    res = deflection_for_load(
+        solve, load, touch=touch, limit=limit, scale=r_t, slope=lambda _res: warm.get("slope"), predict=predict
+    )
     # Report the whole root search, not only its last (warm-started) contact solve.
     return dataclasses.replace(
         res,
