@@ -33,7 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .contact import solve_contact
 from .contact.carry import predict_deflection
-from .contact.load import FIRST_INDENTATION, deflection_for_load
+from .contact.load import deflection_for_load
 from .exceptions import ConvergenceError, ParameterError
 from .model import harmonics as fourier
 from .model.loss import material_stiffness
@@ -245,24 +245,26 @@ def _load_search(
     Each solve starts from the last one's contact and collapsed sets, through the contact driver's warm-start
     hook ``warm`` (the one its own load search, stiffness_curve and cleat_pass use): it halves a search's time.
     Without a guess, or with a neighbour's sets in ``warm`` (a sweep's), the first deflection is predicted with
-    the sets (:func:`ringtire.contact.carry.predict_deflection`: sets and δ updated together, from the guess or
-    from a small indentation, where a cold start takes the fewest updates: the demo tire's 4 from 0.02 R_t, 7 from
-    the load's δ): the search then mostly ends with its first contact solve, where it took 3 (2-3 in a sweep). A
-    guess without sets is solved at first as it is: a neighbour's δ close enough ends the search there.
+    the sets (the search's ``predict``, :func:`ringtire.contact.carry.predict_deflection`: sets and δ updated
+    together, from the guess or from a small indentation, where a cold start takes the fewest updates: the demo
+    tire's 4 from 0.02 R_t, 7 from the load's δ): the search then mostly ends with its first contact solve, where
+    it took 3 (2-3 in a sweep). A guess without sets is solved at first as it is: a neighbour's δ close enough
+    ends the search there.
     """
     kw = {**kw, "_warm": warm}
     r_t = tire.outer_radius
-    sets = warm.get("chi") is not None
-    if kw["method"] == "lcp" and (guess is None or sets):
-        start = guess if guess is not None and 0 < guess < r_t else FIRST_INDENTATION * r_t
-        predicted = predict_deflection(
+
+    def predict(start: float) -> float | None:
+        return predict_deflection(
             tire, None, load, rotation_at=rotation_at, harmonics=kw["harmonics"], grid_points=kw["grid_points"],
             start=start, limit=r_t, warm=warm,
         )  # fmt: skip
-        guess = guess if predicted is None else predicted
+
+    predicted = kw["method"] == "lcp" and (guess is None or warm.get("chi") is not None)
     return deflection_for_load(
         lambda delta: _steady_contact(tire, delta, rotation_at(delta), kw),
         load, touch=0.0, limit=r_t, scale=r_t, guess=guess, rtol=LOAD_RTOL, slope=lambda _res: warm.get("slope"),
+        predict=predict if predicted else None,
     )  # fmt: skip
 
 
