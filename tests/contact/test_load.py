@@ -5,6 +5,7 @@ from __future__ import annotations
 import warnings
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 from ringtire.contact import solve_contact
@@ -141,3 +142,21 @@ def test_a_predicted_first_deflection_replaces_the_first_trial_and_a_failed_one_
         calls.clear()
         res = deflection_for_load(power_law(2e6, 1.5, 0.003, calls), 1500.0, predict=predict(failed), **kw)
         assert calls == alone and res.force[1] == pytest.approx(1500.0, rel=LOAD_RTOL)
+
+
+def test_a_load_searchs_rates_wait_until_asked_and_are_the_same():
+    """A load search asks the rates of its solves only to step on from them: computed when asked, they are those
+    computed at once (and the next solve starts from them)."""
+    from ringtire.contact.solver import _asked_rates
+
+    case = default_contact_case()
+    at_once: dict = {"rates": True}
+    asked: dict = {"rates": "when asked"}
+    for warm in (at_once, asked):
+        solve_contact(case.tire, case.road, deflection=0.02, harmonics=64, _warm=warm)
+    assert asked["slope"] is None and "asked" in asked
+    assert _asked_rates(asked) == at_once["slope"] and "asked" not in asked
+    for got, want in zip(asked["rate"], at_once["rate"], strict=True):
+        np.testing.assert_array_equal(got, want)
+    nxt = [solve_contact(case.tire, case.road, deflection=0.021, harmonics=64, _warm=w) for w in (at_once, asked)]
+    assert nxt[0].iterations == nxt[1].iterations and nxt[0].force[1] == nxt[1].force[1]

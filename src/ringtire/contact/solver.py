@@ -235,13 +235,26 @@ def _keep_warm(
     height: tuple[float, NDArray[np.float64]], method: str, state: tuple[float, NDArray[np.float64], NDArray[np.float64]],
 ) -> None:  # fmt: skip
     """Keep the solved sets for the next solve of a sweep, and their :func:`_rates` where the sweep asks for them
-    (``warm["rates"]``: a load search, whose steps need the slope; ``height`` is (z0, ρ_road at z0)). A stiffness
-    curve's or cleat pass's next solve starts from the sets as they are: the rates' extra solve cost more there
-    than their prediction saved (the demo tire's 20-point curve: 23 set updates instead of 29, but 18 ms
-    instead of 15)."""
+    (``warm["rates"]``: a load search, whose steps need the slope; ``height`` is (z0, ρ_road at z0)). With
+    ``"when asked"`` the rates wait for :func:`_asked_rates` (the slope's callback or the next solve): a search
+    that ends with this solve (the predicted deflection's) does not pay their extra solve. A stiffness curve's or
+    cleat pass's next solve starts from the sets as they are: the rates' extra solve cost more there than their
+    prediction saved (the demo tire's 20-point curve: 23 set updates instead of 29, but 18 ms instead of 15)."""
     warm.update(chi=chi.copy(), act=act.copy())
-    if warm.get("rates", False):
+    rates = warm.get("rates", False)
+    if rates == "when asked":
+        warm.update(slope=None, rate=None, asked=(pb, warm["chi"], warm["act"], road, height, method, state))
+    elif rates:
         warm.update(_rates(pb, chi, act, road, height, method, state))
+
+
+def _asked_rates(warm: dict[str, Any]) -> float | None:
+    """The slope dF_z/dδ [N/m] of the last solve kept in ``warm``, its :func:`_rates` computed now where they
+    were left for when asked (and kept: the next solve's start uses them)."""
+    asked = warm.pop("asked", None)
+    if asked is not None:
+        warm.update(_rates(*asked))
+    return warm.get("slope")
 
 
 def _rates(
@@ -272,6 +285,7 @@ def _start_sets(pb: ContactProblem, warm: dict[str, Any], delta: float) -> tuple
     this δ along its rate when it has one (f, P extrapolated on its sets, the sets read off the predicted w and
     gap), else those of w_lin and of the undeformed ring's overlap."""
     m = pb.m
+    _asked_rates(warm)
     chi, act, rate = warm.get("chi"), warm.get("act"), warm.get("rate")
     if chi is None or chi.size != m or act is None:
         chi = pb.op.reduced(pb.w_lin) if pb.unilateral else np.zeros(m, bool)
@@ -466,7 +480,7 @@ def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactRes
     """
     if not (isinstance(load, (int, float)) and math.isfinite(load) and load > 0):
         raise ParameterError(f"load = {load!r} N: must be a finite vertical load > 0")
-    warm: dict[str, Any] = {"rates": True}
+    warm: dict[str, Any] = {"rates": "when asked"}  # the search's next steps need them, its last solve does not
     solved: list[ContactResult] = []
 
     def solve(delta: float) -> ContactResult:
@@ -490,7 +504,7 @@ def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactRes
         )  # fmt: skip
 
     res = deflection_for_load(
-        solve, load, touch=touch, limit=limit, scale=r_t, slope=lambda _res: warm.get("slope"), predict=predict
+        solve, load, touch=touch, limit=limit, scale=r_t, slope=lambda _res: _asked_rates(warm), predict=predict
     )
     # Report the whole root search, not only its last (warm-started) contact solve.
     return dataclasses.replace(
