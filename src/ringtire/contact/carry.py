@@ -34,7 +34,7 @@ from ..engine.threads import single_threaded
 from ..exceptions import RingtireError
 from ..model import harmonics as fourier
 from ..params import Tire
-from ..roads.geometry import road_distance
+from ..roads.geometry import is_plane, road_distance
 from ..solvers.options import harmonics_grid_size
 
 __all__ = ["predict_deflection", "PREDICTION_UPDATES", "RADIUS_RTOL"]
@@ -90,7 +90,8 @@ def _iterate(
     (delta, touch, limit), zeros = map(float, bounds), np.zeros(m)
     radius, rotation = r_t - delta, rotation_at(delta)  # the operator's rotation and the rolling radius it is at
     op = static_operator(tire, harmonics, m, rotation)
-    rho = road_distance(road, theta, r_t - delta)
+    distance, distance_rate = _road_of(road, theta)
+    rho = distance(r_t - delta)
     pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
     chi, act = warm.get("chi"), warm.get("act")
     if chi is None or chi.size != m or act is None or act.size != m:
@@ -100,9 +101,8 @@ def _iterate(
         if not idx.size:
             return None
         f, p = solve_sets(pb, chi, idx)
-        h = SLOPE_STEP * (r_t - delta)
         rate = np.zeros(m)
-        rate[idx] = (road_distance(road, theta[idx], r_t - delta - h) - rho[idx]) / h  # ∂g0/∂δ on the contact set
+        rate[idx] = distance_rate(r_t - delta, idx, rho)  # ∂g0/∂δ on the contact set
         df, dp = solve_sets(dataclasses.replace(pb, w_lin=zeros, g0=rate, beta=0.0), chi, idx)
         slope = float(weight[idx] @ dp[idx])
         if not slope > 0:
@@ -112,7 +112,7 @@ def _iterate(
         if not (touch < delta < limit):
             return None
         f, p = f + step * df, p + step * dp  # exact on the sets at the new δ
-        rho = road_distance(road, theta, r_t - delta)
+        rho = distance(r_t - delta)
         w = contact_state(pb, f, p)
         new_chi = pb.op.reduced(w) if unilateral else chi
         gap = rho - r_t - w + p / k_t
@@ -131,3 +131,19 @@ def _iterate(
             op = static_operator(tire, harmonics, m, rotation)
         pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
     return None
+
+
+def _road_of(road: Any, theta: NDArray[np.float64]) -> tuple[Callable[..., Any], Callable[..., Any]]:
+    """(ρ_road on the grid at the road height z0, and ∂ρ/∂δ = −∂ρ/∂z0 on grid points ``idx`` given ρ there): for
+    the road plane in closed form (ρ = z0 / cos θ, its rate −1/cos θ, no road call per update), else by the road
+    and a difference of :data:`SLOPE_STEP` · z0 (the slope of the road's piece)."""
+    if is_plane(road):
+        c = np.cos(theta)
+        secant = np.where(c > 0, 1 / np.where(c > 0, c, 1.0), np.inf)  # inf where the ray misses the road
+        return (lambda z0: z0 * secant), (lambda _z0, idx, _rho: -secant[idx])
+
+    def rate(z0: float, idx: NDArray[np.intp], rho: NDArray[np.float64]) -> NDArray[np.float64]:
+        h = SLOPE_STEP * z0
+        return (road_distance(road, theta[idx], z0 - h) - rho[idx]) / h
+
+    return (lambda z0: road_distance(road, theta, z0)), rate
