@@ -66,7 +66,7 @@ def cmd_explore(args: argparse.Namespace) -> int:
 
     views = views_ahead(args.case_file)
     try:
-        from ..explore.app import serve
+        from ..explore.serving import serve
     except ImportError as err:
         raise ImportError(f'ringtire explore needs Panel: pip install "ringtire[app]" ({err})') from None
     shown = f"[{args.host}]" if ":" in args.host else args.host

@@ -1,6 +1,7 @@
 """The explorer's page (Panel on Bokeh): inputs bound to a :class:`~ringtire.explore.session.Session`, and its views.
 
-The only module of ringtire that imports Panel and Bokeh (the optional extra ``app``). Every input is a text
+With :mod:`~ringtire.explore.figures`, :mod:`~ringtire.explore.widgets` and :mod:`~ringtire.explore.serving`, the
+only modules of ringtire that import Panel and Bokeh (the optional extra ``app``). Every input is a text
 box (a number in SI units or a string with a unit, read by the case reader) with a slider under it, or a
 selection; a refused value shows the library's message under the input and the views keep the last good
 design. The fast views are redrawn in the change's callback by replacing the data of their sources; the
@@ -12,11 +13,7 @@ from __future__ import annotations
 
 import html
 import math
-import threading
 import time
-from collections.abc import Callable
-from concurrent.futures import Future
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -24,32 +21,18 @@ import panel as pn
 from bokeh.models import Button, Select, Slider, TextInput
 from bokeh.models import Column as BkColumn
 from bokeh.models import Row as BkRow
-from bokeh.settings import settings as bokeh_settings
 from panel.models import HTML as HTMLModel
-from tornado.ioloop import IOLoop
 
 from .design import Input
 from .figures import COLORS, GREY, Figures
 from .session import Session
-from .startup import warm_up
 from .views import NUMBERS, ContactView, RollingView
 from .widgets import TextBox, UploadBox, download_button
 
-__all__ = ["Page", "Spares", "serve", "css_class"]
+__all__ = ["Page", "css_class", "TITLE"]
 
 #: Delay between a redraw and the start of the slow views' background run [ms].
 SLOW_DELAY_MS = 150
-#: Delay between a page's first drawing in the browser and the building of the next spare page [s] (it shares
-#: Python's lock with the server: not while the page's first views and changes come), and the longest wait for
-#: that drawing.
-REFILL_DELAY_S = 1.5
-REFILL_LATEST_S = 8.0
-#: Delay between a page's filling and the start of the server's warm-up (:func:`~ringtire.explore.startup.warm_up`,
-#: once per server) [s]: the browser then has BokehJS and the page's document, and builds and draws it for ~1 s,
-#: a time in which the server has nothing else to do.
-WARM_UP_DELAY_S = 0.6
-#: How often a page's request looks whether its page is built [ms].
-FILL_POLL_MS = 20
 TITLE = "ringtire explore"
 #: Display units of the key numbers: name -> (factor from SI, unit shown).
 SHOWN = {"contact_length": (1e3, "mm"), "deflection": (1e3, "mm"), "peak_pressure": (1e-3, "kPa"),
@@ -401,90 +384,3 @@ class Page:
         source = html.escape(self.session.design.source)
         title = HTMLModel(text=html.escape(f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>"))
         return BkColumn(children=[title, self.notice.model, bar, BkRow(children=[self.controls, views])])
-
-
-class Spares:
-    """Pages built ahead of their requests, each in a background thread (its models belong to no document yet, so
-    no other thread sees them): building the ~300 Bokeh models and the first design's numbers into them takes
-    0.3-0.5 s, in which the server would answer nothing, not even the browser's requests for BokehJS. The first
-    is started with the server (``first()`` before it: the first views, see :func:`serve`); the next a while
-    after the page just handed out is drawn, so that the page's first changes are not held up by it."""
-
-    def __init__(self, case_path: str | Path | None, first: Callable[[], None] = lambda: None) -> None:
-        self.case_path = case_path
-        self.spare: Future | None = None
-        self.refill(first)
-
-    def build(self, before: Callable[[], None] = lambda: None) -> Page:
-        before()
-        return Page(Session(self.case_path))
-
-    def refill(self, before: Callable[[], None] = lambda: None) -> None:
-        if self.spare is None:
-            self.spare = Future()
-            threading.Thread(
-                target=self._build_into, args=(self.spare, before), name="ringtire-page", daemon=True
-            ).start()
-
-    def _build_into(self, future: Future, before: Callable[[], None]) -> None:
-        try:
-            future.set_result(self.build(before))
-        except BaseException as err:  # the request that takes it raises it
-            future.set_exception(err)
-
-    def page(self) -> None:
-        """A new session's page (one per browser tab), into Panel's current document: an empty root at once, for
-        the answer to the browser's request, and the spare page in it on a later tick of the server, once built
-        (attaching ~300 models to the document takes 0.05-0.1 s, and Panel's look for stylesheets among them at
-        the answer as much again), while the browser loads BokehJS; the browser then asks for the document and
-        mostly gets it whole."""
-        doc = pn.state.curdoc
-        self.refill()
-        built, self.spare = self.spare, None
-        doc.title = TITLE
-        root = BkColumn(children=[])
-        doc.add_root(root)
-        if doc.session_context is None:
-            page = built.result()
-            root.children = [page.attach(None)]
-            page.start_rolling()
-            return
-
-        def fill() -> None:
-            if not built.done():
-                doc.add_timeout_callback(fill, FILL_POLL_MS)
-                return
-            page = built.result()
-            # A closed tab does not hold the server until its background step ends (up to seconds).
-            doc.on_session_destroyed(lambda _ctx: page.session.close(wait=False))
-            root.children = [page.attach(doc)]
-            loop.call_later(WARM_UP_DELAY_S, lambda: warm_up(page.session.design))
-            pages.append(page)
-
-        def drawn() -> None:  # the page is in the browser: its slow views have a page to go to
-            if pages:
-                pages[0].start_rolling()
-            loop.call_later(REFILL_DELAY_S, self.refill)
-
-        loop, pages = IOLoop.current(), []
-        doc.add_next_tick_callback(fill)
-        pn.state.onload(drawn)
-        loop.call_later(REFILL_LATEST_S, self.refill)  # a page that never loads
-
-
-def serve(
-    case_path: str | Path | None, *, host: str, port: int, show: bool, views: Callable[[], None] = lambda: None
-) -> None:
-    """Serve the page until interrupted (Ctrl-C); ``views()`` first, the first views computed ahead
-    (:func:`~ringtire.explore.startup.views_ahead`)."""
-    pn.extension(notifications=False)
-    # Bokeh checks every model of a new page for mistakes of the page's author (0.1-0.2 s a page): the page's
-    # models are the same on every page, and the browser tests draw them.
-    bokeh_settings.perform_document_validation.set_value(False)
-    # The first page is built while the server starts, after the first design's views, which are computed
-    # meanwhile in a second process (ringtire.explore.startup).
-    spares = Spares(case_path, first=views)
-    pn.serve(
-        {"/": spares.page}, address=host, port=port, show=show, title=TITLE,
-        websocket_origin=[f"{host}:{port}", f"localhost:{port}", f"127.0.0.1:{port}"], print_url=False,
-    )  # fmt: skip
