@@ -5,9 +5,9 @@ Run:  python benchmarks/bench_explore.py [--moves 8] [--port 5199]
 Starts ``ringtire explore --no-browser`` and drives Debian's Chromium (``/usr/bin/chromium``) with Playwright,
 as the browser tests do (``pip install -e ".[app,test]"``; no browser download). It prints
 
-* the time from the command to the first page showing its numbers (the server's start included), and from a
-  new page's request to its numbers: target 5 s from the command, here < 2.5 s (the figure must hold on a
-  machine up to 2x slower);
+* the time from the command to the first page showing its numbers (the vertical stiffness there as a number;
+  the server's start included), and from a new page's request to its numbers: target 5 s from the command,
+  here < 2.5 s (the figure must hold on a machine up to 2x slower);
 * the redraw after ``--moves`` releases of the K_r slider, 2.5 s apart (the background views of the last
   change done): timers in the page, from the mouse release to the new vertical stiffness on the page and to
   the redrawn force-deflection line (the last fast view the server sends), each followed by one painted
@@ -42,6 +42,10 @@ WAIT_MS = 20_000
 TIMER = (Path(__file__).resolve().parents[1] / "tests" / "explore" / "redraw_timer.js").read_text(encoding="utf-8")
 
 
+#: In the page: [s to the HTML's last byte, s to the end of the load event (every script evaluated)].
+NAVIGATION = "() => { const n = performance.getEntriesByType('navigation')[0]; return [n.responseEnd / 1e3, n.loadEventEnd / 1e3]; }"
+
+
 def verdict(ok: bool) -> str:
     return "PASS" if ok else "FAIL"
 
@@ -63,11 +67,26 @@ def wait_listening(port: int) -> None:
 
 
 def open_page(browser, url: str):
+    """A new page, once it shows its first number (the element there and holding a number, not a placeholder)."""
     ctx = browser.new_context(viewport={"width": 1500, "height": 1150})
     page = ctx.new_page()
     page.goto(url)
-    page.wait_for_selector("#rt-num-vertical_stiffness", timeout=WAIT_MS)
+    number = page.locator("#rt-num-vertical_stiffness")
+    number.wait_for(timeout=WAIT_MS)
+    deadline = time.perf_counter() + WAIT_MS / 1e3
+    while not _is_number(number.inner_text()):
+        if time.perf_counter() > deadline:
+            raise RuntimeError("the page shows no vertical stiffness")
+        page.wait_for_timeout(5)
     return ctx, page
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 def slider_move(page, step_px: int) -> tuple[float, float]:
@@ -102,6 +121,7 @@ def main() -> None:
             t = time.perf_counter()
             ctx, page = open_page(browser, url)
             again = time.perf_counter() - t
+            html_s, scripts_s = page.evaluate(NAVIGATION)
             page.wait_for_selector(".rt-foundation-k-r-slider .noUi-handle", timeout=WAIT_MS)
             page.wait_for_timeout(3000)  # the page's background views done
             times = []
@@ -117,7 +137,8 @@ def main() -> None:
     print(f"server listening {t_listen - t_cmd:.2f} s after the command")
     print(f"first page ready {first:.2f} s after the command          (target {READY_TARGET_S:g} s here) "
           f"{verdict(first < READY_TARGET_S)}")  # fmt: skip
-    print(f"a new page ready {again:.2f} s after its request")
+    print(f"a new page ready {again:.2f} s after its request (its HTML after {html_s:.2f} s, its scripts loaded "
+          f"and evaluated after {scripts_s:.2f} s; the rest: the document pulled, built and drawn)")  # fmt: skip
     print(f"redraw after a K_r slider move, median of {args.moves}: new number {statistics.median(numbers):.0f} ms "
           f"(range {min(numbers):.0f}-{max(numbers):.0f})")  # fmt: skip
     med = statistics.median(every)
