@@ -131,16 +131,20 @@ class Spares:
             # A closed tab does not hold the server until its background step ends (up to seconds).
             doc.on_session_destroyed(lambda _ctx: page.session.close(wait=False))
             root.children = [page.attach(doc)]
-            FirstPull(doc)
             loop.call_later(WARM_UP_DELAY_S, lambda: warm_up(page.session.design))
             pages.append(page)
+            if drawn_already:  # the browser drew the empty page: the page came to it as a change
+                page.start_rolling()
+            else:
+                FirstPull(doc)
 
         def drawn() -> None:  # the page is in the browser: its slow views have a page to go to
+            drawn_already.append(True)
             if pages:
                 pages[0].start_rolling()
             loop.call_later(REFILL_DELAY_S, self.refill)
 
-        loop, pages = IOLoop.current(), []
+        loop, pages, drawn_already = IOLoop.current(), [], []
         doc.add_next_tick_callback(fill)
         pn.state.onload(drawn)
         loop.call_later(REFILL_LATEST_S, self.refill)  # a page that never loads
