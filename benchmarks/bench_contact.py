@@ -3,6 +3,7 @@
 Run:  python benchmarks/bench_contact.py [--repeat 50] [--no-fe]
 
 * flat-road contact at 20 mm on the collapsible foundation, N = 64: target < 5 ms median;
+* the same at a load of 2000 N, a new design each call (a design study's contact: no cache reused);
 * a 20-point vertical stiffness curve (5..25 mm, warm-started): target < 50 ms;
 * a 200-position quasi-static pass over a 10 mm × 20 mm rectangular cleat at 20 mm: target < 1 s;
 * the thesis's P-controller against the default complementarity solver, same case, same run;
@@ -47,6 +48,21 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"flat 20 mm, N=64: linear {t_lin * 1e3:.2f} ms, collapsible {t_col * 1e3:.2f} ms "
         f"({res.iterations} set updates, F_z = {res.force[1]:.1f} N) -> target < 5 ms {verdict(t_col < 5e-3)}"
+    )
+
+    # A design study's contact: a new tire each call (K_r moved by 1e-9), so no operator or factorisation is reused.
+    designs = iter(range(1, 10**9))
+
+    def new_design() -> rt.Tire:
+        return rt.Tire(ring=RING, foundation=rt.Foundation(k_r=1.0e5 * (1 + 1e-9 * next(designs)), kind="collapsible"),
+                       tread=TREAD)  # fmt: skip
+
+    t_load = median_time(lambda: solve_contact(new_design(), load=2000.0, harmonics=64), args.repeat)
+    at_load = solve_contact(new_design(), load=2000.0, harmonics=64)
+    print(
+        f"flat at 2000 N, N=64, a new design each call: {t_load * 1e3:.2f} ms "
+        f"({at_load.timings['contact_solves']:.0f} contact solve(s) in its load search, "
+        f"|dF_z|/F_z = {abs(at_load.force[1] - 2000.0) / 2000.0:.1e})"
     )
 
     deflections = np.linspace(0.005, 0.025, 20)
