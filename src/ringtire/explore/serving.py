@@ -29,10 +29,10 @@ from .startup import warm_up
 __all__ = ["Spares", "FirstPull", "serve"]
 
 #: Delay between a page's first drawing in the browser and the building of the next spare page [s] (it shares
-#: Python's lock with the server: not while the page's first views and changes come), and the longest wait for
-#: that drawing.
-REFILL_DELAY_S = 1.5
-REFILL_LATEST_S = 8.0
+#: Python's lock with the server for 0.3-0.5 s: not while the page's slow views and first changes come; a
+#: change typed 1-2 s after the drawing waited 0.5 s for it), and the longest wait for that drawing.
+REFILL_DELAY_S = 5.0
+REFILL_LATEST_S = 10.0
 #: Delay between a page's filling and the start of the server's warm-up (:func:`~ringtire.explore.startup.warm_up`,
 #: once per server) [s]: the browser then has BokehJS and the page's document, and builds and draws it for ~1 s,
 #: a time in which the server has nothing else to do.
