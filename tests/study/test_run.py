@@ -210,3 +210,20 @@ def test_a_killed_worker_resumed_equals_uninterrupted(tmp_path, monkeypatch, cap
     resumed = xr.load_dataset(tmp_path / "r.nc")
     whole.attrs.pop("wall_time_s"), resumed.attrs.pop("wall_time_s")
     assert resumed.identical(whole)
+
+
+def test_a_small_study_is_cut_for_every_core_the_same_way_on_any_workers(static_run):
+    """The default batch size depends on the study's size only: a 200-design study makes MIN_BATCHES batches (it
+    was one, run by one worker), and its Dataset is that of any other cut up to the stacked solves' round-off
+    (SAME; for one cut, every way of running it gives the same Dataset bit for bit: test_cluster, the resume tests)."""
+    from ringtire.study import runner
+
+    study, ds, _ = static_run
+    size = runner.default_batch_size(study.size)
+    assert len(runner.batches_of(study.size, size)) == runner.MIN_BATCHES
+    assert runner.default_batch_size(10_000) == runner.BATCH_SIZE
+    assert runner.default_batch_size(3) == runner.MIN_BATCH
+    default = run(study, workers=1)
+    assert default.attrs["fingerprint"] == ds.attrs["fingerprint"]
+    xr.testing.assert_allclose(default, ds, rtol=SAME, atol=0)
+    assert (default["status"] == ds["status"]).all()

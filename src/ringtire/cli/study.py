@@ -26,7 +26,14 @@ def _check_folder(option: str, path: Path | None) -> None:
     arg("--zarr", type=output_file, metavar="RESULTS.zarr", help="also write them as a Zarr store"),
     arg("--workers", type=int, metavar="N", check=Range(low=1), help="local worker processes (default: all cores)"),
     arg("--scheduler", metavar="ADDR", help="run the batches on the Dask scheduler at ADDR (tcp://host:8786)"),
-    arg("--batch-size", type=int, default=None, metavar="K", check=Range(low=1), help="designs per task (default 200)"),
+    arg(
+        "--batch-size",
+        type=int,
+        default=None,
+        metavar="K",
+        check=Range(low=1),
+        help="designs per task (default <= 200)",
+    ),
     arg("--resume", action="store_true", help="keep the finished batches of an interrupted run of this study"),
     arg("--force", action="store_true", help="overwrite existing results (and start an unfinished run over)"),
     arg("--sensitivity", choices=SENSITIVITY_METHODS, help="sample for and estimate Sobol' indices or Morris effects"),
@@ -37,7 +44,7 @@ def _check_folder(option: str, path: Path | None) -> None:
 )
 def cmd_study(args: argparse.Namespace) -> int:
     """Run the study; print its summary; say what was written."""
-    from ..study import BATCH_SIZE, read_study, run, summary_lines
+    from ..study import read_study, run, summary_lines
 
     for option in ("out", "zarr", "plot", "plot_sensitivity", "plot_pareto"):
         _check_folder(f"--{option.replace('_', '-')}", getattr(args, option))
@@ -54,7 +61,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         zarr=args.zarr,
         workers=args.workers,
         scheduler=args.scheduler,
-        batch_size=args.batch_size or BATCH_SIZE,
+        batch_size=args.batch_size,
         resume=args.resume,
         force=args.force,
         progress=args.progress,

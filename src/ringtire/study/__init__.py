@@ -15,7 +15,7 @@ resumable run (:mod:`~ringtire.study.store`), the Dataset (:mod:`~ringtire.study
 from __future__ import annotations
 
 from .outputs import OUTPUTS, Output
-from .runner import BATCH_SIZE, run, summary_lines
+from .runner import BATCH_SIZE, default_batch_size, run, summary_lines
 from .sampling import design_values
 from .spec import Axis, Study, parse_study, read_study
 
@@ -28,6 +28,7 @@ __all__ = [
     "OUTPUTS",
     "Output",
     "BATCH_SIZE",
+    "default_batch_size",
     "design_values",
     "summary_lines",
 ]

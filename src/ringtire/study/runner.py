@@ -35,17 +35,39 @@ from .sensitivity import analyze, sensitivity_study
 from .spec import Study, read_study
 from .store import PartStore
 
-__all__ = ["run", "batches_of", "BATCH_SIZE", "SCHEDULER_TIMEOUT", "connect", "summary_lines", "WorkerLost"]
+__all__ = [
+    "run",
+    "batches_of",
+    "default_batch_size",
+    "BATCH_SIZE",
+    "MIN_BATCHES",
+    "MIN_BATCH",
+    "SCHEDULER_TIMEOUT",
+    "connect",
+    "summary_lines",
+    "WorkerLost",
+]
 
 
 class WorkerLost(RingtireError):
     """A worker process died (killed, out of memory) with batches unfinished; the finished ones are kept."""
 
 
-#: Designs per batch (a task): a few hundred designs take 0.1-10 s, against ~1 ms of scheduling per task.
+#: Designs per batch (a task) at most: a few hundred designs take 0.1-10 s, against ~1 ms of scheduling per task.
 BATCH_SIZE = 200
+#: A study is cut into at least MIN_BATCHES batches where it has MIN_BATCH designs a batch for them: a
+#: 200-design study was one batch, so one worker ran it while the other cores idled (its contact outputs,
+#: ~3 ms a design, took 0.7 s on one core of two). The default depends on the study's size alone, so that a
+#: resumed run cuts it the same way on any number of workers.
+MIN_BATCHES, MIN_BATCH = 16, 8
 #: Seconds to wait for a Dask scheduler to answer.
 SCHEDULER_TIMEOUT = 10.0
+
+
+def default_batch_size(size: int) -> int:
+    """Designs per batch of a study of ``size`` designs by default: BATCH_SIZE, or fewer (MIN_BATCH at least) so
+    that the study makes MIN_BATCHES batches for the cores to share."""
+    return max(MIN_BATCH, min(BATCH_SIZE, math.ceil(size / MIN_BATCHES)))
 
 
 def batches_of(size: int, batch_size: int) -> list[np.ndarray]:
@@ -138,7 +160,7 @@ def run(
     workers: int | None = None,
     client: Any = None,
     scheduler: str | None = None,
-    batch_size: int = BATCH_SIZE,
+    batch_size: int | None = None,
     resume: bool = False,
     force: bool = False,
     progress: bool | None = None,
@@ -157,7 +179,7 @@ def run(
     client, scheduler
         A :class:`dask.distributed.Client`, or the address of a scheduler to connect to.
     batch_size
-        Designs per task.
+        Designs per task; default :func:`default_batch_size` of the study's size (BATCH_SIZE for large studies).
     resume
         Keep the batches already in ``OUT.parts/`` (of the same study) and compute only the others.
     progress
@@ -177,6 +199,8 @@ def run(
         study = read_study(study)
     if sensitivity is not None:
         study = sensitivity_study(study, sensitivity)
+    if batch_size is None:
+        batch_size = default_batch_size(study.size)
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise ParameterError(f"batch_size = {batch_size!r}: must be an integer >= 1")
     for path in (out, zarr):
