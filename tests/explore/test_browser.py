@@ -222,7 +222,11 @@ def test_case_file_and_results_download_and_upload(page, tmp_path):
     _wait_change(page, "vertical_stiffness", old)
     res = solve_contact(other.case.tire, other.case.road, **other.case.contact_kwargs())
     assert _number(page, "vertical_stiffness") == pytest.approx(res.force[1] / res.deflection, rel=SHOWN)
-    assert float(page.locator(".rt-ring-radius input").first.input_value()) == 0.35
+    # The inputs show the uploaded design too: they come in the same patch as the numbers, but the browser may
+    # paint the number before it has replaced a text box's value (seen once in CI, 0.3 still shown): wait for it.
+    radius = page.locator(".rt-ring-radius input").first
+    _until(page, lambda: radius.input_value() == "0.35")
+    assert float(radius.input_value()) == 0.35
 
 
 def test_an_uploaded_ply_layup_gets_inputs_per_ply(page):
