@@ -202,15 +202,14 @@ class GridOperator:
         singular exactly when S is: refused with a pivot below 1e-13 of its column's largest entry or of |1/t̂|
         (B⁻¹ scales the columns of Q = (I − G B) B⁻¹). A slope spectrum with a zero (α = 0, no radial springs)
         has no B⁻¹: the set is factorised on its points. The data are (LU of Q, pivots, the set, F)."""
-        kind, mixing = self._slope_blocks()
-        inverse = None if kind == "root" else self._mixing("inverse")
-        if kind != "root" and inverse is None:
+        root = self._slope_root()
+        inverse = None if root is not None else self._mixing("inverse")
+        if root is None and inverse is None:
             return self._dense_factor(idx)
         indicator = np.zeros(self.m)
         indicator[idx] = 1.0
         g = self.gram(indicator)
-        if kind == "root":  # symmetric: B = diag(t_r) > 0, ``mixing`` its square root
-            root = mixing
+        if root is not None:  # symmetric: B = diag(t_r) > 0, ``root`` its square root
             inner = np.negative(root[:, None] * g * root[None, :])
             inner.flat[:: inner.shape[0] + 1] += 1.0
             c, info = dpotrf(inner, lower=True, overwrite_a=True, clean=False)
@@ -227,31 +226,27 @@ class GridOperator:
             return None
         return ("fourier-lu", (lu, piv, idx, self.fourier_columns()))
 
-    def _slope_blocks(self) -> tuple[str, Any]:
-        """B of :meth:`_fourier_factor`, cached: ("root", √t_r) when B = diag(t_r) with t_r > 0 (symmetric), else
-        ("mix", (t_r, ∓t_i, partner)) per column, X B = X t_r + X[:, partner] (∓t_i) (:func:`_mix_columns`; the
-        partner is the other column of the same harmonic)."""
-        if "_blocks" not in self.__dict__:
+    def _slope_root(self) -> NDArray[np.float64] | None:
+        """√t_r when B of :meth:`_fourier_factor` is diag(t_r) with t_r > 0 (symmetric), else None (its inverse's
+        blocks are :meth:`_mixing`'s); cached."""
+        if "_root" not in self.__dict__:
             t = (self.slope_spectrum * self.transfer)[self.columns()[0]]
-            if self.symmetric and np.all(t.real > 0):
-                self._blocks = ("root", np.sqrt(t.real))
-            else:
-                self._blocks = ("mix", self._mixing("slope"))
-        return self._blocks
+            self._root = np.sqrt(t.real) if self.symmetric and np.all(t.real > 0) else None
+        return self._root
 
     def _mixing(self, kind: str) -> tuple[NDArray[Any], ...] | None:
         """(t_r, ∓t_i, partner) of a block-diagonal matrix on the Fourier columns, cached: per harmonic the blocks
-        of t = (α + iγn) T_n (``"slope"``: B of Ĥ = F B Fᵀ), of 1/t (``"inverse"``: B⁻¹) or of 1/(α + iγn)
-        (``"inverse slope"``: B⁻¹ times the blocks of H); None for an inverse of a zero."""
+        of 1/t, t = (α + iγn) T_n (``"inverse"``: B⁻¹ of Ĥ = F B Fᵀ) or of 1/(α + iγn) (``"inverse slope"``: B⁻¹
+        times the blocks of H); None for an inverse of a zero. X D = X t_r + X[:, partner] (∓t_i) (:func:`_mix_columns`;
+        the partner is the other column of the same harmonic)."""
         if kind not in self._mixings:
             harm, is_sin, _ = self.columns()
             s = self.slope_spectrum[harm]
             t = s * self.transfer[harm]
-            if kind != "slope" and not np.all(s):
+            if not np.all(s):
                 self._mixings[kind] = None
                 return None
-            if kind != "slope":
-                t = 1 / t if kind == "inverse" else 1 / s
+            t = 1 / t if kind == "inverse" else 1 / s
             partner = np.arange(harm.size) + np.where(is_sin, -1, 1) * (harm > 0)
             self._mixings[kind] = (t.real.copy(), np.where(is_sin, t.imag, -t.imag) * (harm > 0), partner)
         return self._mixings[kind]
@@ -338,7 +333,7 @@ def _regular(lu: NDArray[np.float64], info: int) -> bool:
 
 
 def _mix_columns(x: NDArray[np.float64], mixing: tuple[NDArray[np.float64], ...]) -> NDArray[np.float64]:
-    """X B for the block-diagonal B of :meth:`GridOperator._slope_blocks` (columns of X on the Fourier columns)."""
+    """X D for a block-diagonal D of :meth:`GridOperator._mixing` (columns of X on the Fourier columns)."""
     real, cross, partner = mixing
     return x * real + x[..., partner] * cross
 
