@@ -37,7 +37,7 @@ from ..params import Tire
 from ..roads.geometry import is_plane, road_distance
 from ..solvers.options import harmonics_grid_size
 
-__all__ = ["predict_deflection", "PREDICTION_UPDATES", "RADIUS_RTOL"]
+__all__ = ["predict_deflection", "gap_rate", "sets_rate", "PREDICTION_UPDATES", "RADIUS_RTOL", "SLOPE_STEP"]
 
 #: Set updates of a prediction at most (the demo tire's take 4 from a cold start, 1-2 from a neighbour's sets).
 PREDICTION_UPDATES = 12
@@ -47,7 +47,8 @@ PREDICTION_UPDATES = 12
 RADIUS_RTOL = 1e-3
 #: Relative step of δ below which δ has settled and the rotating operator follows it (where R_t − δ has moved).
 SETTLED = 0.1
-#: Step of the road height, relative to it, by which the road's gap is differentiated in δ (exact on a flat road).
+#: Step of the road height, relative to it, by which the road's gap is differentiated in δ off the road plane
+#: (:func:`gap_rate`; the plane's rate is exact).
 SLOPE_STEP = 1e-7
 
 
@@ -85,12 +86,11 @@ def _iterate(
     """The joint iteration of :func:`predict_deflection` from ``bounds`` = (start, touch, limit): (δ, collapsed set,
     contact set) or None."""
     theta = fourier.grid(m)
-    weight = 2 * np.pi / m * fourier.grid_trig(m)[1]  # F_z = ∫ P cos θ dθ, as ContactResult.force
     r_t, k_t, unilateral = tire.outer_radius, tire.tread_stiffness, tire.foundation.unilateral
-    (delta, touch, limit), zeros = map(float, bounds), np.zeros(m)
+    delta, touch, limit = map(float, bounds)
     radius, rotation = r_t - delta, rotation_at(delta)  # the operator's rotation and the rolling radius it is at
     op = static_operator(tire, harmonics, m, rotation)
-    distance, distance_rate = _road_of(road, theta)
+    distance = _distance_of(road, theta)
     rho = distance(r_t - delta)
     pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
     chi, act = warm.get("chi"), warm.get("act")
@@ -101,13 +101,10 @@ def _iterate(
         if not idx.size:
             return None
         f, p = solve_sets(pb, chi, idx)
-        rate = np.zeros(m)
-        rate[idx] = distance_rate(r_t - delta, idx, rho)  # ∂g0/∂δ on the contact set
-        df, dp = solve_sets(dataclasses.replace(pb, w_lin=zeros, g0=rate, beta=0.0), chi, idx)
-        slope = float(weight[idx] @ dp[idx])
+        df, dp, slope = sets_rate(pb, chi, idx, gap_rate(road, theta[idx], r_t - delta, rho[idx]))
         if not slope > 0:
             return None
-        step = (load - float(weight[idx] @ p[idx])) / slope
+        step = (load - _vertical_force(p, idx, m)) / slope
         delta += step
         if not (touch < delta < limit):
             return None
@@ -133,17 +130,38 @@ def _iterate(
     return None
 
 
-def _road_of(road: Any, theta: NDArray[np.float64]) -> tuple[Callable[..., Any], Callable[..., Any]]:
-    """(ρ_road on the grid at the road height z0, and ∂ρ/∂δ = −∂ρ/∂z0 on grid points ``idx`` given ρ there): for
-    the road plane in closed form (ρ = z0 / cos θ, its rate −1/cos θ, no road call per update), else by the road
-    and a difference of :data:`SLOPE_STEP` · z0 (the slope of the road's piece)."""
+def sets_rate(
+    pb: ContactProblem, chi: NDArray[np.bool_], idx: NDArray[np.intp], rate: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
+    """(∂f/∂δ, ∂P/∂δ, dF_z/dδ [N/m]) of the contact on fixed sets (collapsed ``chi``, contact points ``idx``) whose
+    gap changes by ``rate`` = ∂g0/∂δ on ``idx`` (:func:`gap_rate`): the equations are linear in δ there, so one
+    more solve with the sets' cached factorisation (the prediction's steps and a solved contact's rates)."""
+    g0 = np.zeros(pb.m)
+    g0[idx] = rate
+    df, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
+    return df, dp, _vertical_force(dp, idx, pb.m)
+
+
+def gap_rate(road: Any, theta: NDArray[np.float64], z0: float, rho: NDArray[np.float64]) -> NDArray[np.float64]:
+    """∂g0/∂δ = −∂ρ_road/∂z0 at the angles ``theta`` of contact points, where ρ_road is ``rho`` at the road height
+    ``z0`` [m]: −1/cos θ on the road plane (ρ = z0 / cos θ, exact), else by a difference of :data:`SLOPE_STEP` · z0
+    (the slope of the road's piece)."""
+    if is_plane(road):
+        return -1 / np.cos(theta)
+    h = SLOPE_STEP * z0
+    return (road_distance(road, theta, z0 - h) - rho) / h
+
+
+def _vertical_force(p: NDArray[np.float64], idx: NDArray[np.intp], m: int) -> float:
+    """F_z = ∫ P cos θ dθ [N] of a contact force P on its points ``idx`` of the grid of m, as ContactResult.force."""
+    return float(2 * np.pi / m * (p[idx] @ fourier.grid_trig(m)[1][idx]))
+
+
+def _distance_of(road: Any, theta: NDArray[np.float64]) -> Callable[[float], NDArray[np.float64]]:
+    """ρ_road on the grid ``theta`` at a road height z0: for the road plane in closed form (z0 / cos θ, inf where the
+    ray misses it: no road call per update), else by the road."""
     if is_plane(road):
         c = np.cos(theta)
-        secant = np.where(c > 0, 1 / np.where(c > 0, c, 1.0), np.inf)  # inf where the ray misses the road
-        return (lambda z0: z0 * secant), (lambda _z0, idx, _rho: -secant[idx])
-
-    def rate(z0: float, idx: NDArray[np.intp], rho: NDArray[np.float64]) -> NDArray[np.float64]:
-        h = SLOPE_STEP * z0
-        return (road_distance(road, theta[idx], z0 - h) - rho[idx]) / h
-
-    return (lambda z0: road_distance(road, theta, z0)), rate
+        secant = np.where(c > 0, 1 / np.where(c > 0, c, 1.0), np.inf)
+        return lambda z0: z0 * secant
+    return lambda z0: road_distance(road, theta, z0)

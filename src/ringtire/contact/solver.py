@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine.contact import ContactProblem, contact_state, feedback, lcp, refine, solve_sets
+from ..engine.contact import ContactProblem, contact_state, feedback, lcp, refine
 from ..engine.foundation import check_support
 from ..engine.operator import static_operator
 from ..engine.threads import single_threaded
@@ -60,7 +60,7 @@ from ..roads.geometry import road_distance
 from ..solvers.options import CONTACT_METHODS, ContactOptions, checked, harmonics_grid_size
 from ..solvers.results import ContactResult, StaticResult, edge_lever
 from ..solvers.static import check_resolvable, check_solution
-from .carry import predict_deflection
+from .carry import gap_rate, predict_deflection, sets_rate
 from .load import deflection_for_load
 
 __all__ = ["ContactResult", "solve_contact", "stiffness_curve", "cleat_pass", "CONTACT_METHODS"]
@@ -74,8 +74,6 @@ WINDOW_GAP = 0.05
 GAP_TOL = 1e-9
 #: Set-dependent factorisations kept per operator (rolling runs and stiffness curves revisit sets).
 CONTACT_CACHE_SIZE = 64
-#: Step of the road height, relative to it, by which a contact's rates differentiate the road (:func:`_rates`).
-SLOPE_STEP = 1e-7
 #: Window enlargements before giving up.
 MAX_WINDOW_GROWTH = 6
 #: Largest negative contact force accepted, relative to the peak (round-off of the exact set solves).
@@ -265,19 +263,14 @@ def _rates(
     ``rate`` (δ, f, P, ∂f/∂δ, ∂P/∂δ), from which the next solve predicts its starting sets (:func:`_start_sets`);
     None without contact or for the P-controller, whose sets are not exact. On fixed sets the equations are
     linear in δ, which enters through the gap g0(δ) = ρ_road(z0 = R_t − δ) − R_t alone: one more solve with the
-    sets' cached factorisation. ∂ρ/∂z0 by a difference of SLOPE_STEP · z0: exact for a flat road (ρ = z0 / cos θ),
-    the slope of the road's piece elsewhere. ``height`` is (z0, ρ_road on the grid at z0), the solve's own."""
+    sets' cached factorisation (:func:`ringtire.contact.carry.sets_rate`, the gap's rate by
+    :func:`~ringtire.contact.carry.gap_rate`). ``height`` is (z0, ρ_road on the grid at z0), the solve's own."""
     z0, rho = height
     idx = np.flatnonzero(act)
     if method != "lcp" or not idx.size:
         return {"slope": None, "rate": None}
-    theta = fourier.grid(pb.m)[idx]
-    h = SLOPE_STEP * z0
-    g0 = np.zeros(pb.m)
-    g0[idx] = (road_distance(road, theta, z0 - h) - rho[idx]) / h
-    df, dp = solve_sets(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), chi, idx)
-    cos = fourier.grid_trig(pb.m)[1][idx]  # F_z = ∫ P cos θ dθ, as ContactResult.force
-    return {"slope": float(2 * np.pi / pb.m * (dp[idx] @ cos)), "rate": (*state, df, dp)}
+    df, dp, slope = sets_rate(pb, chi, idx, gap_rate(road, fourier.grid(pb.m)[idx], z0, rho[idx]))
+    return {"slope": slope, "rate": (*state, df, dp)}
 
 
 def _start_sets(pb: ContactProblem, warm: dict[str, Any], delta: float) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
