@@ -43,6 +43,7 @@ __all__ = [
     "Flat",
     "Cleat",
     "Sine",
+    "PiecewiseLinear",
     "CLEAT_SHAPES",
     "describe_fields",
     "validate_fields",
@@ -162,9 +163,24 @@ def as_floats(x: ArrayLike) -> FloatArray:
     return np.asarray(x, dtype=float)
 
 
+class PiecewiseLinear:
+    """The :class:`RayHints` curvature and the :class:`Features` feature scale of a road that is piecewise
+    linear with no length scale of its own: the flat road, and sampled roads between their samples."""
+
+    @property
+    def curvature(self) -> float:
+        """0: η'' vanishes between the breakpoints."""
+        return 0.0
+
+    @property
+    def shortest_feature(self) -> None:
+        """None: no feature scale beyond the samples (the rolling rule of the grid-ray spacing covers them)."""
+        return None
+
+
 # --------------------------------------------------------------------------------------------- flat
 @dataclass(frozen=True, kw_only=True)
-class Flat:
+class Flat(PiecewiseLinear):
     """The nominal road plane, η = 0. :func:`~ringtire.roads.geometry.ray_distance` is exact: z0 / cos θ."""
 
     def elevation(self, x: ArrayLike) -> FloatArray:
@@ -184,14 +200,6 @@ class Flat:
 
     def breakpoints(self, lo: float, hi: float) -> FloatArray:
         return _NO_BREAKPOINTS
-
-    @property
-    def curvature(self) -> float:
-        return 0.0
-
-    @property
-    def shortest_feature(self) -> None:
-        return None
 
     @property
     def label(self) -> str:

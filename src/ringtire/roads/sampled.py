@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..exceptions import ParameterError
 from ..params import spec
 from .files import MAX_ROWS, check_bounds, read_road_text
-from .profiles import as_floats, check_integer, check_shift, describe_fields, validate_fields
+from .profiles import PiecewiseLinear, as_floats, check_integer, check_shift, describe_fields, validate_fields
 
 __all__ = ["Profile", "SampledRoad", "Samples", "check_samples", "read_profile_csv", "LENGTH_UNITS"]
 
@@ -190,7 +190,7 @@ def read_profile_csv(
     return xa, za
 
 
-class SampledRoad:
+class SampledRoad(PiecewiseLinear):
     """Behaviour shared by roads defined by samples (``_samples``: a :class:`Samples`) and an offset field.
 
     Profile, OpenCRG and ISO 8608 roads are piecewise linear between their samples; ``_offset_field`` names
@@ -227,15 +227,6 @@ class SampledRoad:
 
     def breakpoints(self, lo: float, hi: float) -> FloatArray:
         return self._samples.breakpoints(lo - self._shift, hi - self._shift) + self._shift
-
-    @property
-    def curvature(self) -> float:
-        return 0.0
-
-    @property
-    def shortest_feature(self) -> None:
-        """None: no feature scale beyond the samples (the rolling rule of the grid-ray spacing covers them)."""
-        return None
 
     @property
     def label(self) -> str:
