@@ -89,9 +89,6 @@ class Constant:
     def shortest_time_scale(self) -> float:
         return math.inf
 
-    @property
-    def jump_times(self) -> tuple[float, ...]:
-        return ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -136,9 +133,6 @@ class _Pulse:
     def shortest_time_scale(self) -> float:
         return self.duration
 
-    @property
-    def jump_times(self) -> tuple[float, ...]:
-        return ()
 
 
 @dataclass(frozen=True, kw_only=True)
