@@ -285,27 +285,11 @@ class Profile(SampledRoad):
         object.__setattr__(self, "_samples", Samples(xa, za))
 
     @classmethod
-    def from_csv(
-        cls,
-        path: str | os.PathLike[str],
-        *,
-        x_column: int = 0,
-        z_column: int = 1,
-        delimiter: str | None = None,
-        skip_header: int | None = None,
-        unit: str = "m",
-        offset: float = 0.0,
-    ) -> Profile:
-        """A profile read from a delimited text file (see :func:`read_profile_csv` for the format and errors)."""
-        return cls(
-            file=os.fspath(path),
-            x_column=x_column,
-            z_column=z_column,
-            delimiter=delimiter,
-            skip_header=skip_header,
-            unit=unit,
-            offset=offset,
-        )
+    def from_csv(cls, path: str | os.PathLike[str], **options: Any) -> Profile:
+        """A profile read from a delimited text file: ``Profile(file=path, **options)``, ``options`` being its
+        CSV fields (``x_column``, ``z_column``, ``delimiter``, ``skip_header``, ``unit``, with their defaults)
+        and ``offset`` (see :func:`read_profile_csv` for the format and errors)."""
+        return cls(file=os.fspath(path), **options)
 
     def describe(self) -> dict[str, Any]:
         out = describe_fields(self, self._kind)
