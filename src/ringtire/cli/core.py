@@ -108,6 +108,11 @@ class Argument:
     kwargs: dict[str, Any]
     check: Range | None = None
 
+    @property
+    def dest(self) -> str:
+        """The name of the parsed value (``--write-case`` → ``write_case``), as argparse derives it."""
+        return self.kwargs.get("dest") or self.args[0].lstrip("-").replace("-", "_")
+
 
 def arg(*args: str, check: Range | None = None, **kwargs: Any) -> Argument:
     """Declare an argument of a subcommand, as for ``ArgumentParser.add_argument``; ``check`` is the range
@@ -126,8 +131,7 @@ def check_arguments(arguments: Iterable[Argument], args: argparse.Namespace) -> 
     for a in arguments:
         if a.check is None:
             continue
-        dest = a.kwargs.get("dest") or a.args[0].lstrip("-").replace("-", "_")
-        value = getattr(args, dest, None)
+        value = getattr(args, a.dest, None)
         for v in value if isinstance(value, (list, tuple)) else [value]:
             rule = a.check(v) if v is not None else None
             if rule is not None:
@@ -312,9 +316,11 @@ def _plotting() -> Any:
     return plotting
 
 
-def require_plotting(args: argparse.Namespace) -> None:
-    """With --plot, check that matplotlib is importable (ImportError), before anything is read or solved."""
-    if getattr(args, "plot", None):
+def require_plotting(arguments: Iterable[Argument], args: argparse.Namespace) -> None:
+    """When a figure is asked for (an option of type :func:`plot_file` is given: --plot, study's
+    --plot-sensitivity, ...), check that matplotlib is importable (ImportError), before anything is read or
+    solved. :func:`~ringtire.cli.main.main` checks it for every command."""
+    if any(a.kwargs.get("type") is plot_file and getattr(args, a.dest, None) for a in arguments):
         _plotting()
 
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from ..exceptions import ParameterError
 from ..io.results import write_json
 from ..version import __version__
-from .core import EXIT_FAILED, EXIT_OK, arg, command, out, output_file, plot_file, require_plotting, section
+from .core import EXIT_FAILED, EXIT_OK, arg, command, out, output_file, plot_file, section
 
 __all__: list[str] = []
 
@@ -32,7 +32,6 @@ def cmd_fit(args: argparse.Namespace) -> int:
         raise ParameterError(f"--write-case {target}: the folder {target.parent} does not exist (create it first)")
     if target is not None and target.is_dir():
         raise ParameterError(f"--write-case {target}: a folder, not a file")
-    require_plotting(args)
     spec = read_fit(args.case)
     result = spec.run()
     section(f"ringtire {__version__} fit: {spec.source} (base {spec.base})", result.lines())

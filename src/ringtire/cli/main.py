@@ -10,7 +10,7 @@ from typing import Any, NoReturn
 
 from ..exceptions import ModelValidityWarning, ParameterError, RingtireError
 from ..version import __version__
-from .core import COMMANDS, EXIT_FAILED, EXIT_USAGE, check_arguments, check_case_file, check_outputs
+from .core import COMMANDS, EXIT_FAILED, EXIT_USAGE, check_arguments, check_case_file, check_outputs, require_plotting
 
 # The command groups register their commands on import, in the order of ``ringtire --help``.
 # isort: off
@@ -111,9 +111,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         with warnings.catch_warnings():
             warnings.simplefilter("always", ModelValidityWarning)
             warnings.showwarning = _warning_printer(warnings.showwarning)
-            check_arguments(COMMANDS[args.command].arguments, args)
+            arguments = COMMANDS[args.command].arguments
+            check_arguments(arguments, args)
             check_outputs(args)
             check_case_file(args)
+            require_plotting(arguments, args)
             return int(args.run(args))
     except (RingtireError, OSError, ImportError) as err:
         if args.debug:

@@ -21,7 +21,6 @@ from .core import (
     output_file,
     outputs,
     require_density,
-    require_plotting,
     section,
 )
 
@@ -190,7 +189,6 @@ def cmd_rig(args: argparse.Namespace) -> int:
     """Run one rig test; print its summary; write the requested outputs."""
     from .. import rig
 
-    require_plotting(args)
     if args.tydex is not None and args.test in ("modal", "envelope"):
         raise ParameterError(f"--tydex: the {args.test} test has no TYDEX channels (vertical, footprint, cleat do)")
     if args.tydex is not None and not args.tydex.parent.is_dir():

@@ -38,7 +38,6 @@ from .core import (
     output_file,
     outputs,
     require_density,
-    require_plotting,
     section,
 )
 
@@ -75,7 +74,6 @@ def _solver_overrides(args: argparse.Namespace) -> dict[str, object]:
 )
 def cmd_static(args: argparse.Namespace) -> int:
     """Solve one case; print a summary; write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     options = dataclasses.replace(case.solver, **_solver_overrides(args))
     result = solve_static(case.tire, case.loads, **options.kwargs())
@@ -97,7 +95,6 @@ def cmd_static(args: argparse.Namespace) -> int:
 )
 def cmd_dynamic(args: argparse.Namespace) -> int:
     """Integrate one case in time; print a summary; write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     case = dataclasses.replace(case, solver=dataclasses.replace(case.solver, **_solver_overrides(args)))
     kwargs = case.dynamic_kwargs()
@@ -134,7 +131,6 @@ def cmd_dynamic(args: argparse.Namespace) -> int:
 )
 def cmd_modes(args: argparse.Namespace) -> int:
     """Tabulate the natural frequencies by wave number; write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     require_density(case, "natural frequencies need the ring's mass density (kg/m^3, ρ, Sec. 3.3)")
     modes = natural_frequencies(case.tire, args.harmonics)

@@ -20,7 +20,7 @@ from ..io.results import (
 )
 from ..roads import is_plane
 from ..version import __version__
-from .core import Range, arg, command, describe_contact, emit, harmonics_option, outputs, require_plotting, section
+from .core import Range, arg, command, describe_contact, emit, harmonics_option, outputs, section
 
 __all__ = ["CLEAT_START", "CLEAT_STOP", "CLEAT_STEPS"]
 
@@ -76,7 +76,6 @@ def cmd_contact(args: argparse.Namespace) -> int:
     """Solve the contact of one case; print a summary; write the requested outputs."""
     if args.deflection is not None and args.load is not None:
         raise ParameterError("give --deflection or --load, not both")
-    require_plotting(args)
     case = read_case(args.case)
     options = case.contact_options(deflection=args.deflection, load=args.load, **_contact_overrides(args))
     result = solve_contact(case.tire, case.road, **options.kwargs())
@@ -106,7 +105,6 @@ def cmd_contact(args: argparse.Namespace) -> int:
 )
 def cmd_stiffness(args: argparse.Namespace) -> int:
     """Solve the contact at each deflection; print the table; write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     options = case.contact_options(deflection=args.deflections[0], **_contact_overrides(args))
     results = stiffness_curve(case.tire, case.road, args.deflections, **options.solver_kwargs())
@@ -156,7 +154,6 @@ def cmd_stiffness(args: argparse.Namespace) -> int:
 )
 def cmd_cleat(args: argparse.Namespace) -> int:
     """Shift the road through the contact at a fixed deflection; print the extremes; write the outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     if is_plane(case.road):
         raise ParameterError(

@@ -34,7 +34,6 @@ from .core import (
     out,
     outputs,
     require_density,
-    require_plotting,
     section,
 )
 
@@ -143,7 +142,6 @@ def _speeds_option(default: str) -> Argument:
 )
 def cmd_roll(args: argparse.Namespace) -> int:
     """Check the speed and the step, roll over the road, print a summary, write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     plan = case.roll_plan(speed=args.speed, step=args.dt, harmonics=args.harmonics)
     check_json_size(args, plan.duration / plan.dt, ROLL_NUMBERS_PER_STEP)
@@ -196,7 +194,6 @@ def _load_list(text: str) -> list[float]:
 )
 def cmd_resistance(args: argparse.Namespace) -> int:
     """Rolling resistance of one case at every speed and load; print a summary; write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     require_density(case, "the rolling ring needs its mass density (kg/m^3, ρ, docs/model.md §12)")
     if case.tire.tread is None:
@@ -253,7 +250,6 @@ def cmd_resistance(args: argparse.Namespace) -> int:
 )
 def cmd_campbell(args: argparse.Namespace) -> int:
     """Campbell diagram and critical speeds of one case; print a summary; write the requested outputs."""
-    require_plotting(args)
     case = read_case(args.case)
     require_density(case, "the rotating ring's frequencies need its mass density (kg/m^3, ρ, docs/model.md §12)")
     deflection = None

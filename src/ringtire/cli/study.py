@@ -8,7 +8,7 @@ from pathlib import Path
 from ..exceptions import ParameterError
 from ..study.sensitivity import SENSITIVITY_METHODS
 from ..version import __version__
-from .core import PROGRESS, Range, arg, command, out, output_file, plot_file, require_plotting, section
+from .core import PROGRESS, Range, arg, command, out, output_file, plot_file, section
 
 __all__: list[str] = []
 
@@ -50,8 +50,6 @@ def cmd_study(args: argparse.Namespace) -> int:
         _check_folder(f"--{option.replace('_', '-')}", getattr(args, option))
     if args.plot_sensitivity and not args.sensitivity:
         raise ParameterError("--plot-sensitivity: give --sensitivity sobol|morris too")
-    if args.plot or args.plot_sensitivity or args.plot_pareto:
-        require_plotting(argparse.Namespace(plot=True))
     study = read_study(args.study)
     if args.plot_pareto and sum(t.is_objective for t in study.targets) != 2:
         raise ParameterError(f'--plot-pareto: {study.source} [targets] must have two objectives ("min" or "max")')
