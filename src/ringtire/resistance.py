@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from functools import lru_cache
 from typing import Any
 
@@ -100,13 +100,8 @@ class Dissipation:
         return self.ring_viscous + self.ring_hysteretic + self.foundation_radial + self.foundation_tangential
 
     def to_dict(self) -> dict[str, float]:
-        return {
-            "ring_viscous": self.ring_viscous,
-            "ring_hysteretic": self.ring_hysteretic,
-            "foundation_radial": self.foundation_radial,
-            "foundation_tangential": self.foundation_tangential,
-            "total": self.total,
-        }
+        """The rate of each source and their total [W]."""
+        return {**asdict(self), "total": self.total}
 
 
 def dissipation(state: Any) -> Dissipation:
