@@ -90,7 +90,6 @@ class Constant:
         return math.inf
 
 
-
 @dataclass(frozen=True, kw_only=True)
 class Step:
     """q = 0 before ``start``, then a linear ramp over ``rise`` to ``amplitude`` (rise = 0: a jump)."""
@@ -132,7 +131,6 @@ class _Pulse:
     @property
     def shortest_time_scale(self) -> float:
         return self.duration
-
 
 
 @dataclass(frozen=True, kw_only=True)
