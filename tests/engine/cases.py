@@ -64,6 +64,8 @@ def run_all() -> dict[str, np.ndarray]:
         for n in (16, 50):  # small sets by Cholesky, large by conjugate gradients
             res = rt.solve_static(tire(kind="collapsible"), LOAD, harmonics=n, method=method)
             arrays[f"static-{method}-{n}"] = res.coeffs
+            arrays[f"static-{method}-{n}-springs"] = res.spring_force()
+            arrays[f"static-{method}-{n}-hub"] = np.array(res.hub_force)
         res = rt.solve_static(tire(kind="tensionless", pre_deformation=-1e-3), LOAD, harmonics=16, method=method)
         arrays[f"static-tensionless-{method}"] = res.coeffs
         for c_r, t_end in ((5.0, 0.02), (200.0, 0.03)):

@@ -41,7 +41,7 @@ from .newmark import MIN_STEPS_PER_TIME_SCALE as MIN_STEPS_PER_TIME_SCALE
 from .newmark import Recording, check_time, newmark_system, run_memory
 from .options import StaticOptions
 from .results import DynamicResult
-from .static import static_harmonics
+from .static import static_state
 
 __all__ = ["solve_dynamic", "RoadContact", "MIN_STEPS_PER_TIME_SCALE"]
 
@@ -277,7 +277,7 @@ def _initial_shape(
     contact of a rolling run) and the rolling run's contact set-up (None without a road)."""
     n_max = q0.shape[0] - 1
     if initial == "static":
-        x0, _, _ = static_harmonics(tire, q0, n_max, m, **static)
+        x0 = static_state(tire, q0, n_max, m, **static).coeffs
     else:
         x0 = np.zeros((n_max + 1, 3), dtype=complex)
     if contact is None:

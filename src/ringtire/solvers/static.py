@@ -32,18 +32,18 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..engine.foundation import METHODS, check_support, solve_foundation
-from ..engine.operator import static_operator
+from ..engine.operator import foundation_operator, static_operator
 from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError, RingtireError
 from ..loads import fourier_sum, resultant
 from ..model import harmonics as fourier
-from ..model.ring import UR, UT, compliance, rigid_modes
+from ..model.ring import UR, compliance, rigid_modes
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
@@ -54,8 +54,9 @@ __all__ = [
     "check_loads",
     "SolvedStates",
     "state_errors",
-    "unilateral_response",
-    "static_harmonics",
+    "StaticState",
+    "static_state",
+    "foundation_force",
     "check_solution",
     "check_resolvable",
     "harmonics_grid_size",
@@ -168,27 +169,38 @@ def solve_static(
     fnd = tire.foundation
 
     q = fourier_sum(loads, n_max, edge_lever(tire))
-    x, collapsed, history = static_harmonics(
-        tire, q, n_max, m, method=method, rtol=rtol, max_iter=max_iter, rotation=rotation
-    )
+    state = static_state(tire, q, n_max, m, method=method, rtol=rtol, max_iter=max_iter, rotation=rotation)
     res = StaticResult(
         tire=tire,
         loads=loads,
-        coeffs=x,
+        coeffs=state.coeffs,
         load_coeffs=q,
         theta=fourier.grid(m),
-        collapsed=collapsed,
+        collapsed=state.reduced,
         method=method if fnd.unilateral else "linear",
-        iterations=len(history),
-        residual_history=tuple(history),
+        iterations=len(state.history),
+        residual_history=tuple(state.history),
         timings={"total": time.perf_counter() - t_start},
         rotation=rotation,
     )
+    res.keep_grid(state.grid, state.springs)
     check_solution(res, rtol)
     return res
 
 
-def static_harmonics(
+class StaticState(NamedTuple):
+    """A solved static state: the harmonics (N+1, 3) of (w, v, β), the reduced set (M,), the set solver's history,
+    the grid (M, 5) of (u_r, u_θ, β, load_r, load_θ) and the foundation's (tension, shear) (M, 2) on it (None for a
+    rolling ring, whose dampers add to them: :meth:`StaticResult.spring_force` computes them)."""
+
+    coeffs: NDArray[np.complex128]
+    reduced: NDArray[np.bool_]
+    history: list[float]
+    grid: NDArray[np.float64]
+    springs: NDArray[np.float64] | None
+
+
+def static_state(
     tire: Tire,
     q: NDArray[np.complex128],
     n_max: int,
@@ -198,19 +210,35 @@ def static_harmonics(
     rtol: float = 1e-10,
     max_iter: int | None = None,
     rotation: Any = None,
-) -> tuple[NDArray[np.complex128], NDArray[np.bool_], list[float]]:
-    """Static solution from the generalised forces ``q`` (n_max+1, 3): coefficients, collapsed set, history.
+    c: NDArray[np.complex128] | None = None,
+) -> StaticState:
+    """The static state under the generalised forces ``q`` (N+1, 3, read-only) on ``m`` grid points.
 
-    The kernel of :func:`solve_static`, also used for the preloaded initial state of dynamic runs.
+    The kernel of :func:`solve_static`, also of a design study's solves (``c``: the tire's compliance at rest,
+    read-only, when it is at hand) and of the preloaded initial state of dynamic runs. The linear response and the grid step
+    after the set solve are compiled (:mod:`ringtire.engine.statics`).
     """
+    from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
+
     check_resolvable(tire)
     check_loads(tire, q)
-    c = compliance(tire, n_max, rotation)
-    x = np.einsum("nij,nj->ni", c, q)
-    if not tire.foundation.unilateral:
-        return x, np.zeros(m, dtype=bool), []
-    op = static_operator(tire, n_max, m, rotation)
-    return unilateral_response(tire, c, x, op, method=method, rtol=rtol, max_iter=max_iter)
+    given = c is not None
+    if c is None:
+        c = compliance(tire, n_max, rotation)
+    c, q = _read_only(c), _read_only(q)  # (the kernels' one type: the caches' arrays are read-only)
+    syn, dec = fourier.spectral_scales(n_max, m)
+    x, w_lin = statics.linear_state(c, q, syn, m)
+    fnd = tire.foundation
+    reduced, f, history = np.zeros(m, dtype=bool), np.zeros(0), []
+    if fnd.unilateral:
+        # The tire's own operator is cached with it (a load sweep reuses its factorisations); a study's is not.
+        op = foundation_operator(fnd, c[:, UR, UR], m) if given else static_operator(tire, n_max, m, rotation)
+        f, reduced, history = foundation_force(tire, op, w_lin, method=method, rtol=rtol, max_iter=max_iter)
+    x, grid, springs = statics.finish(
+        x, c, f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation, tire.ring.thickness,
+        fnd.law.retained, fnd.unilateral,
+    )  # fmt: skip
+    return StaticState(x, reduced, history, grid, springs if rotation is None else None)
 
 
 def check_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
@@ -221,23 +249,27 @@ def check_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
     _check_rigid_loads(tire, q)
 
 
-def unilateral_response(
+def _read_only(a: NDArray[Any]) -> NDArray[Any]:
+    """``a``, or a read-only view of it."""
+    if not a.flags.writeable:
+        return a
+    view = a.view()
+    view.flags.writeable = False
+    return view
+
+
+def foundation_force(
     tire: Tire,
-    c: NDArray[np.complex128],
-    x: NDArray[np.complex128],
     op: Any,
+    w_lin: NDArray[np.float64],
     *,
     method: str,
     rtol: float,
     max_iter: int | None,
-) -> tuple[NDArray[np.complex128], NDArray[np.bool_], list[float]]:
-    """The response on the unilateral foundation from the linear one: coefficients, reduced set, history.
-
-    ``c`` is the tire's compliance per harmonic, ``x`` (N+1, 3) its response with the linear foundation and
-    ``op`` the grid operator of the foundation on that compliance (:mod:`ringtire.engine.operator`).
-    """
-    fnd = tire.foundation
-    w_lin = fourier.synthesize(x[:, UR], op.m)
+) -> tuple[NDArray[np.float64], NDArray[np.bool_], list[float]]:
+    """The unilateral foundation's compensation force on the grid (M,), its reduced set and the set solver's
+    history, from the radial field ``w_lin`` of the response with the linear foundation and the grid operator
+    ``op`` of the foundation on the tire's compliance (:mod:`ringtire.engine.operator`)."""
     beta = op.alpha * op.u0  # the reduced springs' pre-load K_r u0, removed-scaled
     try:
         _, f_cp, collapsed, history = solve_foundation(
@@ -258,10 +290,8 @@ def unilateral_response(
             )
         except ConvergenceError:  # (EquilibriumError included)
             raise exc from None
-    check_support(fnd, collapsed)
-    # Response of (w, v, β) to the radial compensation force.
-    x = x + c[:, :, UR] * fourier.decompose(f_cp, x.shape[0] - 1)[:, None]
-    return x, collapsed, history
+    check_support(tire.foundation, collapsed)
+    return f_cp, collapsed, history
 
 
 def check_resolvable(tire: Tire) -> None:
@@ -352,22 +382,29 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     rolling, the hub force off the load resultant by more than EQUILIBRIUM_TOL of the gross forces, or springs
     off their law by more than COMPLEMENTARITY_TOL (ConvergenceError). Vectorised over the designs.
     """
+    from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
+
     fnd = [t.foundation for t in st.tires]
-    finite = np.isfinite(st.coeffs).all(axis=(1, 2)) & np.isfinite(st.load_coeffs).all(axis=(1, 2))
-    u_r = st.fields[:, :, UR]
-    largest_r = np.abs(u_r).max(axis=1)
-    worst = np.maximum(largest_r, np.abs(st.fields[:, :, UT]).max(axis=1))
+    u0 = np.array([f.pre_deformation for f in fnd])
+    springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
+    numbers = statics.state_numbers(
+        *(np.require(a, requirements=["C", "W"]) for a in (st.coeffs, st.load_coeffs, st.fields, st.loads, springs,
+                                                          st.reduced)),
+        u0, np.array([f.k_r for f in fnd]), np.array([f.law.side if f.unilateral else 0 for f in fnd], dtype=float),
+        COMPLEMENTARITY_TOL,
+    )  # fmt: skip
     errors: list[RingtireError | None] = [None] * len(fnd)
     balance = []  # the designs whose hub force and springs' law are checked
     for i, tire in enumerate(st.tires):
-        if not finite[i]:
+        worst = numbers[i, statics.WORST]
+        if not numbers[i, statics.FINITE]:
             errors[i] = ParameterError(
                 "the solved displacement is not finite: the loads or the parameters are beyond double precision "
                 f"(largest load harmonic {np.abs(st.load_coeffs[i]).max():.3g} N/rad)"
             )
-        elif not (worst[i] <= DISPLACEMENT_LIMIT * tire.ring.radius):
+        elif not (worst <= DISPLACEMENT_LIMIT * tire.ring.radius):
             errors[i] = ParameterError(
-                f"loads: the solved displacement max|u| = {worst[i]:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
+                f"loads: the solved displacement max|u| = {worst:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
                 f"Ring.radius = {DISPLACEMENT_LIMIT * tire.ring.radius:.4g} m: no ring deforms by orders of its "
                 "radius; the loads are outside any physical range"
             )
@@ -378,36 +415,26 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
         return errors
     if st.springs is None:
         raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
-    u0 = np.array([f.pre_deformation for f in fnd])
-    d = u_r + u0[:, None]
-    abs_d = np.abs(d)
-    unbalance, scale = _unbalance(st, abs_d)
-    size = np.maximum(largest_r, np.abs(u0))
+    hx, hz = hub_resultant(st.hub_springs)
+    qx, qz = resultant(st.load_coeffs)
+    unbalance = np.maximum(np.abs(hx - qx), np.abs(hz - qz)).reshape(-1)
+    size = np.maximum(numbers[:, statics.LARGEST_R], np.abs(u0))
     for i in balance:
-        errors[i] = _balance_error(st, i, d[i], abs_d[i], float(unbalance[i]), float(scale[i]), float(size[i]), rtol)
+        errors[i] = _balance_error(st, i, numbers[i], float(unbalance[i]), float(size[i]), rtol)
     return errors
 
 
-def _unbalance(st: SolvedStates, abs_d: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Per design |hub force − load resultant| [N] and the gross force it is measured against [N]."""
+def _balance_error(
+    st: SolvedStates, i: int, numbers: NDArray[np.float64], error: float, size: float, rtol: float
+) -> ConvergenceError | None:
+    """Design i's equilibrium and complementarity (:func:`state_errors`) from its check numbers
+    (:func:`ringtire.engine.statics.state_numbers`), its unbalance [N] and the solution's scale max(|w|, |u0|) [m]."""
+    from ..engine import statics
+
     # The gross forces whose round-off the balance carries: the springs', the loads', and the force the law
     # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
     # spring force, but its compensation cancels K_r u0 at every point).
-    k_r = np.array([t.foundation.k_r for t in st.tires])
-    d, m = abs_d.shape
-    gross = np.abs(st.springs).reshape(d, -1).sum(axis=1)
-    gross += np.abs(st.loads).reshape(d, -1).sum(axis=1)
-    gross += k_r * abs_d.sum(axis=1)
-    hx, hz = hub_resultant(st.hub_springs)
-    qx, qz = resultant(st.load_coeffs)
-    return np.maximum(np.abs(hx - qx), np.abs(hz - qz)), 2 * np.pi / m * gross
-
-
-def _balance_error(
-    st: SolvedStates, i: int, d: NDArray[np.float64], abs_d: NDArray[np.float64], error: float, scale: float,
-    size: float, rtol: float,
-) -> ConvergenceError | None:  # fmt: skip
-    """Design i's equilibrium and complementarity (:func:`state_errors`)."""
+    scale = float(numbers[statics.GROSS])
     history = st.histories[i]
     tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if st.methods[i] == "compensation" else 0.0)
     # Points the threshold safeguard held at d = 0 (a negative history entry) carry a partial force that the
@@ -419,14 +446,11 @@ def _balance_error(
             f"{scale:.3e} N (EQUILIBRIUM_TOL of the total force of the foundation and the loads)",
             list(history) or [error / max(scale, 1e-300)],
         )
-    fnd = st.tires[i].foundation
-    if fnd.unilateral:
-        off = st.reduced[i] != fnd.law.reduced(d, size)
-        bad = off & (abs_d > COMPLEMENTARITY_TOL * max(size, 1e-300))
-        if bad.any():
-            return ConvergenceError(
-                f"static: {int(bad.sum())} springs are off their law (state against the sign of w + u0 by up to "
-                f"{np.abs(d[bad]).max() / max(size, 1e-300):.1e} × max|w|, COMPLEMENTARITY_TOL {COMPLEMENTARITY_TOL:.0e})",
-                list(history) or [float(bad.sum())],
-            )
+    off = int(numbers[statics.OFF_LAW])
+    if off:
+        return ConvergenceError(
+            f"static: {off} springs are off their law (state against the sign of w + u0 by up to "
+            f"{numbers[statics.OFF_LAW_WORST] / max(size, 1e-300):.1e} × max|w|, COMPLEMENTARITY_TOL {COMPLEMENTARITY_TOL:.0e})",
+            list(history) or [float(off)],
+        )
     return None

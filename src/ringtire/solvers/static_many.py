@@ -3,8 +3,8 @@ done once for the stack.
 
 Per design the same computation as :func:`~ringtire.solvers.static.solve_static`: its loads' harmonics, its
 compliance (for the unconstrained rings one stacked LAPACK inverse of every design's 3×3 blocks,
-:func:`~ringtire.model.ring.compliance_stack`, equal to each design's own), the unilateral foundation's set
-solve (per design: each has its own sets, :func:`~ringtire.solvers.static.unilateral_response`), and the
+:func:`~ringtire.model.ring.compliance_stack`, equal to each design's own), its solved state (per design: each has its own
+sets, :func:`~ringtire.solvers.static.static_state`), and the
 checks of every solved state at once (:func:`~ringtire.solvers.static.state_errors` on the stacked grid
 fields). A design that any step refuses is solved again alone, so that its error is exactly the one it meets
 alone.
@@ -19,17 +19,15 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..engine.operator import foundation_operator
 from ..engine.threads import single_threaded
 from ..exceptions import ParameterError, RingtireError
 from ..loads import fourier_sum
 from ..model import harmonics as fourier
-from ..model.ring import UR, compliance, compliance_stack, constrained
+from ..model.ring import compliance, compliance_stack, constrained
 from ..params import Tire
 from .options import StaticOptions, checked
 from .results import StaticResult, _as_tuple, edge_lever
-from .static import SolvedStates, check_loads, check_resolvable, solve_static, state_errors, unilateral_response
-from .static_result import spring_forces
+from .static import SolvedStates, StaticState, check_loads, check_resolvable, solve_static, state_errors, static_state
 
 __all__ = ["solve_static_many"]
 
@@ -109,24 +107,20 @@ def _solve(
     out: list[Any],
     load_sets: list[tuple[Any, ...]],
     options: dict[str, Any],
-) -> dict[int, tuple[Any, ...]]:
-    """Per design (coefficients, reduced set, history) of its solve; refused designs go to ``out``."""
+) -> dict[int, StaticState]:
+    """Per design its solved state (:func:`~ringtire.solvers.static.static_state`); refused designs go to ``out``."""
     stacked = [i for i in forces if not constrained(tires[i].ring)]
     comp = dict(zip(stacked, compliance_stack([tires[i] for i in stacked], opts.harmonics), strict=True))
     comp.update((i, compliance(tires[i], opts.harmonics)) for i in forces if i not in comp)  # a basis T of its own
-    m = opts.grid_size
     solved = {}
     for i in sorted(forces):
-        tire, c = tires[i], comp[i]
-        x = np.einsum("nij,nj->ni", c, forces[i])  # the response with the linear foundation, as static_harmonics
-        if not tire.foundation.unilateral:
-            solved[i] = (x, np.zeros(m, dtype=bool), [])
-            continue
         try:
-            op = foundation_operator(tire.foundation, c[:, UR, UR], m)
-            solved[i] = unilateral_response(tire, c, x, op, method=opts.method, rtol=opts.rtol, max_iter=opts.max_iter)
+            solved[i] = static_state(
+                tires[i], forces[i], opts.harmonics, opts.grid_size, method=opts.method, rtol=opts.rtol,
+                max_iter=opts.max_iter, c=comp[i],
+            )  # fmt: skip
         except RingtireError:
-            out[i] = _solve_one(tire, load_sets[i], options)
+            out[i] = _solve_one(tires[i], load_sets[i], options)
     return solved
 
 
@@ -134,47 +128,37 @@ def _check(
     tires: list[Tire],
     load_sets: list[tuple[Any, ...]],
     forces: dict[int, NDArray[np.complex128]],
-    solved: dict[int, tuple[Any, ...]],
+    solved: dict[int, StaticState],
     opts: StaticOptions,
     out: list[Any],
     options: dict[str, Any],
     share: float,
 ) -> None:
-    """The solved designs' checks at once, on their grid fields from one transform; each its result or error."""
+    """The solved designs' checks at once, on their stacked grid values; each its result or error."""
     idx = list(solved)
-    m = opts.grid_size
-    coeffs = np.stack([solved[i][0] for i in idx])
+    coeffs = np.stack([solved[i].coeffs for i in idx])
     q = np.stack([forces[i] for i in idx])
-    grid = np.moveaxis(fourier.synthesize(np.moveaxis(np.concatenate([coeffs, q[..., :2]], axis=2), 1, 0), m), 0, 1)
-    reduced = np.stack([solved[i][1] for i in idx])
-    springs = None
-    if any(tires[i].foundation.unilateral for i in idx):
-        fnd = [tires[i].foundation for i in idx]
-
-        def column(values: Any) -> NDArray[np.float64]:
-            return np.array(list(values), dtype=float)[:, None]
-
-        springs = spring_forces(
-            grid[..., :3], reduced, column(f.k_r for f in fnd), column(f.k_theta for f in fnd),
-            column(f.pre_deformation for f in fnd), column(tires[i].ring.thickness for i in idx),
-            column(f.law.retained for f in fnd),
-        )  # fmt: skip
+    grid = np.stack([solved[i].grid for i in idx])
+    reduced = np.stack([solved[i].reduced for i in idx])
+    springs = np.stack([solved[i].springs for i in idx])
     method = [opts.method if tires[i].foundation.unilateral else "linear" for i in idx]
     errors = state_errors(
         SolvedStates(
             tires=[tires[i] for i in idx], coeffs=coeffs, load_coeffs=q, fields=grid[..., :3], loads=grid[..., 3:],
-            springs=springs, hub_springs=springs, reduced=reduced, histories=[solved[i][2] for i in idx],
+            springs=springs, hub_springs=springs, reduced=reduced, histories=[solved[i].history for i in idx],
             methods=method, rotating=[False] * len(idx),
         ),
         opts.rtol,
     )  # fmt: skip
-    theta = fourier.grid(m)
+    theta = fourier.grid(opts.grid_size)
     for k, i in enumerate(idx):
         if errors[k] is not None:
             out[i] = _solve_one(tires[i], load_sets[i], options)
             continue
-        x, collapsed, history = solved[i]
+        state = solved[i]
         out[i] = StaticResult(
-            tire=tires[i], loads=load_sets[i], coeffs=x, load_coeffs=forces[i], theta=theta.copy(), collapsed=collapsed,
-            method=method[k], iterations=len(history), residual_history=tuple(history), timings={"total": share},
+            tire=tires[i], loads=load_sets[i], coeffs=state.coeffs, load_coeffs=forces[i], theta=theta.copy(),
+            collapsed=state.reduced, method=method[k], iterations=len(state.history),
+            residual_history=tuple(state.history), timings={"total": share},
         )  # fmt: skip
+        out[i].keep_grid(state.grid, state.springs)

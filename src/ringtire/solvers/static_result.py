@@ -38,37 +38,41 @@ def spring_forces(
     (..., M): K_r (w + u0), the law's ``retained`` part where reduced, and K_θ u_θ(R − h/2); with ``rates`` =
     (∂u/∂θ, C_Er Ω, C_Eθ Ω) a steadily rolling ring's damper forces too (:meth:`StaticResult.spring_force`).
 
-    The constants are numbers, or arrays (..., 1) per leading index: a stack of designs at once.
+    The constants are numbers, or arrays (..., 1) per leading index: a stack of designs at once. Compiled
+    (:func:`ringtire.engine.statics.spring_rows`, which the static solver's own grid step uses).
     """
-    out = np.empty((*u.shape[:-1], 2))  # (tension, shear), written in place: this runs in every solve's check
-    tension, shear = out[..., 0], out[..., 1]
-    np.add(u[..., UR], u0, out=tension)
-    tension *= k_r
-    np.multiply(u[..., PHI], -thickness / 2, out=shear)
-    shear += u[..., UT]
-    shear *= k_theta
-    if rates is not None:
-        du, c_r, c_theta = rates
-        tension += c_r * du[..., UR]
-        shear += c_theta * (du[..., UT] - thickness / 2 * du[..., PHI])
-    if reduced.any():
-        np.multiply(tension, retained, out=tension, where=reduced)  # a reduced spring keeps the law's fraction
-    return out
+    from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
+
+    lead, m = u.shape[:-2], u.shape[-2]
+    designs = int(np.prod(lead))
+
+    def stacked(a: Any, shape: tuple[int, ...]) -> NDArray[Any]:
+        return np.require(np.reshape(a, shape), requirements=["C", "W"])
+
+    def per_design(value: Any) -> NDArray[np.float64]:
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(value, dtype=float).reshape(-1), (designs,)))
+
+    du, c_r, c_theta = (np.zeros((designs, m, 0)), 0.0, 0.0) if rates is None else rates
+    out = statics.spring_stack(
+        stacked(u[..., :3], (designs, m, 3)), stacked(reduced, (designs, m)), per_design(k_r), per_design(k_theta),
+        per_design(u0), per_design(thickness), per_design(retained), stacked(du[..., :3], (designs, m, du.shape[-1])),
+        per_design(c_r), per_design(c_theta),
+    )  # fmt: skip
+    return out.reshape(*lead, m, 2)
 
 
 def hub_resultant(f: NDArray[np.float64]) -> tuple[Any, Any]:
     """(F_x, F_z) [N] on the hub of force densities f (..., M, 2) = (f_r, f_θ) [N/rad] on the grid, F = ∫ (f_r e_r +
-    f_θ e_θ) dθ by the trapezoid rule (docs/model.md §7); over the leading axes of a stack of designs."""
-    s, c = harmonics.grid_trig(f.shape[-2])
-    wq = 2 * np.pi / s.size
-    fr, ft = f[..., 0], f[..., 1]
-    # f_r s + f_θ c and f_θ s − f_r c, each summed: written in place (this runs in every solve's check), the same
-    # operations as the expressions (−a + b is b − a exactly), so the same sums.
-    ex = fr * s
-    ex += ft * c
-    ez = ft * s
-    ez -= fr * c
-    return wq * np.sum(ex, axis=-1), wq * np.sum(ez, axis=-1)
+    f_θ e_θ) dθ by the trapezoid rule (docs/model.md §7); over the leading axes of a stack of designs. Compiled
+    (:func:`ringtire.engine.statics.hub_forces`), with numpy's pairwise sums."""
+    from ..engine import statics
+
+    lead, m = f.shape[:-2], f.shape[-2]
+    s, c = harmonics.grid_trig(m)
+    out = statics.hub_forces(np.require(np.reshape(f, (-1, m, 2)), dtype=float, requirements=["C", "W"]), s, c)
+    if not lead:
+        return out[0, 0], out[0, 1]
+    return out[:, 0].reshape(lead), out[:, 1].reshape(lead)
 
 
 @dataclass(frozen=True, eq=False)
@@ -195,6 +199,14 @@ class StaticResult:
             value.flags.writeable = False
             object.__setattr__(self, name, value)
         return value
+
+    def keep_grid(self, grid: NDArray[np.float64], springs: NDArray[np.float64] | None = None) -> None:
+        """Keep the solver's grid values of this result, which it would compute the same to the bit
+        (:mod:`ringtire.engine.statics`): (u_r, u_θ, β, load_r, load_θ) (M, 5) and, unless None, the foundation's
+        forces (M, 2) of :meth:`spring_force`."""
+        self._once("_grid_all", lambda: grid)
+        if springs is not None:
+            self._once("_springs", lambda: springs)
 
     def grid_fields(self) -> NDArray[np.float64]:
         """(u_r, u_θ, β) on :attr:`theta`, (M, 3); computed once, read-only."""

@@ -1,0 +1,231 @@
+"""Compiled steps of a static solve around the foundation's set solver (Sec. 2.4, docs/model.md §6).
+
+A static solve is the linear response x = K(n)⁻¹ Q per harmonic with its radial field w_lin on the grid, the
+compensation force f of the reduced springs (:func:`ringtire.engine.foundation.solve_foundation`), and then the
+response to f with the fields, the load and the foundation's forces on the grid, which the solved state's
+checks read. Each step here is one numba call where numpy took a dozen calls of a few µs each.
+
+They do the same floating-point operations as the numpy functions a result computes the same quantities with
+(:func:`ringtire.model.harmonics.synthesize`: the same pocketfft transforms and scales;
+:func:`ringtire.solvers.static_result.spring_forces`: the same element-wise operations), so a result's grid
+values are the same to the bit whether its solver or the result computed them. :func:`trapezoid` is numpy's
+pairwise summation, so that the hub force (:func:`ringtire.solvers.static_result.hub_resultant`) is one
+function for the solved state's checks and for the results.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .kernels import reduced_set
+from .steps import from_grid, to_grid
+
+__all__ = [
+    "linear_state",
+    "finish",
+    "spring_rows",
+    "spring_stack",
+    "trapezoid",
+    "hub_forces",
+    "state_numbers",
+    "FINITE",
+    "LARGEST_R",
+    "WORST",
+    "GROSS",
+    "OFF_LAW",
+    "OFF_LAW_WORST",
+]
+
+#: Block below which :func:`trapezoid` adds term by term, and up to which it adds in eight running sums (numpy's
+#: pairwise summation, whose round-off it reproduces).
+PAIRWISE_BLOCK = 128
+
+
+@njit(cache=True)
+def linear_state(c, q, syn, m):
+    """The response x = C(n) Q(n) per harmonic (N+1, 3) to the generalised forces ``q`` (N+1, 3) through the
+    compliance ``c`` (N+1, 3, 3), and its radial field w_lin on the grid of m points (``syn``: the synthesis
+    scales of :func:`ringtire.model.harmonics.spectral_scales`)."""
+    per = q.shape[0]
+    x = np.empty((per, 3), dtype=np.complex128)
+    w = np.empty(per, dtype=np.complex128)
+    for n in range(per):
+        for i in range(3):
+            x[n, i] = c[n, i, 0] * q[n, 0] + c[n, i, 1] * q[n, 1] + c[n, i, 2] * q[n, 2]
+        w[n] = x[n, 0]
+    return x, to_grid(w, syn, m)
+
+
+@njit(cache=True)
+def finish(x, c, f, q, reduced, syn, dec, m, k_r, k_theta, u0, thickness, retained, compensated):
+    """The solved state from the linear response ``x`` and the compensation force ``f`` (m,) on the reduced set.
+
+    Returns the harmonics x + c[:, :, w] F(f) (only ``compensated``; else x itself), the grid (m, 5) of
+    (u_r, u_θ, β, load_r, load_θ) from them and the loads ``q``, and the foundation's (tension, shear) (m, 2):
+    K_r (w + u0), the law's ``retained`` part where ``reduced``, and K_θ (u_θ − h/2 β).
+    """
+    per = x.shape[0]
+    if compensated:
+        force = from_grid(f, dec)
+        x = x.copy()
+        for n in range(per):
+            for i in range(3):
+                x[n, i] = x[n, i] + c[n, i, 0] * force[n]
+    grid = np.empty((m, 5))
+    column = np.empty(per, dtype=np.complex128)
+    for k in range(5):
+        for n in range(per):
+            column[n] = x[n, k] if k < 3 else q[n, k - 3]
+        grid[:, k] = to_grid(column, syn, m)
+    springs = np.empty((m, 2))
+    spring_rows(springs, grid, reduced, k_r, k_theta, u0, thickness, retained, grid[:, :0], 0.0, 0.0)
+    return x, grid, springs
+
+
+@njit(cache=True, inline="always")
+def spring_rows(out, u, reduced, k_r, k_theta, u0, thickness, retained, du, c_r, c_theta):
+    """The foundation's (tension, shear) [N/rad] into ``out`` (M, 2) from the fields u (M, >= 3) = (u_r, u_θ, β):
+    K_r (w + u0), the law's ``retained`` part where ``reduced`` (M,), and K_θ u_θ(R − h/2); with rates du (M, 3)
+    (a steadily rolling ring's ∂u/∂θ; none: an (M, 0) array) their dampers' C_Er Ω ∂w/∂θ and C_Eθ Ω ∂u_θ(R − h/2)/∂θ
+    (``c_r``, ``c_theta``: C_Er Ω, C_Eθ Ω)."""
+    half = -thickness / 2
+    rates = du.shape[1] > 0
+    for j in range(u.shape[0]):
+        tension = (u[j, 0] + u0) * k_r
+        shear = (u[j, 2] * half + u[j, 1]) * k_theta
+        if rates:
+            tension += c_r * du[j, 0]
+            shear += c_theta * (du[j, 1] - thickness / 2 * du[j, 2])
+        out[j, 0] = tension * retained if reduced[j] else tension
+        out[j, 1] = shear
+
+
+@njit(cache=True)
+def spring_stack(u, reduced, k_r, k_theta, u0, thickness, retained, du, c_r, c_theta):
+    """:func:`spring_rows` of D designs (D, M, 2): u (D, M, 3), reduced (D, M), du (D, M, 3) or (D, M, 0), the
+    constants (D,) each."""
+    out = np.empty((u.shape[0], u.shape[1], 2))
+    for d in range(u.shape[0]):
+        spring_rows(out[d], u[d], reduced[d], k_r[d], k_theta[d], u0[d], thickness[d], retained[d], du[d], c_r[d],
+                    c_theta[d])  # fmt: skip
+    return out
+
+
+@njit(cache=True, inline="always")
+def _block_sum(a, lo, n):
+    """a[lo] + ... + a[lo + n − 1] for n <= PAIRWISE_BLOCK, as numpy adds a block: term by term below 8, else in
+    eight running sums."""
+    if n < 8:
+        total = 0.0
+        for i in range(n):
+            total += a[lo + i]
+        return total
+    r = a[lo : lo + 8].copy()
+    i = 8
+    while i < n - n % 8:
+        for k in range(8):
+            r[k] += a[lo + i + k]
+        i += 8
+    total = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+    while i < n:
+        total += a[lo + i]
+        i += 1
+    return total
+
+
+@njit(cache=True)
+def trapezoid(a):
+    """Σ a in numpy's pairwise order (``np.sum`` of a contiguous row, to the bit): a block of more than
+    PAIRWISE_BLOCK terms is the sum of its halves (the first a multiple of 8), evaluated here with a stack of
+    pending halves (numba's cache does not keep recursive functions)."""
+    los = np.empty(128, dtype=np.int64)  # pending blocks: start, length, and whether their halves are summed
+    ns = np.empty(128, dtype=np.int64)
+    joins = np.empty(128, dtype=np.bool_)
+    sums = np.empty(128)
+    los[0], ns[0], joins[0] = 0, a.size, False
+    tasks, done = 1, 0
+    while tasks:
+        tasks -= 1
+        lo, n, join = los[tasks], ns[tasks], joins[tasks]
+        if join:  # both halves are summed: the first below the second on the stack
+            done -= 1
+            sums[done - 1] = sums[done - 1] + sums[done]
+        elif n <= PAIRWISE_BLOCK:
+            sums[done] = _block_sum(a, lo, n)
+            done += 1
+        else:
+            half = n // 2
+            half -= half % 8
+            los[tasks], ns[tasks], joins[tasks] = lo, n, True
+            los[tasks + 1], ns[tasks + 1], joins[tasks + 1] = lo + half, n - half, False
+            los[tasks + 2], ns[tasks + 2], joins[tasks + 2] = lo, half, False
+            tasks += 3
+    return sums[0]
+
+
+@njit(cache=True)
+def hub_forces(f, s, c):
+    """(F_x, F_z) [N] (D, 2) on the hub of force densities f (D, M, 2) = (f_r, f_θ) [N/rad] on the grid whose
+    sin θ, cos θ are ``s``, ``c``: ∫ (f_r e_r + f_θ e_θ) dθ by the trapezoid rule (docs/model.md §7)."""
+    designs, m = f.shape[0], f.shape[1]
+    wq = 2 * np.pi / m
+    out = np.empty((designs, 2))
+    ex = np.empty(m)
+    ez = np.empty(m)
+    for d in range(designs):
+        for j in range(m):
+            ex[j] = f[d, j, 0] * s[j] + f[d, j, 1] * c[j]
+            ez[j] = f[d, j, 1] * s[j] - f[d, j, 0] * c[j]
+        out[d, 0] = wq * trapezoid(ex)
+        out[d, 1] = wq * trapezoid(ez)
+    return out
+
+
+#: Columns of :func:`state_numbers`: whether the harmonics are finite (1.0) or not (0.0), max|u_r| [m], max(|u_r|,
+#: |u_θ|) [m], the gross force of the foundation and the loads Σ(|f| + |q| + K_r |w + u0|) Δθ [N], and the springs
+#: off their law: their number and their largest |w + u0| [m].
+FINITE, LARGEST_R, WORST, GROSS, OFF_LAW, OFF_LAW_WORST = range(6)
+
+
+@njit(cache=True)
+def state_numbers(coeffs, load_coeffs, fields, loads, springs, reduced, u0, k_r, side, tolerance):
+    """The numbers (D, 6) that a solved state's checks read, per design of a stack of D (columns :data:`FINITE` ...).
+
+    ``coeffs``, ``load_coeffs`` (D, N+1, 3); on the grid ``fields`` (D, M, 3), ``loads`` and ``springs`` (D, M, 2)
+    and the reduced set (D, M); per design u0, K_r and the law's side (0: no law to check). A spring is off its
+    law where its state disagrees with the law's at d = w + u0 (:func:`ringtire.engine.kernels.reduced_set`, at the
+    solution's scale max(|w|, |u0|)) by more than ``tolerance`` times that scale.
+    """
+    designs, m = fields.shape[0], fields.shape[1]
+    out = np.zeros((designs, 6))
+    d = np.empty(m)
+    for i in range(designs):
+        finite = True
+        for n in range(coeffs.shape[1]):
+            for k in range(3):
+                for z in (coeffs[i, n, k], load_coeffs[i, n, k]):
+                    finite = finite and np.isfinite(z.real) and np.isfinite(z.imag)
+        largest = 0.0
+        worst = 0.0
+        gross = 0.0
+        for j in range(m):
+            d[j] = fields[i, j, 0] + u0[i]
+            if not (np.isfinite(fields[i, j, 0]) and np.isfinite(fields[i, j, 1])):
+                largest = np.inf  # (overflow in the synthesis: refused as a displacement beyond any ring's)
+            largest = max(largest, abs(fields[i, j, 0]))
+            worst = max(worst, abs(fields[i, j, 1]))
+            gross += abs(springs[i, j, 0]) + abs(springs[i, j, 1]) + abs(loads[i, j, 0]) + abs(loads[i, j, 1])
+            gross += k_r[i] * abs(d[j])
+        size = max(largest, abs(u0[i]))
+        law = reduced_set(side[i], d, size)
+        limit = tolerance * max(size, 1e-300)
+        for j in range(m):
+            if reduced[i, j] != law[j] and abs(d[j]) > limit:
+                out[i, OFF_LAW] += 1
+                out[i, OFF_LAW_WORST] = max(out[i, OFF_LAW_WORST], abs(d[j]))
+        out[i, FINITE] = 1.0 if finite else 0.0
+        out[i, LARGEST_R] = largest
+        out[i, WORST] = max(largest, worst)
+        out[i, GROSS] = 2 * np.pi / m * gross
+    return out
