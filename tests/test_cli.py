@@ -462,6 +462,24 @@ def test_missing_matplotlib_exits_1_before_solving(monkeypatch, capsys):
     assert captured.out == ""
 
 
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["fit", "nope.toml", "--plot", "x.png"],
+        ["study", "nope.toml", "--out", "x.nc", "--plot-pareto", "x.png"],
+        ["study", "nope.toml", "--out", "x.nc", "--sensitivity", "sobol", "--plot-sensitivity", "x.png"],
+    ],
+)
+def test_every_figure_option_checks_matplotlib_before_reading(monkeypatch, tmp_path, capsys, argv):
+    # the file is never read: the missing plotting library is the one error
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    assert main(argv) == 1
+    captured = capsys.readouterr()
+    assert "needs matplotlib" in one_error_line(captured.err)
+    assert captured.out == ""
+
+
 def test_version_and_help(capsys):
     assert main(["--version"]) == 0
     assert capsys.readouterr().out.strip() == f"ringtire {rt.__version__}"
