@@ -34,6 +34,7 @@ __all__ = [
     "DENSE_MAX_POINTS",
     "CG_RTOL",
     "reduced_set",
+    "spectra",
     "gather",
     "scatter",
     "active_set",
@@ -93,6 +94,23 @@ def slope(w, alpha, gamma, slope_spectrum, m):
     if gamma == 0.0:
         return alpha * w
     return np.fft.irfft(np.fft.rfft(w) * slope_spectrum, m)
+
+
+@njit(cache=True)
+def spectra(transfer, alpha, gamma, wave):
+    """The grid operator's spectra from its rfft-domain transfer function (length m/2 + 1) and wave numbers ``wave``
+    (the Nyquist term's 0): (slope spectrum α + iγk, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖,
+    symmetric), h and ĥ the first columns of the circulants H and Ĥ = (α + γ∂θ)H, H[i, j] = h[(i − j) mod m].
+    Without γ (every static and Newmark operator) ĥ = α h and ‖Ĥ‖ = |α| ‖H‖: one transform and one norm."""
+    m = 2 * (transfer.size - 1)
+    kernel = np.fft.irfft(transfer, m)
+    gain = np.abs(transfer).max()
+    if gamma == 0.0:
+        symmetric = not np.any(transfer.imag != 0.0)
+        return np.full(transfer.size, alpha + 0j), kernel, alpha * kernel, gain, abs(alpha) * gain, symmetric
+    slope_spectrum = alpha + 1j * gamma * wave
+    slope_transfer = slope_spectrum * transfer
+    return slope_spectrum, kernel, np.fft.irfft(slope_transfer, m), gain, np.abs(slope_transfer).max(), False
 
 
 @njit(cache=True, inline="always")

@@ -107,9 +107,11 @@ class GridOperator:
         # Complex always, real or not: the compiled routines then exist in one specialisation.
         self.transfer = np.ascontiguousarray(self.transfer, dtype=np.complex128)
         self.m = 2 * (self.transfer.size - 1)
-        sp = _spectra(self.transfer, self.alpha, self.gamma)
+        from . import kernels  # compiled; importing numba is kept out of `import ringtire`
+
+        sp = kernels.spectra(self.transfer, float(self.alpha), float(self.gamma), _wave_numbers(self.transfer.size))
         self.slope_spectrum, self.kernel, self.slope_kernel = sp[:3]
-        self.gain, self.contraction, self.symmetric = sp[3:]
+        self.gain, self.contraction, self.symmetric = float(sp[3]), float(sp[4]), bool(sp[5])
         self._doubled: dict[bool, NDArray[np.float64]] = {}
         self._mixings: dict[str, tuple[NDArray[Any], ...] | None] = {}
 
@@ -360,25 +362,6 @@ def _fourier_columns(m: int, carried: tuple[int, ...]) -> NDArray[np.float64]:
     cols = np.where(is_sin, np.sin(arg), np.cos(arg)) * norm
     cols.flags.writeable = False
     return cols
-
-
-def _spectra(transfer: NDArray[np.complex128], alpha: float, gamma: float) -> tuple[Any, ...]:
-    """The grid operator's spectra from its rfft-domain transfer function (length m/2 + 1).
-
-    Returns (slope spectrum α + iγk, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖, symmetric): h and ĥ
-    are the first columns of the circulants H and Ĥ = (α + γ∂θ)H, H[i, j] = h[(i − j) mod m]. Without γ (every
-    static and Newmark operator) ĥ = α h and ‖Ĥ‖ = |α| ‖H‖: one transform and one norm, not two.
-    """
-    m = 2 * (transfer.size - 1)
-    kernel = np.fft.irfft(transfer, m)
-    gain = float(np.abs(transfer).max())
-    if gamma == 0:
-        slope_spectrum = np.full(transfer.size, complex(alpha))
-        return slope_spectrum, kernel, alpha * kernel, gain, abs(alpha) * gain, not bool(np.any(transfer.imag))
-    slope_spectrum = alpha + 1j * gamma * _wave_numbers(transfer.size)
-    slope_transfer = slope_spectrum * transfer
-    slope_kernel = np.fft.irfft(slope_transfer, m)
-    return slope_spectrum, kernel, slope_kernel, gain, float(np.abs(slope_transfer).max()), False
 
 
 @lru_cache(maxsize=64)

@@ -331,9 +331,11 @@ def reduced_inverse(
         # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
         red[i] += s * zz
         zs[i] = (zz, s)
-    # numpy's batched LU: a compiled Gauss-Jordan took a quarter of the time (7 against 30 µs for N = 50) but
-    # cost ~3 s of first compile in each process that builds a compliance, more than a design study saves.
-    inv = np.linalg.inv(red)
+    from .blocks import block_inverse  # compiled; importing numba is kept out of `import ringtire`
+
+    inv, singular = block_inverse(np.ascontiguousarray(red, dtype=complex))
+    if singular >= 0:
+        raise np.linalg.LinAlgError(f"reduced_inverse: block {singular} is singular")
     for i, (zz, s) in zs.items():
         inv[i] -= zz / s
     return inv if square else basis @ inv @ th
