@@ -22,6 +22,7 @@ from .kernels import reduced_set
 from .steps import from_grid, to_grid
 
 __all__ = [
+    "read_only",
     "linear_state",
     "finish",
     "spring_rows",
@@ -36,6 +37,17 @@ __all__ = [
     "OFF_LAW",
     "OFF_LAW_WORST",
 ]
+
+
+def read_only(a):
+    """``a`` as a C-contiguous read-only array, a view where it can be: the kernels here take every array so (the
+    solvers' cached arrays are read-only, and each kind of array is another specialisation to compile)."""
+    a = np.ascontiguousarray(a)
+    if a.flags.writeable:
+        a = a.view()
+        a.flags.writeable = False
+    return a
+
 
 #: Block below which :func:`trapezoid` adds term by term, and up to which it adds in eight running sums (numpy's
 #: pairwise summation, whose round-off it reproduces).

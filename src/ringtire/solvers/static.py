@@ -225,7 +225,7 @@ def static_state(
     given = c is not None
     if c is None:
         c = compliance(tire, n_max, rotation)
-    c, q = _read_only(c), _read_only(q)  # (the kernels' one type: the caches' arrays are read-only)
+    c, q = statics.read_only(c), statics.read_only(q)
     syn, dec = fourier.spectral_scales(n_max, m)
     x, w_lin = statics.linear_state(c, q, syn, m)
     fnd = tire.foundation
@@ -247,15 +247,6 @@ def check_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
     if not np.all(np.isfinite(q)):
         raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
     _check_rigid_loads(tire, q)
-
-
-def _read_only(a: NDArray[Any]) -> NDArray[Any]:
-    """``a``, or a read-only view of it."""
-    if not a.flags.writeable:
-        return a
-    view = a.view()
-    view.flags.writeable = False
-    return view
 
 
 def foundation_force(
@@ -388,10 +379,9 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     u0 = np.array([f.pre_deformation for f in fnd])
     springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
     numbers = statics.state_numbers(
-        *(np.require(a, requirements=["C", "W"]) for a in (st.coeffs, st.load_coeffs, st.fields, st.loads, springs,
-                                                          st.reduced)),
-        u0, np.array([f.k_r for f in fnd]), np.array([f.law.side if f.unilateral else 0 for f in fnd], dtype=float),
-        COMPLEMENTARITY_TOL,
+        *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, st.reduced, u0)),
+        statics.read_only(np.array([f.k_r for f in fnd])),
+        statics.read_only(np.array([f.law.side if f.unilateral else 0 for f in fnd], dtype=float)), COMPLEMENTARITY_TOL,
     )  # fmt: skip
     errors: list[RingtireError | None] = [None] * len(fnd)
     balance = []  # the designs whose hub force and springs' law are checked

@@ -47,10 +47,10 @@ def spring_forces(
     designs = int(np.prod(lead))
 
     def stacked(a: Any, shape: tuple[int, ...]) -> NDArray[Any]:
-        return np.require(np.reshape(a, shape), requirements=["C", "W"])
+        return statics.read_only(np.reshape(a, shape))
 
     def per_design(value: Any) -> NDArray[np.float64]:
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(value, dtype=float).reshape(-1), (designs,)))
+        return statics.read_only(np.broadcast_to(np.asarray(value, dtype=float).reshape(-1), (designs,)))
 
     du, c_r, c_theta = (np.zeros((designs, m, 0)), 0.0, 0.0) if rates is None else rates
     out = statics.spring_stack(
@@ -69,7 +69,7 @@ def hub_resultant(f: NDArray[np.float64]) -> tuple[Any, Any]:
 
     lead, m = f.shape[:-2], f.shape[-2]
     s, c = harmonics.grid_trig(m)
-    out = statics.hub_forces(np.require(np.reshape(f, (-1, m, 2)), dtype=float, requirements=["C", "W"]), s, c)
+    out = statics.hub_forces(statics.read_only(np.reshape(f, (-1, m, 2)).astype(float, copy=False)), s, c)
     if not lead:
         return out[0, 0], out[0, 1]
     return out[:, 0].reshape(lead), out[:, 1].reshape(lead)
