@@ -36,6 +36,8 @@ __all__ = [
     "GROSS",
     "OFF_LAW",
     "OFF_LAW_WORST",
+    "HUB_X",
+    "HUB_Z",
 ]
 
 
@@ -55,10 +57,11 @@ PAIRWISE_BLOCK = 128
 
 
 @njit(cache=True)
-def linear_state(c, q, syn, m):
+def linear_state(c, q, syn, m, side, u0):
     """The response x = C(n) Q(n) per harmonic (N+1, 3) to the generalised forces ``q`` (N+1, 3) through the
-    compliance ``c`` (N+1, 3, 3), and its radial field w_lin on the grid of m points (``syn``: the synthesis
-    scales of :func:`ringtire.model.harmonics.spectral_scales`)."""
+    compliance ``c`` (N+1, 3, 3), its radial field w_lin on the grid of m points (``syn``: the synthesis scales of
+    :func:`ringtire.model.harmonics.spectral_scales`) and the set a law of ``side`` reduces there at the
+    pre-deformation ``u0`` (:func:`ringtire.engine.kernels.reduced_set`, the active set's first trial set)."""
     per = q.shape[0]
     x = np.empty((per, 3), dtype=np.complex128)
     w = np.empty(per, dtype=np.complex128)
@@ -66,7 +69,8 @@ def linear_state(c, q, syn, m):
         for i in range(3):
             x[n, i] = c[n, i, 0] * q[n, 0] + c[n, i, 1] * q[n, 1] + c[n, i, 2] * q[n, 2]
         w[n] = x[n, 0]
-    return x, to_grid(w, syn, m)
+    w_lin = to_grid(w, syn, m)
+    return x, w_lin, reduced_set(side, w_lin + u0, max(np.abs(w_lin).max(), abs(u0)))
 
 
 @njit(cache=True)
@@ -176,42 +180,51 @@ def trapezoid(a):
     return sums[0]
 
 
+@njit(cache=True, inline="always")
+def _hub_row(f, s, c, ex, ez):
+    """(F_x, F_z) [N] of one design's force densities f (M, 2) (:func:`hub_forces`); ex, ez (M,) are work space."""
+    m = f.shape[0]
+    for j in range(m):
+        ex[j] = f[j, 0] * s[j] + f[j, 1] * c[j]
+        ez[j] = f[j, 1] * s[j] - f[j, 0] * c[j]
+    wq = 2 * np.pi / m
+    return wq * trapezoid(ex), wq * trapezoid(ez)
+
+
 @njit(cache=True)
 def hub_forces(f, s, c):
     """(F_x, F_z) [N] (D, 2) on the hub of force densities f (D, M, 2) = (f_r, f_θ) [N/rad] on the grid whose
     sin θ, cos θ are ``s``, ``c``: ∫ (f_r e_r + f_θ e_θ) dθ by the trapezoid rule (docs/model.md §7)."""
     designs, m = f.shape[0], f.shape[1]
-    wq = 2 * np.pi / m
     out = np.empty((designs, 2))
     ex = np.empty(m)
     ez = np.empty(m)
     for d in range(designs):
-        for j in range(m):
-            ex[j] = f[d, j, 0] * s[j] + f[d, j, 1] * c[j]
-            ez[j] = f[d, j, 1] * s[j] - f[d, j, 0] * c[j]
-        out[d, 0] = wq * trapezoid(ex)
-        out[d, 1] = wq * trapezoid(ez)
+        out[d, 0], out[d, 1] = _hub_row(f[d], s, c, ex, ez)
     return out
 
 
 #: Columns of :func:`state_numbers`: whether the harmonics are finite (1.0) or not (0.0), max|u_r| [m], max(|u_r|,
-#: |u_θ|) [m], the gross force of the foundation and the loads Σ(|f| + |q| + K_r |w + u0|) Δθ [N], and the springs
-#: off their law: their number and their largest |w + u0| [m].
-FINITE, LARGEST_R, WORST, GROSS, OFF_LAW, OFF_LAW_WORST = range(6)
+#: |u_θ|) [m], the gross force of the foundation and the loads Σ(|f| + |q| + K_r |w + u0|) Δθ [N], the springs off
+#: their law: their number and their largest |w + u0| [m], and the hub force (F_x, F_z) [N] (:func:`hub_forces`).
+FINITE, LARGEST_R, WORST, GROSS, OFF_LAW, OFF_LAW_WORST, HUB_X, HUB_Z = range(8)
 
 
 @njit(cache=True)
-def state_numbers(coeffs, load_coeffs, fields, loads, springs, reduced, u0, k_r, side, tolerance):
-    """The numbers (D, 6) that a solved state's checks read, per design of a stack of D (columns :data:`FINITE` ...).
+def state_numbers(coeffs, load_coeffs, fields, loads, springs, hub, reduced, u0, k_r, side, tolerance, s, c):
+    """The numbers (D, 8) that a solved state's checks read, per design of a stack of D (columns :data:`FINITE` ...).
 
-    ``coeffs``, ``load_coeffs`` (D, N+1, 3); on the grid ``fields`` (D, M, 3), ``loads`` and ``springs`` (D, M, 2)
-    and the reduced set (D, M); per design u0, K_r and the law's side (0: no law to check). A spring is off its
+    ``coeffs``, ``load_coeffs`` (D, N+1, 3); on the grid (sin θ, cos θ: ``s``, ``c``) ``fields`` (D, M, 3), ``loads``,
+    ``springs`` and the forces whose resultant is the hub force ``hub`` (D, M, 2), and the reduced set (D, M); per
+    design u0, K_r and the law's side (0: no law to check). A spring is off its
     law where its state disagrees with the law's at d = w + u0 (:func:`ringtire.engine.kernels.reduced_set`, at the
     solution's scale max(|w|, |u0|)) by more than ``tolerance`` times that scale.
     """
     designs, m = fields.shape[0], fields.shape[1]
-    out = np.zeros((designs, 6))
+    out = np.zeros((designs, 8))
     d = np.empty(m)
+    ex = np.empty(m)
+    ez = np.empty(m)
     for i in range(designs):
         finite = True
         for n in range(coeffs.shape[1]):
@@ -240,4 +253,5 @@ def state_numbers(coeffs, load_coeffs, fields, loads, springs, reduced, u0, k_r,
         out[i, LARGEST_R] = largest
         out[i, WORST] = max(largest, worst)
         out[i, GROSS] = 2 * np.pi / m * gross
+        out[i, HUB_X], out[i, HUB_Z] = _hub_row(hub[i], s, c, ex, ez)
     return out

@@ -307,6 +307,20 @@ def constraint_basis(ring: Ring, n: ArrayLike) -> NDArray[np.complex128]:
     return np.stack([np.stack(c, axis=-1) for c in cols], axis=-1)
 
 
+def _projector_of(z: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """z z* / |z|², the orthogonal projector onto a mode z."""
+    z = z / np.sqrt(np.vdot(z, z).real)
+    return np.outer(z, z.conj())
+
+
+@lru_cache(maxsize=64)
+def _projector(mode: bytes) -> NDArray[np.complex128]:
+    """:func:`_projector_of` a mode (0, R, 1) or (1, i, 0) of :func:`rigid_modes` given as its bytes; read-only."""
+    zz = _projector_of(np.frombuffer(mode, dtype=complex))
+    zz.flags.writeable = False
+    return zz
+
+
 def reduced_inverse(
     a: NDArray[np.complex128],
     basis: NDArray[np.complex128] | None,
@@ -323,9 +337,7 @@ def reduced_inverse(
     red = a.copy() if square else th @ a @ basis
     zs = {}
     for i, mode in (modes or {}).items():
-        z = mode if square else np.linalg.lstsq(basis[i], mode, rcond=None)[0]
-        z = z / np.sqrt(np.vdot(z, z).real)
-        zz = np.outer(z, z.conj())
+        zz = _projector(mode.tobytes()) if square else _projector_of(np.linalg.lstsq(basis[i], mode, rcond=None)[0])
         # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
         s = np.abs(red[i]).max() or np.abs(red).max()
         # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.

@@ -47,7 +47,6 @@ from ..model.ring import UR, compliance, rigid_modes
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
-from .static_result import hub_resultant
 
 __all__ = [
     "solve_static",
@@ -227,13 +226,14 @@ def static_state(
         c = compliance(tire, n_max, rotation)
     c, q = statics.read_only(c), statics.read_only(q)
     syn, dec = fourier.spectral_scales(n_max, m)
-    x, w_lin = statics.linear_state(c, q, syn, m)
     fnd = tire.foundation
-    reduced, f, history = np.zeros(m, dtype=bool), np.zeros(0), []
+    side = float(fnd.law.side) if fnd.unilateral else 0.0  # (side 0 reduces nothing)
+    x, w_lin, reduced = statics.linear_state(c, q, syn, m, side, fnd.pre_deformation)
+    f, history = np.zeros(0), []
     if fnd.unilateral:
         # The tire's own operator is cached with it (a load sweep reuses its factorisations); a study's is not.
         op = foundation_operator(fnd, c[:, UR, UR], m) if given else static_operator(tire, n_max, m, rotation)
-        f, reduced, history = foundation_force(tire, op, w_lin, method=method, rtol=rtol, max_iter=max_iter)
+        f, reduced, history = foundation_force(tire, op, w_lin, reduced, method=method, rtol=rtol, max_iter=max_iter)
     x, grid, springs = statics.finish(
         x, c, f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation, tire.ring.thickness,
         fnd.law.retained, fnd.unilateral,
@@ -253,6 +253,7 @@ def foundation_force(
     tire: Tire,
     op: Any,
     w_lin: NDArray[np.float64],
+    chi0: NDArray[np.bool_] | None = None,
     *,
     method: str,
     rtol: float,
@@ -260,11 +261,12 @@ def foundation_force(
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_], list[float]]:
     """The unilateral foundation's compensation force on the grid (M,), its reduced set and the set solver's
     history, from the radial field ``w_lin`` of the response with the linear foundation and the grid operator
-    ``op`` of the foundation on the tire's compliance (:mod:`ringtire.engine.operator`)."""
+    ``op`` of the foundation on the tire's compliance (:mod:`ringtire.engine.operator`); ``chi0`` is the active
+    set's first trial set (default: the set of w_lin)."""
     beta = op.alpha * op.u0  # the reduced springs' pre-load K_r u0, removed-scaled
     try:
         _, f_cp, collapsed, history = solve_foundation(
-            op, w_lin, beta, method=method, rtol=rtol, max_iter=max_iter, want_w=False
+            op, w_lin, beta, method=method, chi0=chi0, rtol=rtol, max_iter=max_iter, want_w=False
         )
     except EquilibriumError as exc:
         if method != "active-set":
@@ -378,10 +380,11 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     fnd = [t.foundation for t in st.tires]
     u0 = np.array([f.pre_deformation for f in fnd])
     springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
+    hub = st.hub_springs if st.hub_springs is not None else springs
+    per_design = np.array([[f.k_r, f.law.side if f.unilateral else 0] for f in fnd], dtype=float).T
     numbers = statics.state_numbers(
-        *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, st.reduced, u0)),
-        statics.read_only(np.array([f.k_r for f in fnd])),
-        statics.read_only(np.array([f.law.side if f.unilateral else 0 for f in fnd], dtype=float)), COMPLEMENTARITY_TOL,
+        *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
+        *map(statics.read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
     )  # fmt: skip
     errors: list[RingtireError | None] = [None] * len(fnd)
     balance = []  # the designs whose hub force and springs' law are checked
@@ -405,9 +408,8 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
         return errors
     if st.springs is None:
         raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
-    hx, hz = hub_resultant(st.hub_springs)
     qx, qz = resultant(st.load_coeffs)
-    unbalance = np.maximum(np.abs(hx - qx), np.abs(hz - qz)).reshape(-1)
+    unbalance = np.maximum(np.abs(numbers[:, statics.HUB_X] - qx), np.abs(numbers[:, statics.HUB_Z] - qz))
     size = np.maximum(numbers[:, statics.LARGEST_R], np.abs(u0))
     for i in balance:
         errors[i] = _balance_error(st, i, numbers[i], float(unbalance[i]), float(size[i]), rtol)
