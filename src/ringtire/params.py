@@ -469,10 +469,10 @@ class Foundation:
         law = LAWS[self.kind]
         return law if law.stiffness_key is None else law.of(self.k_r, getattr(self, law.stiffness_key))
 
-    @property
+    @cached_property
     def unilateral(self) -> bool:
         """True when the radial springs are reduced on one side of the threshold (collapsible, tensionless,
-        bilinear with K_rc < K_r)."""
+        bilinear with K_rc < K_r); kept (the foundation is immutable; every solve asks several times)."""
         return self.law.unilateral and (self.k_r > 0 or self.c_r > 0)
 
 

@@ -42,13 +42,21 @@ def default_grid_size(n_max: int) -> int:
 
 def grid(m: int) -> NDArray[np.float64]:
     """Uniform grid θ_j = −π + 2πj/m on [−π, π) (a new array)."""
-    return -np.pi + 2 * np.pi * np.arange(m) / m
+    return _grid(int(m)).copy()
+
+
+@lru_cache(maxsize=64)
+def _grid(m: int) -> NDArray[np.float64]:
+    """:func:`grid`, read-only and cached (every solve's result holds its own copy)."""
+    theta = -np.pi + 2 * np.pi * np.arange(m) / m
+    theta.flags.writeable = False
+    return theta
 
 
 @lru_cache(maxsize=64)
 def grid_trig(m: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """(sin θ_j, cos θ_j) on :func:`grid` (m), read-only and cached: the resultants of grid forces need them."""
-    th = grid(m)
+    th = _grid(m)
     s, c = np.sin(th), np.cos(th)
     s.flags.writeable = c.flags.writeable = False
     return s, c
