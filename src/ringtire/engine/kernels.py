@@ -34,6 +34,7 @@ __all__ = [
     "DENSE_MAX_POINTS",
     "CG_RTOL",
     "reduced_set",
+    "reduced_into",
     "spectra",
     "gather",
     "scatter",
@@ -102,15 +103,29 @@ def spectra(transfer, alpha, gamma, wave):
     (the Nyquist term's 0): (slope spectrum α + iγk, kernel h, slope kernel ĥ, gain ‖H‖, contraction ‖Ĥ‖,
     symmetric), h and ĥ the first columns of the circulants H and Ĥ = (α + γ∂θ)H, H[i, j] = h[(i − j) mod m].
     Without γ (every static and Newmark operator) ĥ = α h and ‖Ĥ‖ = |α| ‖H‖: one transform and one norm."""
-    m = 2 * (transfer.size - 1)
+    size = transfer.size
+    m = 2 * (size - 1)
     kernel = np.fft.irfft(transfer, m)
-    gain = np.abs(transfer).max()
+    gain = 0.0
+    symmetric = True
+    for k in range(size):
+        gain = _nan_max(gain, abs(transfer[k]))
+        symmetric = symmetric and transfer[k].imag == 0.0
+    slope_spectrum = np.empty(size, dtype=np.complex128)
     if gamma == 0.0:
-        symmetric = not np.any(transfer.imag != 0.0)
-        return np.full(transfer.size, alpha + 0j), kernel, alpha * kernel, gain, abs(alpha) * gain, symmetric
-    slope_spectrum = alpha + 1j * gamma * wave
-    slope_transfer = slope_spectrum * transfer
-    return slope_spectrum, kernel, np.fft.irfft(slope_transfer, m), gain, np.abs(slope_transfer).max(), False
+        slope_kernel = np.empty(m)
+        for k in range(size):
+            slope_spectrum[k] = alpha + 0j
+        for j in range(m):
+            slope_kernel[j] = alpha * kernel[j]
+        return slope_spectrum, kernel, slope_kernel, gain, abs(alpha) * gain, symmetric
+    slope_transfer = np.empty(size, dtype=np.complex128)
+    contraction = 0.0
+    for k in range(size):
+        slope_spectrum[k] = alpha + 1j * gamma * wave[k]
+        slope_transfer[k] = slope_spectrum[k] * transfer[k]
+        contraction = _nan_max(contraction, abs(slope_transfer[k]))
+    return slope_spectrum, kernel, np.fft.irfft(slope_transfer, m), gain, contraction, False
 
 
 @njit(cache=True, inline="always")
@@ -362,7 +377,7 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
     chi_old = np.zeros(m, dtype=np.bool_)
     chi_older = np.zeros(m, dtype=np.bool_)
     for it in range(limit):
-        _reduced_into(chi, side, w, u0)
+        reduced_into(chi, side, w, u0)
         if it >= 2 and np.all(chi == chi_older) and np.any(chi != chi_old):
             return CYCLE, f, chi, chi_old, it
         if gamma == 0.0:
@@ -399,7 +414,7 @@ def _nan_max(a, b):
 
 
 @njit(cache=True, inline="always")
-def _reduced_into(out, side, w, u0):
+def reduced_into(out, side, w, u0):
     """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
     largest = 0.0
     for j in range(w.size):

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import reduced_set
+from .kernels import reduced_into
 from .steps import from_grid, to_grid
 
 __all__ = [
@@ -61,7 +61,7 @@ def linear_state(c, q, syn, m, side, u0):
     """The response x = C(n) Q(n) per harmonic (N+1, 3) to the generalised forces ``q`` (N+1, 3) through the
     compliance ``c`` (N+1, 3, 3), its radial field w_lin on the grid of m points (``syn``: the synthesis scales of
     :func:`ringtire.model.harmonics.spectral_scales`) and the set a law of ``side`` reduces there at the
-    pre-deformation ``u0`` (:func:`ringtire.engine.kernels.reduced_set`, the active set's first trial set)."""
+    pre-deformation ``u0`` (:func:`ringtire.engine.kernels.reduced_into`, the active set's first trial set)."""
     per = q.shape[0]
     x = np.empty((per, 3), dtype=np.complex128)
     w = np.empty(per, dtype=np.complex128)
@@ -70,7 +70,9 @@ def linear_state(c, q, syn, m, side, u0):
             x[n, i] = c[n, i, 0] * q[n, 0] + c[n, i, 1] * q[n, 1] + c[n, i, 2] * q[n, 2]
         w[n] = x[n, 0]
     w_lin = to_grid(w, syn, m)
-    return x, w_lin, reduced_set(side, w_lin + u0, max(np.abs(w_lin).max(), abs(u0)))
+    chi = np.empty(m, dtype=np.bool_)
+    reduced_into(chi, side, w_lin, u0)
+    return x, w_lin, chi
 
 
 @njit(cache=True)
@@ -150,7 +152,7 @@ def _block_sum(a, lo, n):
     return total
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def trapezoid(a):
     """Σ a in numpy's pairwise order (``np.sum`` of a contiguous row, to the bit): a block of more than
     PAIRWISE_BLOCK terms is the sum of its halves (the first a multiple of 8), evaluated here with a stack of
@@ -217,12 +219,14 @@ def state_numbers(coeffs, load_coeffs, fields, loads, springs, hub, reduced, u0,
     ``coeffs``, ``load_coeffs`` (D, N+1, 3); on the grid (sin θ, cos θ: ``s``, ``c``) ``fields`` (D, M, 3), ``loads``,
     ``springs`` and the forces whose resultant is the hub force ``hub`` (D, M, 2), and the reduced set (D, M); per
     design u0, K_r and the law's side (0: no law to check). A spring is off its
-    law where its state disagrees with the law's at d = w + u0 (:func:`ringtire.engine.kernels.reduced_set`, at the
+    law where its state disagrees with the law's at d = w + u0 (:func:`ringtire.engine.kernels.reduced_into`, at the
     solution's scale max(|w|, |u0|)) by more than ``tolerance`` times that scale.
     """
     designs, m = fields.shape[0], fields.shape[1]
     out = np.zeros((designs, 8))
     d = np.empty(m)
+    w = np.empty(m)
+    law = np.empty(m, dtype=np.bool_)
     ex = np.empty(m)
     ez = np.empty(m)
     for i in range(designs):
@@ -235,7 +239,8 @@ def state_numbers(coeffs, load_coeffs, fields, loads, springs, hub, reduced, u0,
         worst = 0.0
         gross = 0.0
         for j in range(m):
-            d[j] = fields[i, j, 0] + u0[i]
+            w[j] = fields[i, j, 0]
+            d[j] = w[j] + u0[i]
             if not (np.isfinite(fields[i, j, 0]) and np.isfinite(fields[i, j, 1])):
                 largest = np.inf  # (overflow in the synthesis: refused as a displacement beyond any ring's)
             largest = max(largest, abs(fields[i, j, 0]))
@@ -243,7 +248,7 @@ def state_numbers(coeffs, load_coeffs, fields, loads, springs, hub, reduced, u0,
             gross += abs(springs[i, j, 0]) + abs(springs[i, j, 1]) + abs(loads[i, j, 0]) + abs(loads[i, j, 1])
             gross += k_r[i] * abs(d[j])
         size = max(largest, abs(u0[i]))
-        law = reduced_set(side[i], d, size)
+        reduced_into(law, side[i], w, u0[i])
         limit = tolerance * max(size, 1e-300)
         for j in range(m):
             if reduced[i, j] != law[j] and abs(d[j]) > limit:

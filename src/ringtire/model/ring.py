@@ -155,8 +155,11 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     """
     a0, a1, a2 = operator_matrices(tire)
     nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
-    s = 1j * nn
-    k = _tensioned(a0 + s * a1 + s**2 * a2, tire, nn, tension)
+    # A0 + (in) A1 + (in)² A2, its real and imaginary parts written apart (the same values, four real operations).
+    k = np.empty((nn.shape[0], 3, 3), dtype=complex)
+    np.subtract(a0, nn * nn * a2, out=k.real)
+    np.multiply(nn, a1, out=k.imag)
+    k = _tensioned(k, tire, nn, tension)
     layers = layerwise_correction(tire.ring, nn[:, 0, 0])
     return k if layers is None else k + layers
 
