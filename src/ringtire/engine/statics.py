@@ -76,12 +76,14 @@ def linear_state(c, q, syn, m, side, u0):
 
 
 @njit(cache=True)
-def finish(x, c, f, q, reduced, syn, dec, m, k_r, k_theta, u0, thickness, retained, compensated):
+def finish(x, c, f, q, reduced, syn, dec, m, k_r, k_theta, u0, thickness, retained, compensated, side, tolerance, s,
+           cos):  # fmt: skip
     """The solved state from the linear response ``x`` and the compensation force ``f`` (m,) on the reduced set.
 
     Returns the harmonics x + c[:, :, w] F(f) (only ``compensated``; else x itself), the grid (m, 5) of
-    (u_r, u_θ, β, load_r, load_θ) from them and the loads ``q``, and the foundation's (tension, shear) (m, 2):
-    K_r (w + u0), the law's ``retained`` part where ``reduced``, and K_θ (u_θ − h/2 β).
+    (u_r, u_θ, β, load_r, load_θ) from them and the loads ``q``, the foundation's (tension, shear) (m, 2):
+    K_r (w + u0), the law's ``retained`` part where ``reduced``, and K_θ (u_θ − h/2 β), and the numbers (8,) of
+    the state's checks (:func:`state_numbers`, the law's ``side`` and ``tolerance``; sin θ, cos θ: ``s``, ``cos``).
     """
     per = x.shape[0]
     if compensated:
@@ -98,7 +100,9 @@ def finish(x, c, f, q, reduced, syn, dec, m, k_r, k_theta, u0, thickness, retain
         grid[:, k] = to_grid(column, syn, m)
     springs = np.empty((m, 2))
     spring_rows(springs, grid, reduced, k_r, k_theta, u0, thickness, retained, grid[:, :0], 0.0, 0.0)
-    return x, grid, springs
+    numbers = np.empty(8)
+    _numbers_into(numbers, x, q, grid, grid[:, 3:], springs, springs, reduced, u0, k_r, side, tolerance, s, cos)
+    return x, grid, springs, numbers
 
 
 @njit(cache=True, inline="always")
@@ -212,51 +216,56 @@ def hub_forces(f, s, c):
 FINITE, LARGEST_R, WORST, GROSS, OFF_LAW, OFF_LAW_WORST, HUB_X, HUB_Z = range(8)
 
 
+@njit(cache=True, inline="always")
+def _numbers_into(out, coeffs, load_coeffs, fields, loads, springs, hub, reduced, u0, k_r, side, tolerance, s, c):
+    """One design's :func:`state_numbers` into ``out`` (8,): coeffs, load_coeffs (N+1, 3); fields (M, >= 3); loads,
+    springs, hub (M, 2); reduced (M,)."""
+    m = fields.shape[0]
+    finite = True
+    for n in range(coeffs.shape[0]):
+        for k in range(3):
+            for z in (coeffs[n, k], load_coeffs[n, k]):
+                finite = finite and np.isfinite(z.real) and np.isfinite(z.imag)
+    w = np.empty(m)
+    d = np.empty(m)
+    largest = 0.0
+    worst = 0.0
+    gross = 0.0
+    for j in range(m):
+        w[j] = fields[j, 0]
+        d[j] = w[j] + u0
+        if not (np.isfinite(fields[j, 0]) and np.isfinite(fields[j, 1])):
+            largest = np.inf  # (overflow in the synthesis: refused as a displacement beyond any ring's)
+        largest = max(largest, abs(fields[j, 0]))
+        worst = max(worst, abs(fields[j, 1]))
+        gross += abs(springs[j, 0]) + abs(springs[j, 1]) + abs(loads[j, 0]) + abs(loads[j, 1]) + k_r * abs(d[j])
+    law = np.empty(m, dtype=np.bool_)
+    reduced_into(law, side, w, u0)
+    limit = tolerance * max(max(largest, abs(u0)), 1e-300)
+    out[:] = 0.0
+    for j in range(m):
+        if reduced[j] != law[j] and abs(d[j]) > limit:
+            out[OFF_LAW] += 1
+            out[OFF_LAW_WORST] = max(out[OFF_LAW_WORST], abs(d[j]))
+    out[FINITE] = 1.0 if finite else 0.0
+    out[LARGEST_R] = largest
+    out[WORST] = max(largest, worst)
+    out[GROSS] = 2 * np.pi / m * gross
+    out[HUB_X], out[HUB_Z] = _hub_row(hub, s, c, w, d)  # (w and d are spent: the sums' work space)
+
+
 @njit(cache=True)
 def state_numbers(coeffs, load_coeffs, fields, loads, springs, hub, reduced, u0, k_r, side, tolerance, s, c):
     """The numbers (D, 8) that a solved state's checks read, per design of a stack of D (columns :data:`FINITE` ...).
 
     ``coeffs``, ``load_coeffs`` (D, N+1, 3); on the grid (sin θ, cos θ: ``s``, ``c``) ``fields`` (D, M, 3), ``loads``,
     ``springs`` and the forces whose resultant is the hub force ``hub`` (D, M, 2), and the reduced set (D, M); per
-    design u0, K_r and the law's side (0: no law to check). A spring is off its
-    law where its state disagrees with the law's at d = w + u0 (:func:`ringtire.engine.kernels.reduced_into`, at the
-    solution's scale max(|w|, |u0|)) by more than ``tolerance`` times that scale.
+    design u0, K_r and the law's side (0: no law to check). A spring is off its law where its state disagrees with
+    the law's at d = w + u0 (:func:`ringtire.engine.kernels.reduced_into`, at the solution's scale max(|w|, |u0|))
+    by more than ``tolerance`` times that scale.
     """
-    designs, m = fields.shape[0], fields.shape[1]
-    out = np.zeros((designs, 8))
-    d = np.empty(m)
-    w = np.empty(m)
-    law = np.empty(m, dtype=np.bool_)
-    ex = np.empty(m)
-    ez = np.empty(m)
-    for i in range(designs):
-        finite = True
-        for n in range(coeffs.shape[1]):
-            for k in range(3):
-                for z in (coeffs[i, n, k], load_coeffs[i, n, k]):
-                    finite = finite and np.isfinite(z.real) and np.isfinite(z.imag)
-        largest = 0.0
-        worst = 0.0
-        gross = 0.0
-        for j in range(m):
-            w[j] = fields[i, j, 0]
-            d[j] = w[j] + u0[i]
-            if not (np.isfinite(fields[i, j, 0]) and np.isfinite(fields[i, j, 1])):
-                largest = np.inf  # (overflow in the synthesis: refused as a displacement beyond any ring's)
-            largest = max(largest, abs(fields[i, j, 0]))
-            worst = max(worst, abs(fields[i, j, 1]))
-            gross += abs(springs[i, j, 0]) + abs(springs[i, j, 1]) + abs(loads[i, j, 0]) + abs(loads[i, j, 1])
-            gross += k_r[i] * abs(d[j])
-        size = max(largest, abs(u0[i]))
-        reduced_into(law, side[i], w, u0[i])
-        limit = tolerance * max(size, 1e-300)
-        for j in range(m):
-            if reduced[i, j] != law[j] and abs(d[j]) > limit:
-                out[i, OFF_LAW] += 1
-                out[i, OFF_LAW_WORST] = max(out[i, OFF_LAW_WORST], abs(d[j]))
-        out[i, FINITE] = 1.0 if finite else 0.0
-        out[i, LARGEST_R] = largest
-        out[i, WORST] = max(largest, worst)
-        out[i, GROSS] = 2 * np.pi / m * gross
-        out[i, HUB_X], out[i, HUB_Z] = _hub_row(hub[i], s, c, ex, ez)
+    out = np.empty((fields.shape[0], 8))
+    for i in range(fields.shape[0]):
+        _numbers_into(out[i], coeffs[i], load_coeffs[i], fields[i], loads[i], springs[i], hub[i], reduced[i], u0[i],
+                      k_r[i], side[i], tolerance, s, c)  # fmt: skip
     return out

@@ -183,20 +183,22 @@ def solve_static(
         rotation=rotation,
     )
     res.keep_grid(state.grid, state.springs)
-    check_solution(res, rtol)
+    check_solution(res, rtol, state.numbers)
     return res
 
 
 class StaticState(NamedTuple):
     """A solved static state: the harmonics (N+1, 3) of (w, v, β), the reduced set (M,), the set solver's history,
-    the grid (M, 5) of (u_r, u_θ, β, load_r, load_θ) and the foundation's (tension, shear) (M, 2) on it (None for a
-    rolling ring, whose dampers add to them: :meth:`StaticResult.spring_force` computes them)."""
+    the grid (M, 5) of (u_r, u_θ, β, load_r, load_θ), the foundation's (tension, shear) (M, 2) on it and the numbers
+    of its checks (:func:`ringtire.engine.statics.state_numbers`); the last two None for a rolling ring, whose
+    dampers add to the forces (:meth:`StaticResult.spring_force` computes them)."""
 
     coeffs: NDArray[np.complex128]
     reduced: NDArray[np.bool_]
     history: list[float]
     grid: NDArray[np.float64]
     springs: NDArray[np.float64] | None
+    numbers: NDArray[np.float64] | None
 
 
 def static_state(
@@ -234,11 +236,13 @@ def static_state(
         # The tire's own operator is cached with it (a load sweep reuses its factorisations); a study's is not.
         op = foundation_operator(fnd, c[:, UR, UR], m) if given else static_operator(tire, n_max, m, rotation)
         f, reduced, history = foundation_force(tire, op, w_lin, reduced, method=method, rtol=rtol, max_iter=max_iter)
-    x, grid, springs = statics.finish(
+    x, grid, springs, numbers = statics.finish(
         x, c, f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation, tire.ring.thickness,
-        fnd.law.retained, fnd.unilateral,
+        fnd.law.retained, fnd.unilateral, side, COMPLEMENTARITY_TOL, *fourier.grid_trig(m),
     )  # fmt: skip
-    return StaticState(x, reduced, history, grid, springs if rotation is None else None)
+    if rotation is not None:  # the rolling ring's dampers add to the foundation's forces and to the hub's
+        return StaticState(x, reduced, history, grid, None, None)
+    return StaticState(x, reduced, history, grid, springs, numbers)
 
 
 def check_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
@@ -325,14 +329,17 @@ def check_resolvable(tire: Tire) -> None:
         )
 
 
-def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
+def check_solution(
+    res: StaticResult, rtol: float = StaticOptions.rtol, numbers: NDArray[np.float64] | None = None
+) -> None:
     """Refuse a solved state that is not finite, far outside the model, out of equilibrium or off its law.
 
     Raises ParameterError (not finite; a displacement of orders of the radius), ConvergenceError
-    (equilibrium or complementarity off by more than its tolerance): :func:`state_errors` of the one state.
+    (equilibrium or complementarity off by more than its tolerance): :func:`state_errors` of the one state, with
+    its check numbers when its solver has them (:attr:`StaticState.numbers`).
     """
     springs = hub = None  # a linear solve at rest needs no balance: its harmonics are exact
-    if res.tire.foundation.unilateral or res.rotation is not None:
+    if numbers is None and (res.tire.foundation.unilateral or res.rotation is not None):
         springs = res.spring_force()
         hub = springs if res.rotation is None else springs + res.ring_damping_force()
     error = state_errors(
@@ -343,6 +350,7 @@ def check_solution(res: StaticResult, rtol: float = StaticOptions.rtol) -> None:
             histories=(res.residual_history,), methods=(res.method,), rotating=(res.rotation is not None,),
         ),
         rtol,
+        None if numbers is None else numbers[None],
     )[0]  # fmt: skip
     if error is not None:
         raise error
@@ -368,24 +376,23 @@ class SolvedStates:
     rotating: Sequence[bool]
 
 
-def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[RingtireError | None]:
+def state_errors(
+    st: SolvedStates, rtol: float = StaticOptions.rtol, numbers: NDArray[np.float64] | None = None
+) -> list[RingtireError | None]:
     """Per design, the error that refuses its state (None: it stands), the rules of :func:`check_solution`.
 
     Not finite, or max|u| beyond DISPLACEMENT_LIMIT radii (ParameterError); with a unilateral foundation or
     rolling, the hub force off the load resultant by more than EQUILIBRIUM_TOL of the gross forces, or springs
-    off their law by more than COMPLEMENTARITY_TOL (ConvergenceError). Vectorised over the designs.
+    off their law by more than COMPLEMENTARITY_TOL (ConvergenceError). Vectorised over the designs. ``numbers``
+    (D, 8): the states' check numbers when their solver has them (:func:`ringtire.engine.statics.state_numbers`).
     """
     from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
 
     fnd = [t.foundation for t in st.tires]
     u0 = np.array([f.pre_deformation for f in fnd])
-    springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
-    hub = st.hub_springs if st.hub_springs is not None else springs
-    per_design = np.array([[f.k_r, f.law.side if f.unilateral else 0] for f in fnd], dtype=float).T
-    numbers = statics.state_numbers(
-        *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
-        *map(statics.read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
-    )  # fmt: skip
+    given = numbers is not None
+    if numbers is None:
+        numbers = _state_numbers(st, u0)
     errors: list[RingtireError | None] = [None] * len(fnd)
     balance = []  # the designs whose hub force and springs' law are checked
     for i, tire in enumerate(st.tires):
@@ -406,7 +413,7 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
             balance.append(i)
     if not balance:
         return errors
-    if st.springs is None:
+    if st.springs is None and not given:
         raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
     qx, qz = resultant(st.load_coeffs)
     unbalance = np.maximum(np.abs(numbers[:, statics.HUB_X] - qx), np.abs(numbers[:, statics.HUB_Z] - qz))
@@ -414,6 +421,20 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     for i in balance:
         errors[i] = _balance_error(st, i, numbers[i], float(unbalance[i]), float(size[i]), rtol)
     return errors
+
+
+def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`ringtire.engine.statics.state_numbers` of the stacked states."""
+    from ..engine import statics
+
+    springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
+    hub = st.hub_springs if st.hub_springs is not None else springs
+    fnd = [t.foundation for t in st.tires]
+    per_design = np.array([[f.k_r, f.law.side if f.unilateral else 0] for f in fnd], dtype=float).T
+    return statics.state_numbers(
+        *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
+        *map(statics.read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
+    )  # fmt: skip
 
 
 def _balance_error(

@@ -149,6 +149,7 @@ def _check(
             methods=method, rotating=[False] * len(idx),
         ),
         opts.rtol,
+        np.stack([solved[i].numbers for i in idx]),
     )  # fmt: skip
     theta = fourier.grid(opts.grid_size)
     for k, i in enumerate(idx):
