@@ -44,8 +44,7 @@ def test_spring_rows_are_the_law_with_numpys_operations():
     u, du = rng.standard_normal((2, 1, m, 3)) * 1e-3
     reduced = rng.random((1, m)) < 0.3
     k_r, k_t, u0, h, kept, c_r, c_t = 1e5, 2e4, 1e-3, 0.02, 0.1, 3.0, 4.0
-    got = statics.spring_stack(u, reduced, *(np.array([v]) for v in (k_r, k_t, u0, h, kept)), du, np.array([c_r]),
-                               np.array([c_t]))[0]  # fmt: skip
+    got = statics.spring_stack(u, reduced, np.array([[k_r, k_t, u0, h, kept, c_r, c_t]]), du)[0]
     tension = (u[0, :, 0] + u0) * k_r + c_r * du[0, :, 0]
     tension = np.where(reduced[0], tension * kept, tension)
     shear = (u[0, :, 2] * (-h / 2) + u[0, :, 1]) * k_t + c_t * (du[0, :, 1] - h / 2 * du[0, :, 2])

@@ -124,13 +124,13 @@ def spring_rows(out, u, reduced, k_r, k_theta, u0, thickness, retained, du, c_r,
 
 
 @njit(cache=True)
-def spring_stack(u, reduced, k_r, k_theta, u0, thickness, retained, du, c_r, c_theta):
-    """:func:`spring_rows` of D designs (D, M, 2): u (D, M, 3), reduced (D, M), du (D, M, 3) or (D, M, 0), the
-    constants (D,) each."""
+def spring_stack(u, reduced, constants, du):
+    """:func:`spring_rows` of D designs (D, M, 2): u (D, M, 3), reduced (D, M), du (D, M, 3) or (D, M, 0), and per
+    design (D, 7) its K_r, K_θ, u0, h, retained, C_Er Ω, C_Eθ Ω."""
     out = np.empty((u.shape[0], u.shape[1], 2))
     for d in range(u.shape[0]):
-        spring_rows(out[d], u[d], reduced[d], k_r[d], k_theta[d], u0[d], thickness[d], retained[d], du[d], c_r[d],
-                    c_theta[d])  # fmt: skip
+        k_r, k_theta, u0, thickness, retained, c_r, c_theta = constants[d]
+        spring_rows(out[d], u[d], reduced[d], k_r, k_theta, u0, thickness, retained, du[d], c_r, c_theta)
     return out
 
 

@@ -4,6 +4,8 @@ numpy's batched inverse (LAPACK gesv against the identity, a call per block) too
 N = 50, a fifth of a new design's static solve; this loop takes ~3 µs. It is the same algorithm, LU with
 partial pivoting on |re| + |im| (LAPACK's izamax) and the triangular solves of the identity's columns, so its
 round-off is of the same size (an ill-conditioned block loses the digits of its condition number either way).
+A block that meets an exact zero pivot is named, for the caller to hand to LAPACK: a block singular in exact
+arithmetic (a rigid mode left in a rolling ring's damped operator) can keep a pivot of round-off size there.
 """
 
 from __future__ import annotations

@@ -349,8 +349,8 @@ def reduced_inverse(
     from .blocks import block_inverse  # compiled; importing numba is kept out of `import ringtire`
 
     inv, singular = block_inverse(np.ascontiguousarray(red, dtype=complex))
-    if singular >= 0:
-        raise np.linalg.LinAlgError(f"reduced_inverse: block {singular} is singular")
+    if singular >= 0:  # an exact zero pivot: LAPACK's elimination (raises LinAlgError if it meets one too)
+        inv = np.linalg.inv(red)
     for i, (zz, s) in zs.items():
         inv[i] -= zz / s
     return inv if square else basis @ inv @ th

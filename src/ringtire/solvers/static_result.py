@@ -45,18 +45,13 @@ def spring_forces(
 
     lead, m = u.shape[:-2], u.shape[-2]
     designs = int(np.prod(lead))
-
-    def stacked(a: Any, shape: tuple[int, ...]) -> NDArray[Any]:
-        return statics.read_only(np.reshape(a, shape))
-
-    def per_design(value: Any) -> NDArray[np.float64]:
-        return statics.read_only(np.broadcast_to(np.asarray(value, dtype=float).reshape(-1), (designs,)))
-
     du, c_r, c_theta = (np.zeros((designs, m, 0)), 0.0, 0.0) if rates is None else rates
+    constants = np.empty((7, designs))  # the constants' rows, each broadcast from a number or a (..., 1) array
+    for row, value in enumerate((k_r, k_theta, u0, thickness, retained, c_r, c_theta)):
+        constants[row] = np.ravel(value)
     out = statics.spring_stack(
-        stacked(u[..., :3], (designs, m, 3)), stacked(reduced, (designs, m)), per_design(k_r), per_design(k_theta),
-        per_design(u0), per_design(thickness), per_design(retained), stacked(du[..., :3], (designs, m, du.shape[-1])),
-        per_design(c_r), per_design(c_theta),
+        statics.read_only(np.reshape(u[..., :3], (designs, m, 3))), statics.read_only(np.reshape(reduced, (designs, m))),
+        statics.read_only(constants.T), statics.read_only(np.reshape(du[..., :3], (designs, m, du.shape[-1]))),
     )  # fmt: skip
     return out.reshape(*lead, m, 2)
 
