@@ -2,7 +2,7 @@ id => {
   // In the page: the time from the next mouse release or key press until every fast view has been redrawn:
   // number `id` shows a new text and the force-deflection line (the last fast view the server sends, its source
   // named `rt-curve`) has new data, and the browser has then painted a frame (checked by requestAnimationFrame,
-  // every ~16 ms). The elements are found through Panel's shadow roots. Sets window.__redraw, a promise of
+  // every ~16 ms). The elements are found through Bokeh's shadow roots. Sets window.__redraw, a promise of
   // [ms to the number, ms to all views]. Read by tests/explore/test_browser.py and benchmarks/bench_explore.py.
   const holder = (root) => {  // the document or shadow root holding the element (its text is replaced, the root stays)
     if (root.getElementById(id)) return root;

@@ -35,7 +35,7 @@ SHOWN = 5e-6
 WAIT_MS = 20_000
 
 sync_api = pytest.importorskip("playwright.sync_api")
-pytest.importorskip("panel")
+pytest.importorskip("bokeh")
 if not CHROMIUM.exists():
     if os.environ.get("CI"):
         raise RuntimeError(f"{CHROMIUM} is missing: .ci/run installs Debian's chromium")
@@ -108,7 +108,7 @@ def _wait_change(page, name: str, old: str) -> float:
 
 
 def _until(page, condition) -> float:
-    """Poll ``condition()`` (Playwright's locators see into Panel's shadow roots, document.querySelector does
+    """Poll ``condition()`` (Playwright's locators see into Bokeh's shadow roots, document.querySelector does
     not) every 10 ms until it holds; the time it took [ms]."""
     t = time.perf_counter()
     while not condition():

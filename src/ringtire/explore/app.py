@@ -1,12 +1,12 @@
-"""The explorer's page (Panel on Bokeh): inputs bound to a :class:`~ringtire.explore.session.Session`, and its views.
+"""The explorer's page (on Bokeh): inputs bound to a :class:`~ringtire.explore.session.Session`, and its views.
 
-With :mod:`~ringtire.explore.figures`, :mod:`~ringtire.explore.widgets` and :mod:`~ringtire.explore.serving`, the
-only modules of ringtire that import Panel and Bokeh (the optional extra ``app``). Every input is a text
-box (a number in SI units or a string with a unit, read by the case reader) with a slider under it, or a
-selection; a refused value shows the library's message under the input and the views keep the last good
-design. The fast views are redrawn in the change's callback by replacing the data of their sources; the
-slow ones (critical speed, Campbell, rolling resistance) come from the session's background runner, with a
-busy indicator, and are handed to the page on Bokeh's next tick.
+With :mod:`~ringtire.explore.figures`, :mod:`~ringtire.explore.widgets` and :mod:`~ringtire.explore.documents`, the
+only modules of ringtire that import Bokeh (the optional extra ``app``). Every input is a text box (a number in SI
+units or a string with a unit, read by the case reader) with a slider under it, or a selection; a refused value
+shows the library's message under the input and the views keep the last good design. The fast views are redrawn in
+the change's callback by replacing the data of their sources (the contact views in one message to the browser, the
+force-deflection curve in a second); the slow ones (critical speed, Campbell, rolling resistance) come from the
+session's background runner, with a busy indicator, and are handed to the page on Bokeh's next tick.
 """
 
 from __future__ import annotations
@@ -17,17 +17,16 @@ import time
 from typing import Any
 
 import numpy as np
-import panel as pn
-from bokeh.models import Button, Select, Slider, TextInput
+from bokeh.models import Button, Div, Select, Slider, TextInput
 from bokeh.models import Column as BkColumn
 from bokeh.models import Row as BkRow
-from panel.models import HTML as HTMLModel
 
+from .batching import held
 from .design import Input
 from .figures import COLORS, GREY, Figures
 from .session import Session
 from .views import NUMBERS, ContactView, RollingView
-from .widgets import TextBox, UploadBox, download_button
+from .widgets import TextBox, Texts, UploadBox, download_button
 
 __all__ = ["Page", "css_class", "TITLE"]
 
@@ -85,13 +84,14 @@ class Page:
         self.widgets: dict[str, Any] = {}
         self.errors: dict[str, TextBox] = {}
         self.sliders: dict[str, Slider] = {}
-        self.notice = TextBox(self._notice_html(), "rt-notice", sizing_mode="stretch_width")
-        self.status = TextBox("<span class='rt-redraw-ms'>–</span> ms", "rt-status", width=90, height=24)
+        self.texts = Texts()
+        self.notice = self.texts.box(self._notice_html(), "rt-notice", sizing_mode="stretch_width")
+        self.status = self.texts.box("<span class='rt-redraw-ms'>–</span> ms", "rt-status", width=90, height=24)
         # The busy indicator is a line of text in a pane of fixed size: a text change costs the browser ~10 ms,
         # where toggling a LoadingSpinner's CSS classes re-styled the whole page (120-160 ms each way).
         self.busy = False
-        self.busy_pane = TextBox("", "rt-busy", width=170, height=24)
-        self.numbers = TextBox("", "rt-numbers-pane", width=460, height=420)
+        self.busy_pane = self.texts.box("", "rt-busy", width=170, height=24)
+        self.numbers = self.texts.box("", "rt-numbers-pane", width=460, height=420)
         self.figures = Figures()
         self.src, self.critical = self.figures.src, self.figures.critical
         # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each on
@@ -118,7 +118,7 @@ class Page:
         (Panel's widgets hold every change from the browser back for 50 ms)."""
         value = self.session.design.value(spec.key)
         cls = css_class(spec.key)
-        error = TextBox("", "rt-error", f"{cls}-error", styles={"color": "#c00"}, width=290)
+        error = self.texts.box("", "rt-error", f"{cls}-error", styles={"color": "#c00"}, width=290)
         self.errors[spec.key] = error
         if spec.choices is not None:
             widget = Select(title=spec.label, options=list(spec.choices), value=value, css_classes=[cls], width=280)
@@ -152,15 +152,24 @@ class Page:
         self.change(key, float(value))
 
     def change(self, key: str, value: Any) -> None:
-        if self._syncing:
+        if self._syncing or self._is_echo(key, value):
             return
         started = time.perf_counter()
         message = self.session.change(key, value)
         self._on_doc(lambda: self._show_change(key, value, message, started))
 
+    def _is_echo(self, key: str, value: Any) -> bool:
+        """Whether ``value`` is what input ``key`` shows already (Bokeh calls a widget's callbacks for the values
+        the page sets itself at the end of a held block, see :func:`held`; a refused input is never one)."""
+        design = self.session.design
+        if key in design.errors:
+            return False
+        current = design.value(key)
+        return value == current or (isinstance(value, str) and value == self._text(current))
+
     def _show_change(self, key: str, value: Any, message: str | None, started: float) -> None:
-        """Every widget and source the change touches, sent to the browser as one patch (``pn.io.hold``)."""
-        with pn.io.hold(self.doc):
+        """Every widget and source the change touches, sent to the browser as one patch (:func:`held`)."""
+        with held(self.doc):
             if key in self.errors:
                 self.errors[key].text = _error_html(message)
             if message is None:
@@ -180,11 +189,13 @@ class Page:
         self.status.text = f"<span class='rt-redraw-ms'>{1e3 * (time.perf_counter() - started):.0f}</span> ms"
 
     def _redraw(self, started: float) -> None:
-        """Redraw the contact views now and start the slow ones a moment later: the background run holds
-        Python's lock for much of its time, and the redraw must first be on its way to the browser (a slider
-        dragged on starts each run anew anyway, cancelling the last)."""
+        """Redraw the contact views now, the force-deflection curve on the next tick (its 12 solves run while the
+        browser draws the rest: measured in the browser, all views came ~25 ms sooner than with the curve in the
+        same message), and start the slow ones a moment later: the background run holds Python's lock for much of
+        its time, and the redraw must first be on its way to the browser (a slider dragged on starts each run anew
+        anyway, cancelling the last)."""
         self.draw_contact()
-        self._on_doc(lambda: self.draw_curve(started))  # its solves start once the views above are on their way
+        self._on_doc(lambda: self.draw_curve(started))
         self._mark_busy()
         if self.doc is not None and self.doc.session_context is not None:
             self.doc.add_timeout_callback(self.start_rolling, SLOW_DELAY_MS)
@@ -192,8 +203,8 @@ class Page:
             self.start_rolling()
 
     def _on_doc(self, fn: Any) -> None:
-        """Run ``fn`` holding the document's lock: a watcher may run outside it (Panel dispatches some
-        asynchronously), and the figures' sources are plain Bokeh models that must change under it."""
+        """Run ``fn`` holding the document's lock, on the server's next tick (the figures' sources are plain Bokeh
+        models that must change under it)."""
         if self.doc is not None and self.doc.session_context is not None:
             self.doc.add_next_tick_callback(fn)
         else:
@@ -235,7 +246,7 @@ class Page:
     def _notice_html(self) -> str:
         lines = [self.session.notice] if self.session.notice else []
         lines += [f"warning: {w}" for w in self.session.warnings]
-        return "<br>".join(f"<span class='rt-notice-line'>{line}</span>" for line in lines)
+        return "<br>".join(f"<span class='rt-notice-line'>{html.escape(line)}</span>" for line in lines)
 
     # ---------------------------------------------------------------- figures
     def draw_contact(self) -> None:
@@ -272,7 +283,7 @@ class Page:
     def draw_curve(self, started: float | None = None) -> None:
         """The force-deflection view of the present design, its line and its point together (one repaint of the
         figure); with ``started``, the change's server time shown includes it."""
-        with pn.io.hold(self.doc):
+        with held(self.doc):
             self._curve_lines(self.session.contact, "")
             if started is not None:
                 self._show_time(started)
@@ -285,8 +296,8 @@ class Page:
         busy = self.busy
         self.numbers.text = (
             _numbers_html(self.session.numbers(), ref_numbers, busy)
-            + (f"<p class='rt-rolling-note'>{self.session.rolling_error}</p>" if self.session.rolling_error else "")
-            + "".join(f"<p>{n}</p>" for n in (self.session.rolling.notes if self.session.rolling else ()))
+            + (f"<p class='rt-rolling-note'>{html.escape(error)}</p>" if (error := self.session.rolling_error) else "")
+            + "".join(f"<p>{html.escape(n)}</p>" for n in (self.session.rolling.notes if self.session.rolling else ()))
         )
 
     # ---------------------------------------------------------------- slow views
@@ -374,13 +385,12 @@ class Page:
         case = download_button("download case file", "design.toml", self.session.case_file, "rt-download-case")
         results = download_button("download results (JSON)", "results.json", self.session.results_json,
                                   "rt-download-results")  # fmt: skip
-        self.upload_box = UploadBox(self.upload, self._on_doc)
+        self.upload_box = UploadBox(self.texts, self.upload, self._on_doc)
         bar = BkRow(children=[pin, unpin, case, results, self.upload_box.model])
         fig = self.figures
-        head = BkRow(
-            children=[HTMLModel(text=html.escape("<b>key numbers</b>")), self.busy_pane.model, self.status.model]
-        )
+        head = BkRow(children=[Div(text="<b>key numbers</b>"), self.busy_pane.model, self.status.model])
         views = fig.grid(BkColumn(children=[head, self.numbers.model]))
         source = html.escape(self.session.design.source)
-        title = HTMLModel(text=html.escape(f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>"))
-        return BkColumn(children=[title, self.notice.model, bar, BkRow(children=[self.controls, views])])
+        title = Div(text=f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>", disable_math=True)
+        children = [title, self.notice.model, bar, BkRow(children=[self.controls, views])]
+        return BkColumn(children=children, tags=[self.texts.carrier])

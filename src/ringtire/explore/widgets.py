@@ -1,7 +1,8 @@
-"""The explorer's own small widgets, on Bokeh's models and Panel's HTML model only: a page made of Panel's widgets
-carries their stylesheets and a second, Python-side object per model, both built anew on every page.
+"""The explorer's own small widgets, on Bokeh's models only (no Panel: its import and its scripts cost a new page
+about a second on the server and in the browser).
 
-* :class:`TextBox`: HTML that changes with the design.
+* :class:`Texts` and its :class:`TextBox` es: HTML that changes with the design, shown without re-laying out
+  the page.
 * :func:`download_button`: a button whose file is made on the server when it is clicked.
 * :class:`UploadBox`: a case file chosen in the browser, handed over whole.
 """
@@ -9,15 +10,15 @@ carries their stylesheets and a second, Python-side object per model, both built
 from __future__ import annotations
 
 import base64
-import html
 from collections.abc import Callable
 from typing import Any
 
-from bokeh.models import Button, CustomJS, FileInput
+from bokeh.core.properties import List, String
+from bokeh.model import DataModel
+from bokeh.models import Button, CustomJS, Div, FileInput
 from bokeh.models import Column as BkColumn
-from panel.models import HTML as HTMLModel
 
-__all__ = ["TextBox", "download_button", "UploadBox"]
+__all__ = ["Texts", "TextBox", "download_button", "UploadBox"]
 
 #: In the page: a button's ``tags`` became [file name, text, click count]: save the text under the name.
 _SAVE_JS = """
@@ -31,26 +32,76 @@ a.remove();
 setTimeout(() => URL.revokeObjectURL(a.href), 60000);
 """
 
+#: In the page: the carrier's texts changed: put each changed one into its box's element (the Div named
+#: ``rt-text-<i>``), and into the Div's model silently (no re-rendering, nothing sent back).
+_SHOW_JS = """
+const shown = cb_obj.__rt_shown ?? (cb_obj.__rt_shown = []);
+const doc = cb_obj.document;
+cb_obj.texts.forEach((text, i) => {
+  if (shown[i] === text) return;
+  const div = doc.get_model_by_name('rt-text-' + i);
+  const view = div == null ? null : Bokeh.index.find_one(div);
+  if (view == null || view.markup_el == null) return;
+  view.markup_el.innerHTML = text;
+  div.setv({text}, {silent: true});
+  shown[i] = text;
+});
+"""
+
+
+class TextCarrier(DataModel):
+    """The page's changing texts, by box number (a model without a view: a change costs the browser no layout)."""
+
+    texts = List(String)
+
+
+class Texts:
+    """The changing texts of one page, each in a :class:`TextBox` (a Bokeh ``Div``), all carried by one
+    :class:`TextCarrier` (``.carrier``, to place in the document, e.g. in a layout's tags): changing a Div's text
+    makes Bokeh re-render the Div and lay out the whole page again (~0.15 s in the browser on every change);
+    the carrier's change is put into the Div's element by a few lines of JS instead."""
+
+    def __init__(self) -> None:
+        self.carrier = TextCarrier(texts=[])
+        self.carrier.js_on_change("texts", CustomJS(code=_SHOW_JS))
+        self.divs: list[Div] = []
+
+    def box(self, text: str, *css_classes: str, **kwargs: Any) -> TextBox:
+        """A new box showing the HTML ``text``; ``css_classes`` and ``kwargs`` go to its Div."""
+        index = len(self.divs)
+        self.carrier.texts = [*self.carrier.texts, text]
+        div = Div(text=text, css_classes=list(css_classes), name=f"rt-text-{index}", disable_math=True, **kwargs)
+        self.divs.append(div)
+        return TextBox(self, index, div)
+
+    def text(self, index: int) -> str:
+        return self.carrier.texts[index]
+
+    def set(self, index: int, text: str) -> None:
+        """Show ``text`` in box ``index``: in its Div while the page is in no document yet (built ahead, it goes to
+        the browser as it is), through the carrier once it is."""
+        if self.carrier.texts[index] == text:  # an unchanged text is no message to the browser
+            return
+        texts = list(self.carrier.texts)
+        texts[index] = text
+        self.carrier.texts = texts
+        if self.divs[index].document is None:
+            self.divs[index].text = text
+
 
 class TextBox:
-    """A box of HTML that changes with the design, as Panel's own HTML model (``.model``, placed in the layout)
-    without its pane: a pane's first change after the page is drawn sends its stylesheets anew, and Bokeh then
-    re-collects every model of the document (0.1-0.2 s on the server and in the browser on a page's first
-    change); Bokeh's own ``Div`` re-lays out the whole page on every change of its text (~0.15 s in the browser).
-    The model's text is HTML-escaped, as the pane sends it (the browser side decodes it)."""
+    """A box of HTML that changes with the design: ``.model``, its Div (placed in the layout); ``.text``, its HTML."""
 
-    def __init__(self, text: str, *css_classes: str, **kwargs: Any) -> None:
-        self.model = HTMLModel(text=html.escape(text), css_classes=list(css_classes), **kwargs)
+    def __init__(self, texts: Texts, index: int, model: Div) -> None:
+        self._texts, self._index, self.model = texts, index, model
 
     @property
     def text(self) -> str:
-        return html.unescape(self.model.text)
+        return self._texts.text(self._index)
 
     @text.setter
     def text(self, value: str) -> None:
-        escaped = html.escape(value)
-        if escaped != self.model.text:  # an unchanged text is no message to the browser
-            self.model.text = escaped
+        self._texts.set(self._index, value)
 
 
 def download_button(label: str, filename: str, content: Callable[[], str], css_class: str) -> Button:
@@ -71,10 +122,12 @@ class UploadBox:
     """A file input for case files (``.model``: it, its caption and the line for a refusal ``.error``);
     ``on_file(content, name)`` gets each file chosen."""
 
-    def __init__(self, on_file: Callable[[bytes, str], None], schedule: Callable[[Callable[[], None]], None]) -> None:
+    def __init__(
+        self, texts: Texts, on_file: Callable[[bytes, str], None], schedule: Callable[[Callable[[], None]], None]
+    ) -> None:
         self.input = FileInput(accept=".toml", css_classes=["rt-upload"])
-        self.error = TextBox("", "rt-upload-error", styles={"color": "#c00"})
-        self.model = BkColumn(children=[TextBox("upload a case file").model, self.input, self.error.model])
+        self.error = texts.box("", "rt-upload-error", styles={"color": "#c00"})
+        self.model = BkColumn(children=[Div(text="upload a case file"), self.input, self.error.model])
 
         def chosen() -> None:  # the browser sends the content, the name and the type as one change: all arrived
             if self.input.value:

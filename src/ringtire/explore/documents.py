@@ -1,0 +1,184 @@
+"""The Bokeh side of serving the explorer: the pages, each built ahead of its request (:class:`Spares`), their
+documents handed to the browser in the order that lets the server and the browser work side by side, and the
+Bokeh server application that :mod:`~ringtire.explore.serving` switches to once this module is imported.
+
+A new page's path, as the browser sees it (see :mod:`~ringtire.explore.serving` for the page's HTML): while it
+loads and evaluates BokehJS (~1.6 MB, 0.3-0.6 s), it asks for its session (:class:`SessionTokenHandler`); the
+server waits for the page built ahead in a thread, puts it into the session's document and serialises that in
+a thread (:class:`FirstPull`); the browser then connects, pulls the document over the websocket and builds it
+into views (0.4-0.6 s); the page's slow views and the next spare page start once it is drawn.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+from collections.abc import Callable
+from concurrent.futures import Future
+from pathlib import Path
+from typing import Any
+
+from bokeh.application import Application
+from bokeh.application.handlers import FunctionHandler
+from bokeh.document import Document
+from bokeh.events import DocumentReady
+from bokeh.models import Column as BkColumn
+from bokeh.server.server import BaseServer
+from bokeh.server.tornado import BokehTornado
+from bokeh.server.views.session_handler import SessionHandler
+from bokeh.settings import settings as bokeh_settings
+from tornado.httpserver import HTTPServer
+from tornado.httputil import HTTPServerRequest
+from tornado.ioloop import IOLoop
+
+from .app import TITLE, Page
+from .session import Session
+from .startup import warm_up
+
+__all__ = ["Spares", "FirstPull", "SessionTokenHandler", "bokeh_server"]
+
+#: Delay between a page's first drawing in the browser and the building of the next spare page [s] (it shares
+#: Python's lock with the server for 0.3-0.5 s: not while the page's slow views and first changes come; a
+#: change typed 1-2 s after the drawing waited 0.5 s for it), and the longest wait for that drawing.
+REFILL_DELAY_S = 5.0
+REFILL_LATEST_S = 10.0
+#: Delay between a page's filling and the start of the server's warm-up (:func:`~ringtire.explore.startup.warm_up`,
+#: once per server) [s]: the browser then has BokehJS and the page's document, and builds and draws it for ~1 s,
+#: a time in which the server has nothing else to do.
+WARM_UP_DELAY_S = 0.6
+
+
+class FirstPull:
+    """The document of a new page serialised in a background thread, in the time the browser spends evaluating
+    BokehJS, for the browser's first pull of it (else 0.15-0.25 s of the server's after the browser asks).
+
+    The document is quiet then (no browser connected, the page's callbacks start once it is drawn); a change
+    from now on, or a failure of the thread, makes the first pull serialise it anew, as Bokeh does."""
+
+    def __init__(self, doc: Document) -> None:
+        self.doc = doc
+        self.stale = False
+        self.result: Any = None
+        self.done = threading.Event()
+        doc.on_change(self._changed)
+        doc.to_json = self._to_json  # the pull's own call (bokeh.protocol.messages.pull_doc_reply), once
+        threading.Thread(target=self._serialise, name="ringtire-first-pull", daemon=True).start()
+
+    def _changed(self, _event: Any) -> None:
+        self.stale = True
+
+    def _serialise(self) -> None:
+        try:
+            self.result = Document.to_json(self.doc)
+        except Exception:  # a change in the middle of it: the pull serialises it anew
+            self.stale = True
+        self.done.set()
+
+    def _to_json(self, *, deferred: bool = True) -> Any:
+        del self.doc.to_json
+        self.doc.remove_on_change(self._changed)
+        self.done.wait()
+        if deferred and not self.stale and self.result is not None:
+            return self.result
+        return self.doc.to_json(deferred=deferred)
+
+
+class Spares:
+    """Pages built ahead of their requests, each in a background thread (its models belong to no document yet, so
+    no other thread sees them): building the ~300 Bokeh models and the first design's numbers into them takes
+    0.3-0.5 s, in which the server would answer nothing, not even the browser's requests for BokehJS. The first
+    is started with the server (``first()`` before it: the first views, see :func:`bokeh_server`); the next a
+    while after the page just handed out is drawn, so that the page's first changes are not held up by it."""
+
+    def __init__(self, case_path: str | Path | None, first: Callable[[], None] = lambda: None) -> None:
+        self.case_path = case_path
+        self.spare: Future | None = None
+        self.refill(first)
+
+    def build(self, before: Callable[[], None] = lambda: None) -> Page:
+        before()
+        return Page(Session(self.case_path))
+
+    def refill(self, before: Callable[[], None] = lambda: None) -> None:
+        if self.spare is None:
+            self.spare = Future()
+            threading.Thread(
+                target=self._build_into, args=(self.spare, before), name="ringtire-page", daemon=True
+            ).start()
+
+    def _build_into(self, future: Future, before: Callable[[], None]) -> None:
+        try:
+            future.set_result(self.build(before))
+        except BaseException as err:  # the request that takes it raises it
+            future.set_exception(err)
+
+    async def built(self) -> None:
+        """Wait, without holding up the server, until the next page is built (or failed building)."""
+        self.refill()
+        assert self.spare is not None
+        await asyncio.wait([asyncio.wrap_future(self.spare)])
+
+    def page(self, doc: Document) -> None:
+        """A new session's page (one per browser tab), into its document ``doc``: the spare page, whose build its
+        request has waited for (:class:`SessionTokenHandler`), serialised for the browser's first pull."""
+        self.refill()
+        built, self.spare = self.spare, None
+        doc.title = TITLE
+        page = built.result()
+        doc.add_root(BkColumn(children=[page.attach(doc)]))
+        if doc.session_context is None:
+            page.start_rolling()
+            return
+        # A closed tab does not hold the server until its background step ends (up to seconds).
+        doc.on_session_destroyed(lambda _ctx: page.session.close(wait=False))
+        loop = IOLoop.current()
+        loop.call_later(WARM_UP_DELAY_S, lambda: warm_up(page.session.design))
+        FirstPull(doc)
+
+        def drawn(_event: Any) -> None:  # the page is in the browser: its slow views have a page to go to
+            page.start_rolling()
+            loop.call_later(REFILL_DELAY_S, self.refill)
+
+        doc.on_event(DocumentReady, drawn)
+        loop.call_later(REFILL_LATEST_S, self.refill)  # a page that never loads
+
+
+class SessionTokenHandler(SessionHandler):
+    """``GET /rt-session`` (the page's first request): a new server session for a page, once its spare page is
+    built (waited for without holding up the server), as ``{"token": ...}`` for BokehJS to connect with."""
+
+    def initialize(self, *args: Any, spares: Spares | None = None, **kwargs: Any) -> None:
+        self.spares = spares
+
+    async def get(self) -> None:
+        if self.spares is not None:
+            await self.spares.built()
+        session = await self.get_session()
+        self.set_header("Cache-Control", "no-store")
+        self.write({"token": session.token})
+
+
+def bokeh_server(
+    case_path: str | Path | None, *, host: str, port: int, http_server: HTTPServer, first: Callable[[], None],
+    session_path: str,
+) -> Callable[[HTTPServerRequest], Any]:  # fmt: skip
+    """Start the Bokeh server of the explorer on the current IOLoop and ``http_server`` (already listening), its
+    first page building (after ``first()``, the first views computed ahead); the route of a request to its
+    handler (``session_path``: :class:`SessionTokenHandler`)."""
+    # Bokeh checks every model of a new page for mistakes of the page's author (0.1-0.2 s a page): the page's
+    # models are the same on every page, and the browser tests draw them.
+    bokeh_settings.perform_document_validation.set_value(False)
+    spares = Spares(case_path, first=first)
+    origins = [f"{host}:{port}", f"localhost:{port}", f"127.0.0.1:{port}"]
+    tornado_app = BokehTornado({"/": Application(FunctionHandler(spares.page))}, extra_websocket_origins=origins)
+    server = BaseServer(IOLoop.current(), tornado_app, http_server)
+    server.start()
+    kwargs = {"application_context": tornado_app.applications["/"], "bokeh_websocket_path": "/ws", "spares": spares}
+
+    def route(request: HTTPServerRequest) -> Any:
+        if request.path == session_path:
+            return tornado_app.get_handler_delegate(request, SessionTokenHandler, kwargs)
+        return tornado_app.find_handler(request)
+
+    route.server = server  # type: ignore[attr-defined]  # kept with the route, as long as it serves
+    return route
