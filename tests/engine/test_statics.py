@@ -63,3 +63,18 @@ def test_the_solved_grid_is_the_synthesis_of_the_solved_harmonics():
     assert np.allclose(x, np.einsum("nij,nj->ni", c, res.load_coeffs), rtol=1e-14, atol=0)
     assert np.array_equal(w_lin, harmonics.synthesize(x[:, 0], m))
     assert np.array_equal(chi, tire.foundation.law.reduced(w_lin, np.abs(w_lin).max()))  # the law's own rule
+
+
+@pytest.mark.parametrize("kind", ["linear", "collapsible", "bilinear"])
+def test_a_solved_result_equals_the_same_result_computing_its_own_grid_values(kind):
+    """The solver's grid step seeds the result's caches; a result built from the same harmonics alone (as one
+    read back from a file) computes the same arrays and forces to the bit."""
+    foundation = rt.Foundation(k_r=1e5, k_theta=2e4, kind=kind, k_r_compression=1e4 if kind == "bilinear" else None)
+    res = rt.solve_static(rt.Tire(ring=RING, foundation=foundation), rt.GaussianLoad(radial=-1000.0, sigma=0.02))
+    bare = rt.StaticResult(
+        tire=res.tire, loads=res.loads, coeffs=res.coeffs, load_coeffs=res.load_coeffs, theta=res.theta,
+        collapsed=res.collapsed, method=res.method,
+    )  # fmt: skip
+    for name in ("grid_fields", "load_density", "spring_force"):
+        assert np.array_equal(getattr(res, name)(), getattr(bare, name)()), name
+    assert res.hub_force == bare.hub_force
