@@ -42,10 +42,6 @@ __all__ = ["Spares", "FirstPull", "SessionTokenHandler", "bokeh_server"]
 #: change typed 1-2 s after the drawing waited 0.5 s for it), and the longest wait for that drawing.
 REFILL_DELAY_S = 5.0
 REFILL_LATEST_S = 10.0
-#: Delay between a page's filling and the start of the server's warm-up (:func:`~ringtire.explore.startup.warm_up`,
-#: once per server) [s]: the browser then has BokehJS and the page's document, and builds and draws it for ~1 s,
-#: a time in which the server has nothing else to do.
-WARM_UP_DELAY_S = 0.6
 
 
 class FirstPull:
@@ -132,11 +128,13 @@ class Spares:
         # A closed tab does not hold the server until its background step ends (up to seconds).
         doc.on_session_destroyed(lambda _ctx: page.session.close(wait=False))
         loop = IOLoop.current()
-        loop.call_later(WARM_UP_DELAY_S, lambda: warm_up(page.session.design))
         FirstPull(doc)
 
         def drawn(_event: Any) -> None:  # the page is in the browser: its slow views have a page to go to
             page.start_rolling()
+            # Once per server, the kernels and the unit parser for the first change: not while the browser builds
+            # the page (~1 s of both cores: the two would share them).
+            warm_up(page.session.design)
             loop.call_later(REFILL_DELAY_S, self.refill)
 
         doc.on_event(DocumentReady, drawn)
