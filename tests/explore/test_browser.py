@@ -51,8 +51,10 @@ def _free_port() -> int:
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
     port = _free_port()
-    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[2] / "src"))
-    log = tmp_path_factory.mktemp("explore") / "server.log"
+    home = tmp_path_factory.mktemp("explore")
+    # The server's cache of first views in the test's folder: the first page's views computed, not read back.
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[2] / "src"), XDG_CACHE_HOME=str(home))
+    log = home / "server.log"
     started = time.perf_counter()
     with open(log, "w") as sink:  # a file, not a pipe: the server's request log must never block it
         proc = subprocess.Popen(

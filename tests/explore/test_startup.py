@@ -1,0 +1,50 @@
+"""The explorer's start without a browser: the first views computed ahead, kept on disk and read back."""
+
+from __future__ import annotations
+
+import pytest
+
+from ringtire.explore import session, startup
+from ringtire.explore.design import Design
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setattr(session, "_FIRST_VIEWS", {})
+    return tmp_path / "ringtire" / "explore"
+
+
+def _kept() -> tuple:
+    return session.first_views(Design())
+
+
+def test_first_views_are_computed_then_read_back_from_the_cache(cache):
+    startup.views_ahead(None)()  # computed in a forked process, kept for the sessions and on disk
+    computed = _kept()
+    assert len(list(cache.glob("first-views-*.pickle"))) == 1
+    session._FIRST_VIEWS.clear()
+    collect = startup.views_ahead(None)  # no process this time: read back at once
+    collect()
+    read = _kept()
+    assert read[0].numbers == computed[0].numbers and read[1] == computed[1]
+    assert "curve" in vars(read[0])  # the force-deflection curve too (part of the first page)
+
+
+def test_a_broken_cache_file_is_computed_anew(cache):
+    startup.views_ahead(None)()
+    [path] = cache.glob("first-views-*.pickle")
+    path.write_bytes(b"not a pickle")
+    session._FIRST_VIEWS.clear()
+    startup.views_ahead(None)()
+    assert _kept()[0].numbers["vertical_stiffness"] > 0
+    assert path.read_bytes() != b"not a pickle"
+
+
+def test_the_cache_keeps_the_newest_designs(cache, monkeypatch):
+    monkeypatch.setattr(startup, "CACHE_KEPT", 2)
+    cache.mkdir(parents=True)
+    for k in range(3):
+        (cache / f"first-views-old{k}.pickle").write_bytes(b"")
+    startup.views_ahead(None)()
+    assert len(list(cache.glob("first-views-*.pickle"))) == 2
