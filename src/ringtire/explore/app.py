@@ -49,6 +49,15 @@ def _fmt(value: float | None) -> str:
     return f"{value:.6g}"
 
 
+def _joined(arcs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The collapsed arcs, (points, 2) each, as one line with gaps (NaN) between them."""
+    if not arcs:
+        return np.zeros(0), np.zeros(0)
+    gap = np.full((1, 2), np.nan)
+    points = np.concatenate([part for arc in arcs for part in (gap, arc)][1:])
+    return points[:, 0], points[:, 1]
+
+
 def _error_html(message: str | None) -> str:
     """An input's error line (a span the page's tests find inside the pane's shadow root)."""
     return "" if not message else f"<span class='rt-error-text'>{html.escape(message)}</span>"
@@ -79,8 +88,6 @@ class Page:
         self.session = session
         self.doc: Any = None
         self._syncing = False
-        self._drawn_reference: Any = None  # the Snapshot whose grey lines the sources hold
-        self._drawn_rolling_reference: Any = None  # the RollingView whose grey Campbell lines they hold
         self.widgets: dict[str, Any] = {}
         self.errors: dict[str, TextBox] = {}
         self.sliders: dict[str, Slider] = {}
@@ -93,7 +100,7 @@ class Page:
         self.busy_pane = self.texts.box("", "rt-busy", width=170, height=24)
         self.numbers = self.texts.box("", "rt-numbers-pane", width=460, height=420)
         self.figures = Figures()
-        self.src, self.critical = self.figures.src, self.figures.critical
+        self.critical = self.figures.critical
         # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each on
         # every new page), scrolled within the page's height.
         self.controls = BkColumn(children=self._inputs(), width=300, height=900, styles={"overflow-y": "auto"})
@@ -250,41 +257,44 @@ class Page:
 
     # ---------------------------------------------------------------- figures
     def draw_contact(self) -> None:
+        """The ring, the footprint, the collapsed arcs and the contact pressure (with the reference's in grey), and
+        the numbers; only the lines that changed go to the browser."""
         view, ref = self.session.contact, self.session.reference
         ring = view.ring
-        for k in ("tread", "inner", "outer", "undeformed", "road"):
-            self.src[k].data = {"x": ring[k][:, 0], "y": ring[k][:, 1]}
-        self.src["collapsed"].data = {"xs": [a[:, 0] for a in view.collapsed], "ys": [a[:, 1] for a in view.collapsed]}
+        lines = {k: (ring[k][:, 0], ring[k][:, 1]) for k in ("undeformed", "road", "inner", "outer", "tread")}
+        lines["collapsed"] = _joined(view.collapsed)
         z_road = -(self.session.design.case.tire.outer_radius - view.point[0])
         a, b = view.footprint
-        ok = math.isfinite(a) and math.isfinite(b)
-        self.src["footprint"].data = {"xs": [[a, b]] if ok else [], "ys": [[z_road, z_road]] if ok else []}
-        self._pressure_line(view, "")
-        if ref is not self._drawn_reference:  # the grey lines change only with the pin: no repaint otherwise
-            self._drawn_reference = ref
-            if ref is not None:
-                self._pressure_line(ref.contact, "ref_")
-                self._curve_lines(ref.contact, "ref_")
-                tread = ref.contact.ring["tread"]
-                self.src["ref_tread"].data = {"x": tread[:, 0], "y": tread[:, 1]}
-            else:
-                for k in ("ref_tread", "ref_pressure", "ref_curve", "ref_point"):
-                    self.src[k].data = {"x": [], "y": []}
+        lines["footprint"] = ([a, b], [z_road, z_road]) if math.isfinite(a) and math.isfinite(b) else ([], [])
+        tread = None if ref is None else ref.contact.ring["tread"]
+        lines["ref_tread"] = ([], []) if tread is None else (tread[:, 0], tread[:, 1])
+        self.figures.ring_rows.set(**lines)
+        self.figures.pressure_rows.set(
+            pressure=self._pressure_line(view),
+            ref_pressure=([], []) if ref is None else self._pressure_line(ref.contact),
+        )
         self._numbers()
 
-    def _pressure_line(self, view: ContactView, prefix: str) -> None:
+    @staticmethod
+    def _pressure_line(view: ContactView) -> tuple[np.ndarray, np.ndarray]:
         x, p = view.pressure
-        self.src[prefix + "pressure"].data = {"x": 1e3 * np.asarray(x), "y": 1e-3 * np.asarray(p)}
+        return 1e3 * np.asarray(x), 1e-3 * np.asarray(p)
 
-    def _curve_lines(self, view: ContactView, prefix: str) -> None:
-        self.src[prefix + "curve"].data = {"x": 1e3 * view.curve[0], "y": view.curve[1]}
-        self.src[prefix + "point"].data = {"x": [1e3 * view.point[0]], "y": [view.point[1]]}
+    def _curve_lines(self) -> None:
+        view, ref = self.session.contact, self.session.reference
+        ref_view = None if ref is None else ref.contact
+        self.figures.curve_rows.set(
+            curve=(1e3 * view.curve[0], view.curve[1]),
+            ref_curve=([], []) if ref_view is None else (1e3 * ref_view.curve[0], ref_view.curve[1]),
+        )
+        ref_point = None if ref_view is None else (1e3 * ref_view.point[0], ref_view.point[1])
+        self.figures.set_points((1e3 * view.point[0], view.point[1]), ref_point)
 
     def draw_curve(self, started: float | None = None) -> None:
         """The force-deflection view of the present design, its line and its point together (one repaint of the
         figure); with ``started``, the change's server time shown includes it."""
         with held(self.doc):
-            self._curve_lines(self.session.contact, "")
+            self._curve_lines()
             if started is not None:
                 self._show_time(started)
 
@@ -322,27 +332,27 @@ class Page:
         self.session.start_rolling(done)
 
     def draw_rolling(self, view: RollingView | None) -> None:
-        """The slow views of ``view`` (None: they failed, the diagram is emptied and the numbers say why)."""
-        for name in ("forward", "backward"):
-            data = None if view is None else getattr(view, name)
-            waves = range(0) if data is None else range(2, data.shape[1])  # the flexural n >= 2
-            self.src[name].data = {
-                "xs": [3.6 * view.speeds for _ in waves], "ys": [data[:, k] for k in waves],
-                "color": [COLORS[k % len(COLORS)] for k in waves],
-            }  # fmt: skip
+        """The slow views of ``view`` (None: they failed, the diagram is emptied and the numbers say why), with the
+        reference's forward waves in grey."""
+        lines: dict[str, list[Any]] = {"xs": [], "ys": [], "color": [], "dash": []}
+
+        def add(speeds: np.ndarray, data: np.ndarray, dash: str, grey: bool = False) -> None:
+            for k in range(2, data.shape[1]):  # the flexural waves n >= 2
+                lines["xs"].append(3.6 * speeds)
+                lines["ys"].append(data[:, k])
+                lines["color"].append(GREY if grey else COLORS[k % len(COLORS)])
+                lines["dash"].append(dash)
+
+        ref = self.session.reference
+        if ref is not None and ref.rolling is not None:
+            add(ref.rolling.speeds, ref.rolling.forward, "solid", grey=True)
+        if view is not None:
+            add(view.speeds, view.forward, "solid")
+            add(view.speeds, view.backward, "dashed")
+        self.figures.campbell_lines.data = lines
         v = math.inf if view is None else view.numbers.get("critical_speed", math.inf)
         self.critical.location = 3.6 * v if math.isfinite(v) else 0.0
         self.critical.visible = view is not None and math.isfinite(v) and v <= view.speeds[-1]
-        ref = self.session.reference
-        drawn = None if ref is None else ref.rolling
-        if drawn is not self._drawn_rolling_reference:
-            self._drawn_rolling_reference = drawn
-            if drawn is not None:
-                n = drawn.forward.shape[1]
-                self.src["ref_forward"].data = {"xs": [3.6 * drawn.speeds] * (n - 2),
-                                                "ys": [drawn.forward[:, k] for k in range(2, n)]}  # fmt: skip
-            else:
-                self.src["ref_forward"].data = {"xs": [], "ys": []}
         self._set_busy(False)  # and the numbers
 
     # ---------------------------------------------------------------- compare, files

@@ -3,6 +3,10 @@ to create and serialise and for the browser to build on each new page.
 
 * Glyph renderers are made directly (``add_glyph``), not by the plotting API, which gives each one a
   non-selection and a muted copy of its glyph: the explorer selects and mutes nothing.
+* The lines of a figure are the rows of one multi-line renderer (:class:`Rows`: each renderer is six models, its
+  source and glyph among them, and its source one more change to send and draw on every redraw), each drawn in
+  its own colour, width and dash; a redraw patches the rows that changed, in place (the ring's undeformed line
+  and the grey reference stay as they are).
 * The four figures share one toolbar (a grid of them, the tools of a kind merged: one pan, one zoom, one
   reset for all, one save of the whole grid): each toolbar and each of its buttons is a view of its own that
   the browser builds and lays out, 0.3-0.4 s of a new page's ~1.2 s in the browser with one per figure.
@@ -13,8 +17,10 @@ to create and serialise and for the browser to build on each new page.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
 from bokeh.layouts import group_tools
 from bokeh.models import (
     ColumnDataSource,
@@ -22,7 +28,6 @@ from bokeh.models import (
     LayoutDOM,
     Legend,
     LegendItem,
-    Line,
     MultiLine,
     SaveTool,
     Scatter,
@@ -31,18 +36,63 @@ from bokeh.models import (
 )
 from bokeh.plotting import figure
 
-__all__ = ["Figures", "GREY", "COLORS", "TOOLS"]
+__all__ = ["Figures", "Rows", "GREY", "COLORS", "TOOLS"]
 
 GREY = "#9a9a9a"
 #: The figures' tools: pan and zoom to read a footprint, reset, save (fewer models per figure than Bokeh's default
 #: set, which a new page builds and the browser draws).
 TOOLS = "pan,wheel_zoom,reset,save"
 COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2")
-#: The sources of single lines (x, y): the browser tests find a view's source by its name, ``rt-<name>``.
-LINES = ("tread", "inner", "outer", "undeformed", "road", "pressure", "curve", "point",
-         "ref_tread", "ref_pressure", "ref_curve", "ref_point")  # fmt: skip
-#: The sources of several lines (xs, ys; the Campbell diagram's with a colour per line).
-MULTI = ("collapsed", "footprint", "forward", "backward", "ref_forward")
+#: The rows of each figure's lines, drawn in this order: name -> (colour, width, dash).
+RING = {"undeformed": (GREY, 1, "dashed"), "ref_tread": (GREY, 2, "solid"), "road": ("black", 1, "solid"),
+        "inner": (COLORS[0], 1, "solid"), "outer": (COLORS[0], 1, "solid"), "tread": (COLORS[1], 2, "solid"),
+        "collapsed": ("red", 4, "solid"), "footprint": ("green", 6, "solid")}  # fmt: skip
+PRESSURE = {"ref_pressure": (GREY, 2, "solid"), "pressure": (COLORS[0], 2, "solid")}
+CURVE = {"ref_curve": (GREY, 2, "solid"), "curve": (COLORS[0], 2, "solid")}
+#: The force-deflection figure's points: the reference's and the present design's operating point.
+POINTS = {"ref_point": (GREY, 9), "point": ("red", 10)}
+
+
+class Rows:
+    """The lines of a figure as the rows of one multi-line source (``.source``), each by name with its style; with
+    ``patch``, :meth:`set` sends only the rows that changed, else the source's data anew (the force-deflection
+    curve's, whose new data the browser tests wait for)."""
+
+    def __init__(
+        self, styles: dict[str, tuple[str, float, str]], *, name: str | None = None, patch: bool = True
+    ) -> None:
+        self.names, self.patch = list(styles), patch
+        empty = [np.zeros(0) for _ in styles]
+        self.source = ColumnDataSource(
+            {"xs": list(empty), "ys": list(empty), "color": [c for c, _, _ in styles.values()],
+             "width": [w for _, w, _ in styles.values()], "dash": [d for _, _, d in styles.values()]},
+            name=name,
+        )  # fmt: skip
+
+    def glyph(self) -> MultiLine:
+        return MultiLine(xs="xs", ys="ys", line_color="color", line_width="width", line_dash="dash")
+
+    def set(self, **rows: tuple[Sequence[float], Sequence[float]]) -> None:
+        """Set the rows given (name = (x, y)); an unchanged row is no change."""
+        data = self.source.data
+        changed = {}
+        for name, (x, y) in rows.items():
+            i = self.names.index(name)
+            x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+            if not (
+                np.array_equal(x, data["xs"][i], equal_nan=True) and np.array_equal(y, data["ys"][i], equal_nan=True)
+            ):
+                changed[i] = (x, y)
+        if not changed:
+            return
+        if self.patch:
+            self.source.patch({"xs": [(i, x) for i, (x, _) in changed.items()],
+                               "ys": [(i, y) for i, (_, y) in changed.items()]})  # fmt: skip
+        else:
+            xs, ys = list(data["xs"]), list(data["ys"])
+            for i, (x, y) in changed.items():
+                xs[i], ys[i] = x, y
+            self.source.data = dict(data, xs=xs, ys=ys)
 
 
 def _figure(title: str, width: int, height: int, x_label: str, y_label: str, **kwargs: Any) -> Any:
@@ -59,44 +109,43 @@ def _one_save(cls: type, _tools: list[Any]) -> Any:
 
 
 class Figures:
-    """The figures (``.ring``, ``.pressure``, ``.curve``, ``.campbell``), their sources (``.src[name]``) and the
-    critical speed's marker (``.critical``)."""
+    """The figures (``.ring``, ``.pressure``, ``.curve``, ``.campbell``), their lines (:class:`Rows` ``.ring_rows``,
+    ``.pressure_rows``, ``.curve_rows``), the operating points' source (``.points``: x, y with the rows of
+    :data:`POINTS`), the Campbell diagram's (``.campbell_lines``: xs, ys, color, dash) and the critical speed's
+    marker (``.critical``)."""
 
     def __init__(self) -> None:
-        self.src: dict[str, ColumnDataSource] = {k: ColumnDataSource({"x": [], "y": []}, name=f"rt-{k}") for k in LINES}
-        self.src.update({k: ColumnDataSource({"xs": [], "ys": []}) for k in MULTI})
-        for k in ("forward", "backward"):
-            self.src[k].data = {"xs": [], "ys": [], "color": []}
+        self.ring_rows = Rows(RING, name="rt-ring")
+        self.pressure_rows = Rows(PRESSURE, name="rt-pressure")
+        self.curve_rows = Rows(CURVE, name="rt-curve", patch=False)
+        self.points = ColumnDataSource({"x": [np.nan, np.nan], "y": [np.nan, np.nan],
+                                        "color": [c for c, _ in POINTS.values()],
+                                        "size": [s for _, s in POINTS.values()]}, name="rt-points")  # fmt: skip
+        self.campbell_lines = ColumnDataSource({"xs": [], "ys": [], "color": [], "dash": []}, name="rt-campbell")
         ring = _figure("deformed ring (true scale)", 480, 480, "x [m]", "z [m]", match_aspect=True)
-        self._line(ring, "undeformed", color=GREY, line_dash="dashed")
-        self._line(ring, "ref_tread", color=GREY, width=2)
-        self._line(ring, "road", color="black")
-        for k in ("inner", "outer"):
-            self._line(ring, k, color=COLORS[0])
-        items = [LegendItem(label="tread", renderers=[self._line(ring, "tread", color=COLORS[1], width=2)])]
-        for k, color, width, label in (
-            ("collapsed", "red", 4, "collapsed arc"),
-            ("footprint", "green", 6, "footprint"),
-        ):
-            glyph = MultiLine(xs="xs", ys="ys", line_color=color, line_width=width)
-            items.append(LegendItem(label=label, renderers=[ring.add_glyph(self.src[k], glyph)]))
+        lines = ring.add_glyph(self.ring_rows.source, self.ring_rows.glyph())
+        labels = {"tread": "tread", "collapsed": "collapsed arc", "footprint": "footprint"}
+        items = [
+            LegendItem(label=label, renderers=[lines], index=self.ring_rows.names.index(k))
+            for k, label in labels.items()
+        ]
         ring.add_layout(Legend(items=items))
         pressure = _figure("contact pressure", 480, 300, "road x [mm]", "p [kPa]")
-        self._line(pressure, "ref_pressure", color=GREY, width=2)
-        self._line(pressure, "pressure", color=COLORS[0], width=2)
+        pressure.add_glyph(self.pressure_rows.source, self.pressure_rows.glyph())
         curve = _figure("force-deflection", 480, 300, "δ [mm]", "F_z [N]")
-        self._line(curve, "ref_curve", color=GREY, width=2)
-        curve.add_glyph(self.src["ref_point"], Scatter(x="x", y="y", size=9, fill_color=GREY, line_color=GREY))
-        self._line(curve, "curve", color=COLORS[0], width=2)
-        curve.add_glyph(self.src["point"], Scatter(x="x", y="y", size=10, fill_color="red", line_color="red"))
+        curve.add_glyph(self.curve_rows.source, self.curve_rows.glyph())
+        curve.add_glyph(self.points, Scatter(x="x", y="y", size="size", fill_color="color", line_color="color"))
         camp = _figure("Campbell diagram (flexural pairs; solid forward, dashed backward)", 480, 360,
                        "road speed [km/h]", "frequency [Hz]")  # fmt: skip
-        camp.add_glyph(self.src["ref_forward"], MultiLine(xs="xs", ys="ys", line_color=GREY))
-        camp.add_glyph(self.src["forward"], MultiLine(xs="xs", ys="ys", line_color="color"))
-        camp.add_glyph(self.src["backward"], MultiLine(xs="xs", ys="ys", line_color="color", line_dash="dashed"))
+        camp.add_glyph(self.campbell_lines, MultiLine(xs="xs", ys="ys", line_color="color", line_dash="dash"))
         self.critical = Span(location=0, dimension="height", line_color="red", line_dash="dotted", visible=False)
         camp.add_layout(self.critical)
         self.ring, self.pressure, self.curve, self.campbell = ring, pressure, curve, camp
+
+    def set_points(self, point: tuple[float, float], ref: tuple[float, float] | None) -> None:
+        """The operating point and the reference's (None: none), in the figure's units."""
+        rx, ry = (np.nan, np.nan) if ref is None else ref
+        self.points.data = dict(self.points.data, x=[rx, point[0]], y=[ry, point[1]])
 
     def grid(self, beside_campbell: LayoutDOM) -> GridPlot:
         """The figures in a grid with one toolbar: the ring left of the pressure and the curve, the Campbell diagram
@@ -108,8 +157,3 @@ class Figures:
         children = [(self.ring, 0, 0, 2, 1), (self.pressure, 0, 1), (self.curve, 1, 1), (self.campbell, 2, 0),
                     (beside_campbell, 2, 1)]  # fmt: skip
         return GridPlot(children=children, toolbar=Toolbar(tools=tools), toolbar_location="right")
-
-    def _line(self, fig: Any, name: str, *, color: str, width: float = 1, line_dash: str = "solid") -> Any:
-        return fig.add_glyph(
-            self.src[name], Line(x="x", y="y", line_color=color, line_width=width, line_dash=line_dash)
-        )
