@@ -6,8 +6,10 @@ Starts ``ringtire explore --no-browser`` and drives Debian's Chromium (``/usr/bi
 as the browser tests do (``pip install -e ".[app,test]"``; no browser download). It prints
 
 * the time from the command to the first page showing its numbers (the vertical stiffness there as a number;
-  the server's start included), and from a new page's request to its numbers: target 5 s from the command,
-  here < 2.5 s (the figure must hold on a machine up to 2x slower);
+  the server's start and the browser's, started together, included), twice: a cold start (an empty cache of
+  first views: they are computed) and a start of the same design again (they are read from the cache the first
+  start wrote, see ``ringtire.explore.startup``); and from a new page's request to its numbers: target 5 s from
+  the command, here < 2.5 s (the figure must hold on a machine up to 2x slower);
 * the redraw after ``--moves`` releases of the K_r slider, 2.5 s apart (the background views of the last
   change done): timers in the page, from the mouse release to the new vertical stiffness on the page and to
   the redrawn force-deflection line (the last fast view the server sends), each followed by one painted
@@ -25,6 +27,7 @@ import socket
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -50,8 +53,8 @@ def verdict(ok: bool) -> str:
     return "PASS" if ok else "FAIL"
 
 
-def start_server(port: int) -> subprocess.Popen:
-    env = dict(os.environ, PYTHONPATH=str(SRC))
+def start_server(port: int, cache_home: str) -> subprocess.Popen:
+    env = dict(os.environ, PYTHONPATH=str(SRC), XDG_CACHE_HOME=cache_home)
     cmd = [sys.executable, "-m", "ringtire", "explore", "--no-browser", "--port", str(port)]
     return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
 
@@ -102,22 +105,33 @@ def slider_move(page, step_px: int) -> tuple[float, float]:
     return number, every
 
 
+def first_page(p, port: int, cache_home: str):
+    """Start the server and the browser together; the seconds from the command to the server listening and to the
+    first page's numbers, the server and the browser."""
+    t_cmd = time.perf_counter()
+    server = start_server(port, cache_home)
+    browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+    wait_listening(port)
+    t_listen = time.perf_counter()
+    ctx, _ = open_page(browser, f"http://127.0.0.1:{port}/")
+    first = time.perf_counter() - t_cmd
+    ctx.close()
+    return t_listen - t_cmd, first, server, browser
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--moves", type=int, default=8)
     ap.add_argument("--port", type=int, default=5199)
     args = ap.parse_args()
     url = f"http://127.0.0.1:{args.port}/"
-    t_cmd = time.perf_counter()
-    server = start_server(args.port)
-    try:
-        with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
-            wait_listening(args.port)
-            t_listen = time.perf_counter()
-            ctx, page = open_page(browser, url)
-            first = time.perf_counter() - t_cmd
-            ctx.close()
+    with tempfile.TemporaryDirectory() as cache_home, sync_playwright() as p:
+        listen_cold, cold, server, browser = first_page(p, args.port, cache_home)
+        browser.close()
+        server.terminate()
+        server.wait(10)
+        listen, first, server, browser = first_page(p, args.port, cache_home)
+        try:
             t = time.perf_counter()
             ctx, page = open_page(browser, url)
             again = time.perf_counter() - t
@@ -130,13 +144,14 @@ def main() -> None:
                 page.wait_for_timeout(2500)
             ctx.close()
             browser.close()
-    finally:
-        server.terminate()
-        server.wait(10)
+        finally:
+            server.terminate()
+            server.wait(10)
     numbers, every = [t[0] for t in times], [t[1] for t in times]
-    print(f"server listening {t_listen - t_cmd:.2f} s after the command")
-    print(f"first page ready {first:.2f} s after the command          (target {READY_TARGET_S:g} s here) "
-          f"{verdict(first < READY_TARGET_S)}")  # fmt: skip
+    print(f"cold start (first views computed): server listening {listen_cold:.2f} s after the command, first page "
+          f"ready {cold:.2f} s after it   (target {READY_TARGET_S:g} s here) {verdict(cold < READY_TARGET_S)}")  # fmt: skip
+    print(f"start again (first views cached):  server listening {listen:.2f} s after the command, first page "
+          f"ready {first:.2f} s after it   (target {READY_TARGET_S:g} s here) {verdict(first < READY_TARGET_S)}")  # fmt: skip
     print(f"a new page ready {again:.2f} s after its request (its HTML after {html_s:.2f} s, its scripts loaded "
           f"and evaluated after {scripts_s:.2f} s; the rest: the document pulled, built and drawn)")  # fmt: skip
     print(f"redraw after a K_r slider move, median of {args.moves}: new number {statistics.median(numbers):.0f} ms "
