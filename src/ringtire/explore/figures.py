@@ -1,7 +1,7 @@
 """The explorer's four figures and their data sources (Bokeh), built lean: every model is one more for the server
 to create and serialise and for the browser to build on each new page.
 
-* Glyph renderers are made directly (``add_glyph``), not by the plotting API, which gives each one a
+* Glyph renderers are made directly (``add_glyph``) on plain plots, not by the plotting API, which gives each one a
   non-selection and a muted copy of its glyph: the explorer selects and mutes nothing.
 * The lines of a figure are the rows of one multi-line renderer (:class:`Rows`: each renderer is six models, its
   source and glyph among them, and its source one more change to send and draw on every redraw), each drawn in
@@ -24,24 +24,31 @@ import numpy as np
 from bokeh.layouts import group_tools
 from bokeh.models import (
     ColumnDataSource,
+    DataRange1d,
+    Grid,
     GridPlot,
     LayoutDOM,
     Legend,
     LegendItem,
+    LinearAxis,
     MultiLine,
+    PanTool,
+    Plot,
+    ResetTool,
     SaveTool,
     Scatter,
     Span,
+    Title,
     Toolbar,
+    WheelZoomTool,
 )
-from bokeh.plotting import figure
 
 __all__ = ["Figures", "Rows", "GREY", "COLORS", "TOOLS"]
 
 GREY = "#9a9a9a"
 #: The figures' tools: pan and zoom to read a footprint, reset, save (fewer models per figure than Bokeh's default
 #: set, which a new page builds and the browser draws).
-TOOLS = "pan,wheel_zoom,reset,save"
+TOOLS = (PanTool, WheelZoomTool, ResetTool, SaveTool)
 COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2")
 #: The rows of each figure's lines, drawn in this order: name -> (colour, width, dash).
 RING = {"undeformed": (GREY, 1, "dashed"), "ref_tread": (GREY, 2, "solid"), "road": ("black", 1, "solid"),
@@ -95,11 +102,19 @@ class Rows:
             self.source.data = dict(data, xs=xs, ys=ys)
 
 
-def _figure(title: str, width: int, height: int, x_label: str, y_label: str, **kwargs: Any) -> Any:
-    fig = figure(tools=TOOLS, title=title, width=width, height=height, x_axis_label=x_label, y_axis_label=y_label,
-                 **kwargs)  # fmt: skip
-    fig.x_range.syncable = False
-    fig.y_range.syncable = False
+def _figure(title: str, width: int, height: int, x_label: str, y_label: str, **kwargs: Any) -> Plot:
+    """A plot with its axes, grid lines and :data:`TOOLS`, as ``bokeh.plotting.figure`` makes it (whose import,
+    its glyph methods and their docs, costs the server's start 0.15-0.2 s), its ranges fitted to the data and not
+    sent back to the server."""
+    x_range, y_range = DataRange1d(), DataRange1d()
+    x_range.syncable = False
+    y_range.syncable = False
+    fig = Plot(title=Title(text=title), width=width, height=height, x_range=x_range, y_range=y_range,
+               toolbar=Toolbar(tools=[tool() for tool in TOOLS]), **kwargs)  # fmt: skip
+    for dimension, label, place in ((0, x_label, "below"), (1, y_label, "left")):
+        axis = LinearAxis(axis_label=label)
+        fig.add_layout(axis, place)
+        fig.add_layout(Grid(dimension=dimension, axis=axis))
     return fig
 
 
