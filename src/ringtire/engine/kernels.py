@@ -36,6 +36,7 @@ __all__ = [
     "reduced_set",
     "reduced_into",
     "spectra",
+    "product",
     "gather",
     "scatter",
     "active_set",
@@ -87,6 +88,13 @@ def reduced_set(side, d, scale=-1.0):
 def apply(f, transfer, m):
     """H f on the grid."""
     return np.fft.irfft(np.fft.rfft(f) * transfer, m)
+
+
+@njit(cache=True)
+def product(f, transfer, m):
+    """H f on the grid, from Python (:meth:`ringtire.engine.operator.GridOperator.apply`): one call for numpy's
+    three (the same pocketfft transforms)."""
+    return apply(f, transfer, m)
 
 
 @njit(cache=True, inline="always")

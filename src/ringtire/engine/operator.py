@@ -126,8 +126,10 @@ class GridOperator:
         return self.law.reduced(w + self.u0, max(float(np.abs(w).max()), abs(self.u0)))
 
     def apply(self, f: NDArray[np.float64]) -> NDArray[np.float64]:
-        """H f on the grid."""
-        return np.fft.irfft(np.fft.rfft(f) * self.transfer, self.m)
+        """H f on the grid (f (m,) [N/rad]); compiled (:func:`ringtire.engine.kernels.product`)."""
+        from . import kernels
+
+        return kernels.product(np.ascontiguousarray(f, dtype=float), self.transfer, self.m)
 
     def slope(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
         """(α + γ∂θ) w on the grid."""
