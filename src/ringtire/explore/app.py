@@ -125,13 +125,11 @@ class Page:
         (Panel's widgets hold every change from the browser back for 50 ms)."""
         value = self.session.design.value(spec.key)
         cls = css_class(spec.key)
-        error = self.texts.box("", "rt-error", f"{cls}-error", styles={"color": "#c00"}, width=290)
-        self.errors[spec.key] = error
         if spec.choices is not None:
             widget = Select(title=spec.label, options=list(spec.choices), value=value, css_classes=[cls], width=280)
             widget.on_change("value", lambda _attr, _old, new, k=spec.key: self.change(k, new))
             self.widgets[spec.key] = widget
-            return [widget, error.model]
+            return [widget]
         off = self._disabled(spec.key)  # as _sync_inputs keeps it: the first change must not re-style the inputs
         text = TextInput(title=f"{spec.label} [{spec.unit}]", value=self._text(value), css_classes=[cls],
                          disabled=off, width=280)  # fmt: skip
@@ -142,7 +140,23 @@ class Page:
         )  # fmt: skip
         slider.on_change("value_throttled", lambda _attr, _old, new, k=spec.key: self._slid(k, new))
         self.widgets[spec.key], self.sliders[spec.key] = text, slider
-        return [text, slider, error.model]
+        return [text, slider]
+
+    def _show_error(self, key: str, message: str | None) -> None:
+        """Input ``key``'s error line (None: none): made and put under the input at its first refusal (a page starts
+        without any, one box fewer per input to build on the server and in the browser)."""
+        if key in self.errors:
+            self.errors[key].text = _error_html(message)
+            return
+        last = self.sliders.get(key, self.widgets.get(key))
+        if not message or last is None:
+            return
+        box = self.texts.box(_error_html(message), "rt-error", f"{css_class(key)}-error", styles={"color": "#c00"},
+                             width=290)  # fmt: skip
+        self.errors[key] = box
+        children = list(self.controls.children)
+        children.insert(children.index(last) + 1, box.model)
+        self.controls.children = children
 
     @staticmethod
     def _text(value: Any) -> str:
@@ -177,8 +191,7 @@ class Page:
     def _show_change(self, key: str, value: Any, message: str | None, started: float) -> None:
         """Every widget and source the change touches, sent to the browser as one patch (:func:`held`)."""
         with held(self.doc):
-            if key in self.errors:
-                self.errors[key].text = _error_html(message)
+            self._show_error(key, message)
             if message is None:
                 self._sync_inputs()
                 self._redraw(started)
@@ -232,7 +245,7 @@ class Page:
                                 (slider, "value", self._clip(spec, value)), (slider, "disabled", off)]  # fmt: skip
                 else:
                     changes.append((widget, "value", value))
-                if spec.key not in design.errors:
+                if spec.key not in design.errors and spec.key in self.errors:
                     changes.append((self.errors[spec.key], "text", ""))
                 for target, name, new in changes:  # only what changed: each change is a message to the browser
                     if getattr(target, name) != new:
