@@ -59,7 +59,7 @@ from ..params import Tire
 from ..roads.geometry import road_distance
 from ..solvers.options import CONTACT_METHODS, ContactOptions, checked, harmonics_grid_size
 from ..solvers.results import ContactResult, StaticResult, edge_lever
-from ..solvers.static import check_resolvable, check_solution
+from ..solvers.static import check_resolvable, check_solution, solved_state
 from .carry import gap_rate, predict_deflection, sets_rate
 from .load import deflection_for_load
 
@@ -207,9 +207,9 @@ def solve_contact(
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
     _check_ring_position(tire, w, delta, r_rim)
     _check_complementarity(p, g, window_mask, method, tol, history)
-    static = _ring_solution(tire, pb, c, q_ext, f, p, chi, tuple(loads), foundation_method, history, rotation)
+    static, numbers = _ring_solution(tire, pb, c, q_ext, f, p, chi, tuple(loads), foundation_method, history, rotation)
     try:
-        check_solution(static, rtol)
+        check_solution(static, rtol, numbers)
     except ConvergenceError as exc:
         raise ConvergenceError(f"contact ({method}): {exc.message}{_resolution(pb.g0, n_max)}", exc.history) from None
     if _warm is not None:  # the next solve of a sweep or a load search starts here
@@ -400,25 +400,32 @@ def _check_ring_position(tire: Tire, w: NDArray[np.float64], delta: float, r_rim
 def _ring_solution(
     tire: Tire, pb: ContactProblem, c: Any, q_ext: Any, f: Any, p: Any, chi: Any, loads: tuple[Any, ...],
     foundation_method: str, history: list[float], rotation: Any,
-) -> StaticResult:  # fmt: skip
-    """The ring's static solution under the loads and the contact pressure (a radial load −P at the outer edge)."""
-    n_max = q_ext.shape[0] - 1
-    f_cp, p_n = fourier.decompose(np.stack([f - p, p], axis=1), n_max).T  # one transform for both
-    x = np.einsum("nij,nj->ni", c, q_ext) + c[:, :, UR] * f_cp[:, None]
+) -> tuple[StaticResult, NDArray[np.float64] | None]:  # fmt: skip
+    """The ring's static solution under the loads and the contact pressure (a radial load −P at the outer edge),
+    and the numbers of its checks (:func:`~ringtire.solvers.static.solved_state`; None rolling)."""
+    from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
+
+    n_max, m = q_ext.shape[0] - 1, pb.m
+    c, q = statics.read_only(c), statics.read_only(q_ext)
     q_contact = q_ext.copy()
-    q_contact[:, UR] -= p_n
-    return StaticResult(
+    q_contact[:, UR] -= fourier.decompose(p, n_max)
+    x_lin = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, 0.0, 0.0)[0]
+    reduced = np.array(chi, dtype=bool) if pb.unilateral else np.zeros(m, bool)
+    state = solved_state(tire, c, x_lin, f - p, statics.read_only(q_contact), reduced, history, rotation)
+    res = StaticResult(
         tire=tire,
         loads=loads,
-        coeffs=x,
+        coeffs=state.coeffs,
         load_coeffs=q_contact,
-        theta=fourier.grid(pb.m),
-        collapsed=chi if pb.unilateral else np.zeros(pb.m, bool),
+        theta=fourier.grid(m),
+        collapsed=reduced,
         method=foundation_method if pb.unilateral else "linear",
         iterations=len(history),
         residual_history=tuple(history),
         rotation=rotation,
     )
+    res.keep_grid(state.grid, state.springs)
+    return res, state.numbers
 
 
 def _refined(

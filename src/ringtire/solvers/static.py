@@ -56,6 +56,7 @@ __all__ = [
     "StaticState",
     "static_state",
     "foundation_force",
+    "solved_state",
     "check_solution",
     "check_resolvable",
     "harmonics_grid_size",
@@ -227,18 +228,39 @@ def static_state(
     if c is None:
         c = compliance(tire, n_max, rotation)
     c, q = statics.read_only(c), statics.read_only(q)
-    syn, dec = fourier.spectral_scales(n_max, m)
     fnd = tire.foundation
     side = float(fnd.law.side) if fnd.unilateral else 0.0  # (side 0 reduces nothing)
-    x, w_lin, reduced = statics.linear_state(c, q, syn, m, side, fnd.pre_deformation)
-    f, history = np.zeros(0), []
+    x, w_lin, reduced = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, side, fnd.pre_deformation)
+    f, history = None, []
     if fnd.unilateral:
         # The tire's own operator is cached with it (a load sweep reuses its factorisations); a study's is not.
         op = foundation_operator(fnd, c[:, UR, UR], m) if given else static_operator(tire, n_max, m, rotation)
         f, reduced, history = foundation_force(tire, op, w_lin, reduced, method=method, rtol=rtol, max_iter=max_iter)
+    return solved_state(tire, c, x, f, q, reduced, history, rotation)
+
+
+def solved_state(
+    tire: Tire,
+    c: NDArray[np.complex128],
+    x: NDArray[np.complex128],
+    f: NDArray[np.float64] | None,
+    q: NDArray[np.complex128],
+    reduced: NDArray[np.bool_],
+    history: list[float],
+    rotation: Any = None,
+) -> StaticState:
+    """The state from the linear response ``x`` (N+1, 3) and the radial grid force ``f`` (M,; None: none) through
+    the compliance ``c`` (read-only) under the loads ``q`` (N+1, 3, read-only) with the reduced set (M,): the grid
+    step of :func:`static_state`, also the contact's (f the compensation force less the contact pressure, q the
+    loads with the pressure)."""
+    from ..engine import statics
+
+    fnd, m = tire.foundation, reduced.size
+    syn, dec = fourier.spectral_scales(x.shape[0] - 1, m)
     x, grid, springs, numbers = statics.finish(
-        x, c, f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation, tire.ring.thickness,
-        fnd.law.retained, fnd.unilateral, side, COMPLEMENTARITY_TOL, *fourier.grid_trig(m),
+        x, c, np.zeros(0) if f is None else f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation,
+        tire.ring.thickness, fnd.law.retained, f is not None, float(fnd.law.side) if fnd.unilateral else 0.0,
+        COMPLEMENTARITY_TOL, *fourier.grid_trig(m),
     )  # fmt: skip
     if rotation is not None:  # the rolling ring's dampers add to the foundation's forces and to the hub's
         return StaticState(x, reduced, history, grid, None, None)
