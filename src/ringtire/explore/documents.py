@@ -22,7 +22,6 @@ from bokeh.application import Application
 from bokeh.application.handlers import FunctionHandler
 from bokeh.document import Document
 from bokeh.events import DocumentReady
-from bokeh.models import Column as BkColumn
 from bokeh.server.server import BaseServer
 from bokeh.server.tornado import BokehTornado
 from bokeh.server.views.session_handler import SessionHandler
@@ -121,7 +120,7 @@ class Spares:
         built, self.spare = self.spare, None
         doc.title = TITLE
         page = built.result()
-        doc.add_root(BkColumn(children=[page.attach(doc)]))
+        doc.add_root(page.attach(doc))
         if doc.session_context is None:
             page.start_rolling()
             return
