@@ -37,6 +37,7 @@ __all__ = [
     "reduced_into",
     "spectra",
     "product",
+    "reduced_of",
     "gather",
     "scatter",
     "active_set",
@@ -88,6 +89,15 @@ def reduced_set(side, d, scale=-1.0):
 def apply(f, transfer, m):
     """H f on the grid."""
     return np.fft.irfft(np.fft.rfft(f) * transfer, m)
+
+
+@njit(cache=True)
+def reduced_of(side, w, u0):
+    """The set a law of ``side`` reduces at the displacement w (m,) and pre-deformation u0, from Python
+    (:meth:`ringtire.engine.operator.GridOperator.reduced`; :func:`reduced_into`)."""
+    out = np.empty(w.size, dtype=np.bool_)
+    reduced_into(out, side, w, u0)
+    return out
 
 
 @njit(cache=True)

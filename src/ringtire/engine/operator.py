@@ -122,8 +122,11 @@ class GridOperator:
         return int(carried[-1]) if carried.size else 0
 
     def reduced(self, w: NDArray[np.float64]) -> NDArray[np.bool_]:
-        """The reduced (collapsed or slack) set of the springs at displacement ``w``."""
-        return self.law.reduced(w + self.u0, max(float(np.abs(w).max()), abs(self.u0)))
+        """The reduced (collapsed or slack) set of the springs at displacement ``w`` (the law's rule at the
+        solution's scale max(|w|, |u0|), compiled: :func:`ringtire.engine.kernels.reduced_of`)."""
+        from . import kernels
+
+        return kernels.reduced_of(float(self.law.side), np.ascontiguousarray(w, dtype=float), float(self.u0))
 
     def apply(self, f: NDArray[np.float64]) -> NDArray[np.float64]:
         """H f on the grid (f (m,) [N/rad]); compiled (:func:`ringtire.engine.kernels.product`)."""
