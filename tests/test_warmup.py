@@ -44,8 +44,9 @@ COMMANDS_AFTER_WARMUP = """
 import json
 from ringtire import warmup
 from ringtire.demo import solve_demo
-from ringtire.engine import kernels, steps
+from ringtire.engine import kernels, statics, steps
 from ringtire.enveloping import cam_maximum
+from ringtire.model.blocks import block_inverse
 from ringtire.io.case_reading import read_case
 from ringtire.rigidring import newmark_steps, residual_scalar
 from ringtire.solvers.dynamic import solve_dynamic
@@ -53,7 +54,9 @@ from ringtire.solvers.dynamic import solve_dynamic
 for job in ("solvers", "newmark", "rolling"):
     warmup.JOBS[job]()
 compiled = [kernels.active_set, kernels.compensation, steps.unilateral_steps, steps.contact_steps,
-            newmark_steps, residual_scalar, cam_maximum, kernels.gram]  # kernels.sweeps: inside the rolling steps
+            newmark_steps, residual_scalar, cam_maximum, kernels.gram,  # kernels.sweeps: inside the rolling steps
+            kernels.spectra, kernels.product, kernels.reduced_of, block_inverse, statics.linear_state,
+            statics.finish, statics.spring_stack, statics.hub_forces, statics.state_numbers]
 before = [len(k.signatures) for k in compiled]
 solve_demo()
 case = read_case({pulse!r})

@@ -65,7 +65,10 @@ def compile_solvers() -> None:
     load = rt.GaussianLoad(radial=-1000.0, sigma=0.02)
     for method in ("active-set", "compensation"):
         for harmonics in (16, 50):
-            rt.solve_static(rt.Tire(ring=_ring(), foundation=foundation), load, harmonics=harmonics, method=method)
+            res = rt.solve_static(
+                rt.Tire(ring=_ring(), foundation=foundation), load, harmonics=harmonics, method=method
+            )
+    assert res.hub_force  # the result's hub force (its pairwise sums), which the demo prints
     treaded = rt.Tire(ring=_ring(), foundation=foundation, tread=Tread(thickness=0.01, modulus=1.0e7))
     solve_contact(treaded, deflection=0.01, harmonics=16)
     belt = RigidRing(
