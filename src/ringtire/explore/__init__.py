@@ -1,1 +1,1 @@
-"""The design explorer (``ringtire explore``): a framework-free model of the app and its Panel page."""
+"""The design explorer (``ringtire explore``): a framework-free model of the app and its page on Bokeh's server."""
