@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..model.blocks import lu_factor, lu_solve
 from .laws import THRESHOLD_RTOL
 
 try:  # rocket-fft registers numpy.fft for numba when imported (it is also found by numba's entry points)
@@ -264,32 +265,16 @@ def _cholesky_solve(a, b):
 
 @njit(cache=True, inline="always")
 def _lu_solve(a, b):
-    """Solve a x = b by Gaussian elimination with partial pivoting (a is overwritten); (False, b) if singular.
-
-    Written out (a few loops) rather than np.linalg.solve, whose LAPACK binding costs seconds to compile.
-    """
+    """Solve a x = b by Gaussian elimination with partial pivoting (a is overwritten); (False, b) if a pivot is below
+    1e-13 of a's largest entry. Written out (:func:`ringtire.model.blocks.lu_factor`) rather than np.linalg.solve,
+    whose LAPACK binding costs seconds to compile."""
     n = b.size
-    x = b.copy()
     scale = np.abs(a).max() if n else 1.0
-    for k in range(n):
-        piv = k + np.argmax(np.abs(a[k:, k]))
-        if not abs(a[piv, k]) > 1e-13 * scale:
-            return False, b
-        if piv != k:
-            for j in range(n):
-                a[k, j], a[piv, j] = a[piv, j], a[k, j]
-            x[k], x[piv] = x[piv], x[k]
-        for i in range(k + 1, n):
-            factor = a[i, k] / a[k, k]
-            if factor != 0.0:
-                for j in range(k + 1, n):
-                    a[i, j] -= factor * a[k, j]
-                x[i] -= factor * x[k]
-    for i in range(n - 1, -1, -1):
-        t = x[i]
-        for j in range(i + 1, n):
-            t -= a[i, j] * x[j]
-        x[i] = t / a[i, i]
+    perm = np.empty(n, dtype=np.int64)
+    if not lu_factor(a, perm, 1e-13 * scale):
+        return False, b
+    x = np.empty(n)
+    lu_solve(a, perm, b, x)
     return True, x
 
 

@@ -13,49 +13,71 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["block_inverse"]
+__all__ = ["block_inverse", "lu_factor", "lu_solve"]
+
+
+@njit(cache=True, inline="always")
+def lu_factor(lu, perm, tiny):
+    """LU factorisation with partial pivoting of the square ``lu`` in place (real or complex): U on and above its
+    diagonal, L's multipliers below, the rows' order in ``perm``. The pivot of a column is its largest entry by
+    |re| + |im| (LAPACK's izamax; |x| for a real matrix); False where it is not above ``tiny``."""
+    k = lu.shape[0]
+    for i in range(k):
+        perm[i] = i
+    for col in range(k):
+        piv, big = col, -1.0
+        for r in range(col, k):
+            size = abs(lu[r, col].real) + abs(lu[r, col].imag)
+            if size > big:
+                piv, big = r, size
+        if not big > tiny:
+            return False
+        if piv != col:
+            for j in range(k):
+                lu[col, j], lu[piv, j] = lu[piv, j], lu[col, j]
+            perm[col], perm[piv] = perm[piv], perm[col]
+        for r in range(col + 1, k):
+            lu[r, col] = lu[r, col] / lu[col, col]
+            for j in range(col + 1, k):
+                lu[r, j] = lu[r, j] - lu[r, col] * lu[col, j]
+    return True
+
+
+@njit(cache=True, inline="always")
+def lu_solve(lu, perm, b, x):
+    """x = A⁻¹ b into ``x`` from :func:`lu_factor`'s factors of A (b and x of its size, not the same array)."""
+    k = lu.shape[0]
+    for i in range(k):  # L y = P b
+        t = b[perm[i]]
+        for j in range(i):
+            t = t - lu[i, j] * x[j]
+        x[i] = t
+    for i in range(k - 1, -1, -1):  # U x = y
+        t = x[i]
+        for j in range(i + 1, k):
+            t = t - lu[i, j] * x[j]
+        x[i] = t / lu[i, i]
 
 
 @njit(cache=True)
 def block_inverse(a):
-    """a⁻¹ per block of a (n, k, k) complex, and the index of the first singular block (−1: none)."""
+    """a⁻¹ per block of a (n, k, k) complex, and the index of the first block with an exact zero pivot (−1: none)."""
     n, k = a.shape[0], a.shape[1]
     out = np.empty((n, k, k), dtype=np.complex128)
     lu = np.empty((k, k), dtype=np.complex128)
+    unit = np.zeros(k, dtype=np.complex128)
     x = np.empty(k, dtype=np.complex128)
     perm = np.empty(k, dtype=np.int64)
     for b in range(n):
         for i in range(k):
-            perm[i] = i
             for j in range(k):
                 lu[i, j] = a[b, i, j]
-        for col in range(k):
-            piv, big = col, -1.0
-            for r in range(col, k):
-                size = abs(lu[r, col].real) + abs(lu[r, col].imag)
-                if size > big:
-                    piv, big = r, size
-            if big == 0.0:
-                return out, b
-            if piv != col:
-                for j in range(k):
-                    lu[col, j], lu[piv, j] = lu[piv, j], lu[col, j]
-                perm[col], perm[piv] = perm[piv], perm[col]
-            for r in range(col + 1, k):
-                lu[r, col] = lu[r, col] / lu[col, col]
-                for j in range(col + 1, k):
-                    lu[r, j] = lu[r, j] - lu[r, col] * lu[col, j]
-        for e in range(k):  # column e of the inverse: L U x = P e_e
-            for i in range(k):
-                t = 1.0 + 0j if perm[i] == e else 0j
-                for j in range(i):
-                    t = t - lu[i, j] * x[j]
-                x[i] = t
-            for i in range(k - 1, -1, -1):
-                t = x[i]
-                for j in range(i + 1, k):
-                    t = t - lu[i, j] * x[j]
-                x[i] = t / lu[i, i]
+        if not lu_factor(lu, perm, 0.0):
+            return out, b
+        for e in range(k):  # column e of the inverse: A x = e_e
+            unit[e] = 1.0
+            lu_solve(lu, perm, unit, x)
+            unit[e] = 0.0
             for i in range(k):
                 out[b, i, e] = x[i]
     return out, -1
