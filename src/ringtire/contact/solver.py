@@ -59,7 +59,7 @@ from ..params import Tire
 from ..roads.geometry import road_distance
 from ..solvers.options import CONTACT_METHODS, ContactOptions, checked, harmonics_grid_size
 from ..solvers.results import ContactResult, StaticResult, edge_lever
-from ..solvers.static import check_resolvable, check_solution, solved_state
+from ..solvers.static import check_resolvable, check_solution, solved_state, static_result
 from .carry import gap_rate, predict_deflection, sets_rate
 from .load import deflection_for_load
 
@@ -412,19 +412,7 @@ def _ring_solution(
     x_lin = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, 0.0, 0.0)[0]
     reduced = np.array(chi, dtype=bool) if pb.unilateral else np.zeros(m, bool)
     state = solved_state(tire, c, x_lin, f - p, statics.read_only(q_contact), reduced, history, rotation)
-    res = StaticResult(
-        tire=tire,
-        loads=loads,
-        coeffs=state.coeffs,
-        load_coeffs=q_contact,
-        theta=fourier.grid(m),
-        collapsed=reduced,
-        method=foundation_method if pb.unilateral else "linear",
-        iterations=len(history),
-        residual_history=tuple(history),
-        rotation=rotation,
-    )
-    res.keep_grid(state.grid, state.springs)
+    res = static_result(tire, loads, state, q_contact, foundation_method if pb.unilateral else "linear", rotation)
     return res, state.numbers
 
 

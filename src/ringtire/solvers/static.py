@@ -57,6 +57,7 @@ __all__ = [
     "static_state",
     "foundation_force",
     "solved_state",
+    "static_result",
     "check_solution",
     "check_resolvable",
     "harmonics_grid_size",
@@ -170,20 +171,9 @@ def solve_static(
 
     q = fourier_sum(loads, n_max, edge_lever(tire))
     state = static_state(tire, q, n_max, m, method=method, rtol=rtol, max_iter=max_iter, rotation=rotation)
-    res = StaticResult(
-        tire=tire,
-        loads=loads,
-        coeffs=state.coeffs,
-        load_coeffs=q,
-        theta=fourier.grid(m),
-        collapsed=state.reduced,
-        method=method if fnd.unilateral else "linear",
-        iterations=len(state.history),
-        residual_history=tuple(state.history),
-        timings={"total": time.perf_counter() - t_start},
-        rotation=rotation,
+    res = static_result(
+        tire, loads, state, q, method if fnd.unilateral else "linear", rotation, time.perf_counter() - t_start
     )
-    res.keep_grid(state.grid, state.springs)
     check_solution(res, rtol, state.numbers)
     return res
 
@@ -200,6 +190,21 @@ class StaticState(NamedTuple):
     grid: NDArray[np.float64]
     springs: NDArray[np.float64] | None
     numbers: NDArray[np.float64] | None
+
+
+def static_result(
+    tire: Tire, loads: tuple[Any, ...], state: StaticState, q: NDArray[np.complex128], method: str,
+    rotation: Any = None, seconds: float | None = None,
+) -> StaticResult:  # fmt: skip
+    """The result of a solved state under ``loads`` (their generalised forces ``q``), by ``method``; ``seconds``: the
+    solve's time, for its ``timings``."""
+    res = StaticResult(
+        tire=tire, loads=loads, coeffs=state.coeffs, load_coeffs=q, theta=fourier.grid(state.reduced.size),
+        collapsed=state.reduced, method=method, iterations=len(state.history), residual_history=tuple(state.history),
+        timings={} if seconds is None else {"total": seconds}, rotation=rotation,
+    )  # fmt: skip
+    res.keep_grid(state.grid, state.springs)
+    return res
 
 
 def static_state(

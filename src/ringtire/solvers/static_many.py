@@ -22,12 +22,20 @@ from numpy.typing import NDArray
 from ..engine.threads import single_threaded
 from ..exceptions import ParameterError, RingtireError
 from ..loads import fourier_sum
-from ..model import harmonics as fourier
 from ..model.ring import compliance, compliance_stack, constrained
 from ..params import Tire
 from .options import StaticOptions, checked
 from .results import StaticResult, _as_tuple, edge_lever
-from .static import SolvedStates, StaticState, check_loads, check_resolvable, solve_static, state_errors, static_state
+from .static import (
+    SolvedStates,
+    StaticState,
+    check_loads,
+    check_resolvable,
+    solve_static,
+    state_errors,
+    static_result,
+    static_state,
+)
 
 __all__ = ["solve_static_many"]
 
@@ -151,15 +159,8 @@ def _check(
         opts.rtol,
         np.stack([solved[i].numbers for i in idx]),
     )  # fmt: skip
-    theta = fourier.grid(opts.grid_size)
     for k, i in enumerate(idx):
         if errors[k] is not None:
             out[i] = _solve_one(tires[i], load_sets[i], options)
             continue
-        state = solved[i]
-        out[i] = StaticResult(
-            tire=tires[i], loads=load_sets[i], coeffs=state.coeffs, load_coeffs=forces[i], theta=theta.copy(),
-            collapsed=state.reduced, method=method[k], iterations=len(state.history),
-            residual_history=tuple(state.history), timings={"total": share},
-        )  # fmt: skip
-        out[i].keep_grid(state.grid, state.springs)
+        out[i] = static_result(tires[i], load_sets[i], solved[i], forces[i], method[k], seconds=share)
