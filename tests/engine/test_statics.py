@@ -78,3 +78,28 @@ def test_a_solved_result_equals_the_same_result_computing_its_own_grid_values(ki
     for name in ("grid_fields", "load_density", "spring_force"):
         assert np.array_equal(getattr(res, name)(), getattr(bare, name)()), name
     assert res.hub_force == bare.hub_force
+
+
+def test_the_operators_compiled_product_spectra_and_set_are_numpys():
+    """GridOperator's compiled pieces against the numpy expressions they replaced: H f and the spectra to the bit
+    at rest (a real transfer), to round-off rolling; the reduced set is the law's own rule."""
+    from ringtire.engine.laws import LAWS
+    from ringtire.engine.operator import GridOperator
+
+    rng = np.random.default_rng(5)
+    m = 432
+    for gamma, imag in ((0.0, 0.0), (3.5, 1.0)):
+        transfer = np.zeros(m // 2 + 1, dtype=complex)
+        transfer[:51] = rng.random(51) + 1j * imag * rng.random(51)
+        op = GridOperator(transfer=transfer, alpha=9e4, law=LAWS["collapsible"], u0=-2e-4, gamma=gamma)
+        f, w = rng.standard_normal((2, m))
+        exact = gamma == 0.0
+        same = np.array_equal if exact else lambda a, b: np.allclose(a, b, rtol=1e-13, atol=1e-13 * np.abs(b).max())
+        assert same(op.apply(f), np.fft.irfft(np.fft.rfft(f) * transfer, m))
+        slope = 9e4 + 1j * gamma * np.r_[np.arange(m // 2), 0.0]
+        kernel = 9e4 * np.fft.irfft(transfer, m) if exact else np.fft.irfft(slope * transfer, m)  # (ĥ = α h at rest)
+        assert same(op.slope_kernel, kernel)
+        assert op.gain == pytest.approx(np.abs(transfer).max(), rel=1e-15)
+        assert op.symmetric == exact
+        w *= 1e-3
+        assert np.array_equal(op.reduced(w), op.law.reduced(w + op.u0, max(np.abs(w).max(), abs(op.u0))))
