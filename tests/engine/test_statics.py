@@ -59,10 +59,11 @@ def test_the_solved_grid_is_the_synthesis_of_the_solved_harmonics():
     assert np.array_equal(res.grid_fields(), grid[:, :3]) and np.array_equal(res.load_density(), grid[:, 3:])
     # The linear response: the per-harmonic products, to round-off.
     c = compliance(tire, 50)
-    x, w_lin, chi = statics.linear_state(c, res.load_coeffs, harmonics.spectral_scales(50, m)[0], m, 1.0, 0.0)
+    x, w_lin, chi, size = statics.linear_state(c, res.load_coeffs, harmonics.spectral_scales(50, m)[0], m, 1.0, 0.0)
     assert np.allclose(x, np.einsum("nij,nj->ni", c, res.load_coeffs), rtol=1e-14, atol=0)
     assert np.array_equal(w_lin, harmonics.synthesize(x[:, 0], m))
     assert np.array_equal(chi, tire.foundation.law.reduced(w_lin, np.abs(w_lin).max()))  # the law's own rule
+    assert size == pytest.approx(np.abs(res.load_coeffs[:, :2]).max(), rel=1e-15)
 
 
 @pytest.mark.parametrize("kind", ["linear", "collapsible", "bilinear"])

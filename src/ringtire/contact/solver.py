@@ -409,7 +409,7 @@ def _ring_solution(
     c, q = statics.read_only(c), statics.read_only(q_ext)
     q_contact = q_ext.copy()
     q_contact[:, UR] -= fourier.decompose(p, n_max)
-    x_lin = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, 0.0, 0.0)[0]
+    x_lin = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, 0.0, 0.0)[0]  # (its loads checked)
     reduced = np.array(chi, dtype=bool) if pb.unilateral else np.zeros(m, bool)
     state = solved_state(tire, c, x_lin, f - p, statics.read_only(q_contact), reduced, history, rotation)
     res = static_result(tire, loads, state, q_contact, foundation_method if pb.unilateral else "linear", rotation)

@@ -60,19 +60,25 @@ PAIRWISE_BLOCK = 128
 def linear_state(c, q, syn, m, side, u0):
     """The response x = C(n) Q(n) per harmonic (N+1, 3) to the generalised forces ``q`` (N+1, 3) through the
     compliance ``c`` (N+1, 3, 3), its radial field w_lin on the grid of m points (``syn``: the synthesis scales of
-    :func:`ringtire.model.harmonics.spectral_scales`) and the set a law of ``side`` reduces there at the
-    pre-deformation ``u0`` (:func:`ringtire.engine.kernels.reduced_into`, the active set's first trial set)."""
+    :func:`ringtire.model.harmonics.spectral_scales`), the set a law of ``side`` reduces there at the
+    pre-deformation ``u0`` (:func:`ringtire.engine.kernels.reduced_into`, the active set's first trial set), and
+    the loads' size max|Q_r, Q_θ| [N/rad] (inf if a harmonic is not finite) for their checks."""
     per = q.shape[0]
     x = np.empty((per, 3), dtype=np.complex128)
     w = np.empty(per, dtype=np.complex128)
+    size = 0.0
     for n in range(per):
         for i in range(3):
             x[n, i] = c[n, i, 0] * q[n, 0] + c[n, i, 1] * q[n, 1] + c[n, i, 2] * q[n, 2]
+            if not (np.isfinite(q[n, i].real) and np.isfinite(q[n, i].imag)):
+                size = np.inf
+            elif i < 2:
+                size = max(size, abs(q[n, i]))
         w[n] = x[n, 0]
     w_lin = to_grid(w, syn, m)
     chi = np.empty(m, dtype=np.bool_)
     reduced_into(chi, side, w_lin, u0)
-    return x, w_lin, chi
+    return x, w_lin, chi, size
 
 
 @njit(cache=True)

@@ -85,12 +85,12 @@ BENDING_RATIO_MAX = 1e12
 SHEAR_RATIO = (1e-8, 1e8)
 
 
-def _check_rigid_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
-    """Reject loads that drive a rigid mode the foundation leaves free (docs/model.md §4)."""
+def _check_rigid_loads(tire: Tire, q: NDArray[np.complex128], size: float) -> None:
+    """Reject loads that drive a rigid mode the foundation leaves free (docs/model.md §4); ``size`` = max|Q_r, Q_θ|."""
     modes = rigid_modes(tire)
     if not modes:
         return
-    scale = np.abs(q[:, :2]).max() * max(1.0, tire.ring.radius) + 1e-300
+    scale = size * max(1.0, tire.ring.radius) + 1e-300
     if 0 in modes:
         # Projection onto the rigid rotation (v0, β0) ∝ (R, 1): F_θ,0 (R + lever), i.e. torque / 2π.
         torque = 2 * np.pi * float(np.real(q[0, 1] * tire.ring.radius + q[0, 2]))
@@ -228,14 +228,15 @@ def static_state(
     from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
 
     check_resolvable(tire)
-    check_loads(tire, q)
     given = c is not None
     if c is None:
         c = compliance(tire, n_max, rotation)
     c, q = statics.read_only(c), statics.read_only(q)
     fnd = tire.foundation
     side = float(fnd.law.side) if fnd.unilateral else 0.0  # (side 0 reduces nothing)
-    x, w_lin, reduced = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, side, fnd.pre_deformation)
+    syn = fourier.spectral_scales(n_max, m)[0]
+    x, w_lin, reduced, size = statics.linear_state(c, q, syn, m, side, fnd.pre_deformation)
+    check_loads(tire, q, size)
     f, history = None, []
     if fnd.unilateral:
         # The tire's own operator is cached with it (a load sweep reuses its factorisations); a study's is not.
@@ -272,12 +273,15 @@ def solved_state(
     return StaticState(x, reduced, history, grid, springs, numbers)
 
 
-def check_loads(tire: Tire, q: NDArray[np.complex128]) -> None:
+def check_loads(tire: Tire, q: NDArray[np.complex128], size: float | None = None) -> None:
     """Refuse generalised forces ``q`` (N+1, 3) that are not finite, or that drive a rigid mode the tire's
-    foundation leaves free (a net torque or force without equilibrium)."""
-    if not np.all(np.isfinite(q)):
+    foundation leaves free (a net torque or force without equilibrium); ``size``: their max|Q_r, Q_θ| [N/rad]
+    when it is at hand (inf: not finite; :func:`ringtire.engine.statics.linear_state`)."""
+    if size is None:
+        size = float(np.abs(q[:, :2]).max()) if np.isfinite(q).all() else np.inf
+    if not np.isfinite(size):
         raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
-    _check_rigid_loads(tire, q)
+    _check_rigid_loads(tire, q, size)
 
 
 def foundation_force(

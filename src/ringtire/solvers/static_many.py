@@ -29,7 +29,6 @@ from .results import StaticResult, _as_tuple, edge_lever
 from .static import (
     SolvedStates,
     StaticState,
-    check_loads,
     check_resolvable,
     solve_static,
     state_errors,
@@ -93,14 +92,13 @@ def _load_harmonics(
             out[i] = _solve_one(tire, load_sets[i], options)
             continue
         try:
-            check_resolvable(tire)
+            check_resolvable(tire)  # (the loads are checked by each design's solve)
             lever = edge_lever(tire)
             key = (id(load_sets[i]), *lever.values())  # a study's designs share their loads: their harmonics once
             if key not in shared:
                 shared[key] = fourier_sum(load_sets[i], n_max, lever)
                 shared[key].flags.writeable = False
             q = shared[key]
-            check_loads(tire, q)
         except RingtireError:
             out[i] = _solve_one(tire, load_sets[i], options)
             continue
