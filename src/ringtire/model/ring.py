@@ -122,25 +122,23 @@ def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float
     c = section_constants(ring)
     Dm, Dmb, Db, Ds = c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R
     Kr, Kt = fnd.k_r, fnd.k_theta
-    a0 = np.array(
+    a0, a1, a2 = np.array(  # (one array for the three: a new design builds them once a solve)
         [
-            [Dm + Kr, 0.0, 0.0],
-            [0.0, Ds + Kt, -Ds * R - Kt * h / 2],
-            [0.0, -Ds * R - Kt * h / 2, Ds * R**2 + Kt * h**2 / 4],
-        ]
-    )
-    a1 = np.array(
-        [
-            [0.0, Dm + Ds, Dmb - Ds * R],
-            [-(Dm + Ds), 0.0, 0.0],
-            [-(Dmb - Ds * R), 0.0, 0.0],
-        ]
-    )
-    a2 = -np.array(
-        [
-            [Ds, 0.0, 0.0],
-            [0.0, Dm, Dmb],
-            [0.0, Dmb, Db],
+            [
+                [Dm + Kr, 0.0, 0.0],
+                [0.0, Ds + Kt, -Ds * R - Kt * h / 2],
+                [0.0, -Ds * R - Kt * h / 2, Ds * R**2 + Kt * h**2 / 4],
+            ],
+            [
+                [0.0, Dm + Ds, Dmb - Ds * R],
+                [-(Dm + Ds), 0.0, 0.0],
+                [-(Dmb - Ds * R), 0.0, 0.0],
+            ],
+            [
+                [-Ds, -0.0, -0.0],
+                [-0.0, -Dm, -Dmb],
+                [-0.0, -Dmb, -Db],
+            ],
         ]
     )
     return a0, a1, a2
