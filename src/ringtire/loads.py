@@ -220,12 +220,31 @@ def _fourier_sum(loads: tuple[Load, ...], n_max: int, lever: tuple[tuple[str, fl
     for load in loads:
         if not (callable(getattr(load, "fourier", None)) and hasattr(load, "edge")):  # the Load protocol
             raise ParameterError(f"loads: {load!r} is not a load (GaussianLoad, PointLoad, DistributedLoad)")
-        f = load.fourier(n_max)
+        f = _harmonics_of(load, n_max)
         q[:, 0] += f[:, 0]
         q[:, 1] += f[:, 1]
         q[:, 2] += arms[load.edge] * f[:, 1]
     q.flags.writeable = False
     return q
+
+
+def _harmonics_of(load: Load, n_max: int) -> NDArray[np.complex128]:
+    """``load.fourier(n_max)``, cached for a hashable frozen load apart from the edge levers of the designs it is
+    applied to (a study that varies the thickness gives each design its own lever)."""
+    if _immutable(load):
+        try:
+            return _load_fourier(load, n_max)
+        except TypeError:  # unhashable (a DistributedLoad holding arrays)
+            pass
+    return load.fourier(n_max)
+
+
+@lru_cache(maxsize=64)
+def _load_fourier(load: Load, n_max: int) -> NDArray[np.complex128]:
+    """:func:`_harmonics_of` a hashable frozen load, read-only."""
+    f = np.asarray(load.fourier(n_max))
+    f.flags.writeable = False
+    return f
 
 
 def resultant(q: NDArray[np.complex128]) -> tuple[Any, Any]:
