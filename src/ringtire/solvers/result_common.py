@@ -58,28 +58,25 @@ def collapsed_arcs(mask: NDArray[np.bool_], d: NDArray[np.float64], theta: NDArr
     (θ = ±π) has end > π. A foundation collapsed everywhere gives [[−π, π]].
     """
     m = mask.size
-    if not mask.any():
-        return []
-    if mask.all():
-        return [[-np.pi, np.pi]]
-    dth = 2 * np.pi / m
-    nxt = np.roll(np.arange(m), -1)
-    starts = np.flatnonzero(~mask & mask[nxt])  # j outside, j+1 inside
-    ends = np.flatnonzero(mask & ~mask[nxt])  # j inside, j+1 outside
-
-    def crossing(j: NDArray[np.intp]) -> NDArray[np.float64]:
-        d0, d1 = d[j], d[nxt[j]]
-        frac = np.where(d0 != d1, d0 / np.where(d0 != d1, d0 - d1, 1.0), 0.5)
-        return theta[j] + np.clip(frac, 0.0, 1.0) * dth
-
-    a = crossing(starts)
-    b = crossing(ends)
-    a = (a + np.pi) % (2 * np.pi) - np.pi
+    after = np.empty_like(mask)  # mask[j + 1], periodic
+    after[:-1], after[-1] = mask[1:], mask[0]
+    starts = np.flatnonzero(after > mask)  # j outside, j+1 inside
+    if starts.size == 0:
+        return [[-np.pi, np.pi]] if mask[0] else []
+    ends = np.flatnonzero(mask > after)  # j inside, j+1 outside
+    # Both kinds of edge at once: linear interpolation of d between j and j + 1 (the midpoint where d is flat).
+    j = np.concatenate([starts, ends])
+    d0, d1 = d[j], d[(j + 1) % m]
+    flat = d0 == d1
+    frac = np.where(flat, 0.5, d0 / np.where(flat, 1.0, d0 - d1))
+    edge = theta[j] + np.minimum(np.maximum(frac, 0.0), 1.0) * (2 * np.pi / m)
+    a = (edge[: starts.size] + np.pi) % (2 * np.pi) - np.pi
+    b = edge[starts.size :]
     out = []
-    for s in a:
+    for s in a.tolist():
         # The end of this arc is the first end crossing counter-clockwise from its start.
         e = b[np.argmin((b - s) % (2 * np.pi))]
-        out.append([float(s), float(s + (e - s) % (2 * np.pi))])
+        out.append([s, s + float((e - s) % (2 * np.pi))])
     return sorted(out)
 
 
