@@ -2,4 +2,5 @@
 
 from .cli import main
 
-raise SystemExit(main())
+if __name__ == "__main__":  # (a spawned process that imports this module must not run the command line)
+    raise SystemExit(main())

@@ -62,13 +62,13 @@ def check_port(host: str, port: int) -> None:
 def cmd_explore(args: argparse.Namespace) -> int:
     """Serve the explorer until interrupted (Ctrl-C)."""
     check_port(args.host, args.port)
-    from ..explore.startup import views_ahead  # no Panel: it starts before Panel's import, in a second process
+    from ..explore.startup import views_ahead  # no Bokeh: it starts before Bokeh's import, in a second process
 
     views = views_ahead(args.case_file)
     try:
         from ..explore.serving import serve
     except ImportError as err:
-        raise ImportError(f'ringtire explore needs Panel: pip install "ringtire[app]" ({err})') from None
+        raise ImportError(f'ringtire explore needs Bokeh: pip install "ringtire[app]" ({err})') from None
     shown = f"[{args.host}]" if ":" in args.host else args.host
     out(f"ringtire explore: http://{shown}:{args.port}/ (Ctrl-C stops the server)")
     sys.stdout.flush()
