@@ -191,7 +191,7 @@ def solve_contact(
     theta = fourier.grid(m)
     rho = road_distance(road, theta, tire.outer_radius - delta)
     check_resolvable(tire)
-    pb, c, q_ext = _contact_problem(tire, rho - tire.outer_radius, n_max, m, tuple(loads), rotation, delta)
+    pb, c, q_ext, x_lin = _contact_problem(tire, rho - tire.outer_radius, n_max, m, tuple(loads), rotation, delta)
     f, p, chi, act, window_mask, history, w, g = _solve_in_window(
         pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method, delta
     )
@@ -207,7 +207,9 @@ def solve_contact(
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
     _check_ring_position(tire, w, delta, r_rim)
     _check_complementarity(p, g, window_mask, method, tol, history)
-    static, numbers = _ring_solution(tire, pb, c, q_ext, f, p, chi, tuple(loads), foundation_method, history, rotation)
+    static, numbers = _ring_solution(
+        tire, pb, c, q_ext, x_lin, f, p, chi, tuple(loads), foundation_method, history, rotation
+    )
     try:
         check_solution(static, rtol, numbers)
     except ConvergenceError as exc:
@@ -307,30 +309,36 @@ def _check_deflection(tire: Tire, delta: float, rim_radius: float | None) -> flo
 
 def _contact_problem(
     tire: Tire, g0: NDArray[np.float64], n_max: int, m: int, loads: tuple[Any, ...], rotation: Any, delta: float
-) -> tuple[ContactProblem, NDArray[np.complex128], NDArray[np.complex128]]:
-    """The grid problem of the contact: operator, w_lin of the other loads, g0; and the compliance and loads."""
+) -> tuple[ContactProblem, NDArray[np.complex128], NDArray[np.complex128], NDArray[np.complex128]]:
+    """The grid problem of the contact: operator, w_lin of the other loads, g0; and the compliance, those loads and
+    the response to them (:func:`_linear_part`)."""
     if not np.any(g0 < 0):
         raise NoContactError(
             f"deflection = {delta:g} m lifts the tire off the road: the closest road point is {float(np.min(g0)):.4g} m "
             "below the tread (no contact); increase the deflection"
         )
-    c, q_ext, w_lin = _linear_part(tire, n_max, m, loads, rotation)
+    c, q_ext, x_lin, w_lin = _linear_part(tire, n_max, m, loads, rotation)
     fnd = tire.foundation
     op = static_operator(tire, n_max, m, rotation)
     pb = ContactProblem(
         op=op, k_t=tire.tread_stiffness, w_lin=w_lin, g0=g0, beta=op.alpha * op.u0, unilateral=fnd.unilateral
     )
-    return pb, c, q_ext
+    return pb, c, q_ext, x_lin
 
 
 def _linear_part(
     tire: Tire, n_max: int, m: int, loads: tuple[Any, ...], rotation: Any
-) -> tuple[NDArray[np.complex128], NDArray[np.complex128], NDArray[np.float64]]:
-    """The ring's compliance, the further loads' harmonics and the radial displacement w_lin they give on the grid."""
-    c = compliance(tire, n_max, rotation)
-    q_ext = fourier_sum(loads, n_max, edge_lever(tire))
-    w_lin = fourier.synthesize(np.einsum("nj,nj->n", c[:, UR, :], q_ext), m) if loads else np.zeros(m)
-    return c, q_ext, w_lin
+) -> tuple[NDArray[np.complex128], NDArray[np.complex128], NDArray[np.complex128], NDArray[np.float64]]:
+    """The ring's compliance and the further loads' harmonics (read-only), the response x (N+1, 3) to those loads and
+    the radial displacement w_lin it gives on the grid (:func:`ringtire.engine.statics.linear_state`)."""
+    from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
+
+    c = statics.read_only(compliance(tire, n_max, rotation))
+    q_ext = statics.read_only(fourier_sum(loads, n_max, edge_lever(tire)))
+    if not loads:
+        return c, q_ext, np.zeros((n_max + 1, 3), dtype=complex), np.zeros(m)
+    x, w_lin, _, _ = statics.linear_state(c, q_ext, fourier.spectral_scales(n_max, m)[0], m, 0.0, 0.0)
+    return c, q_ext, x, w_lin
 
 
 def _solve_in_window(
@@ -398,19 +406,17 @@ def _check_ring_position(tire: Tire, w: NDArray[np.float64], delta: float, r_rim
 
 
 def _ring_solution(
-    tire: Tire, pb: ContactProblem, c: Any, q_ext: Any, f: Any, p: Any, chi: Any, loads: tuple[Any, ...],
+    tire: Tire, pb: ContactProblem, c: Any, q_ext: Any, x_lin: Any, f: Any, p: Any, chi: Any, loads: tuple[Any, ...],
     foundation_method: str, history: list[float], rotation: Any,
 ) -> tuple[StaticResult, NDArray[np.float64] | None]:  # fmt: skip
-    """The ring's static solution under the loads and the contact pressure (a radial load −P at the outer edge),
-    and the numbers of its checks (:func:`~ringtire.solvers.static.solved_state`; None rolling)."""
+    """The ring's static solution under the loads (their response ``x_lin``) and the contact pressure (a radial load
+    −P at the outer edge), and the numbers of its checks (:func:`~ringtire.solvers.static.solved_state`; None
+    rolling)."""
     from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
 
-    n_max, m = q_ext.shape[0] - 1, pb.m
-    c, q = statics.read_only(c), statics.read_only(q_ext)
     q_contact = q_ext.copy()
-    q_contact[:, UR] -= fourier.decompose(p, n_max)
-    x_lin = statics.linear_state(c, q, fourier.spectral_scales(n_max, m)[0], m, 0.0, 0.0)[0]  # (its loads checked)
-    reduced = np.array(chi, dtype=bool) if pb.unilateral else np.zeros(m, bool)
+    q_contact[:, UR] -= fourier.decompose(p, q_ext.shape[0] - 1)
+    reduced = np.array(chi, dtype=bool) if pb.unilateral else np.zeros(pb.m, bool)
     state = solved_state(tire, c, x_lin, f - p, statics.read_only(q_contact), reduced, history, rotation)
     res = static_result(tire, loads, state, q_contact, foundation_method if pb.unilateral else "linear", rotation)
     return res, state.numbers
@@ -485,7 +491,7 @@ def _solve_for_load(tire: Tire, road: Any, load: float, **kw: Any) -> ContactRes
     def predict(start: float) -> float | None:
         if kw.get("method", "lcp") != "lcp":
             return None
-        w_lin = _linear_part(tire, n_max, m, loads, rotation)[2] if loads else None
+        w_lin = _linear_part(tire, n_max, m, loads, rotation)[3] if loads else None
         return predict_deflection(
             tire, road, load, rotation_at=lambda _delta: rotation, harmonics=n_max, grid_points=kw.get("grid_points"),
             start=start, touch=touch, limit=limit, warm=warm, w_lin=w_lin,
