@@ -5,12 +5,12 @@ compensation force f of the reduced springs (:func:`ringtire.engine.foundation.s
 response to f with the fields, the load and the foundation's forces on the grid, which the solved state's
 checks read. Each step here is one numba call where numpy took a dozen calls of a few µs each.
 
-They do the same floating-point operations as the numpy functions a result computes the same quantities with
-(:func:`ringtire.model.harmonics.synthesize`: the same pocketfft transforms and scales;
-:func:`ringtire.solvers.static_result.spring_forces`: the same element-wise operations), so a result's grid
-values are the same to the bit whether its solver or the result computed them. :func:`trapezoid` is numpy's
-pairwise summation, so that the hub force (:func:`ringtire.solvers.static_result.hub_resultant`) is one
-function for the solved state's checks and for the results.
+The grid fields are :func:`ringtire.model.harmonics.synthesize`'s floating-point operations (the same pocketfft
+transforms and scales), and a result's foundation forces and hub force are the functions here
+(:func:`ringtire.solvers.static_result.spring_forces` calls :func:`spring_rows`, ``hub_resultant``
+:func:`hub_forces`), so a result's grid values are the same to the bit whether its solver or the result computed
+them. :func:`trapezoid` is numpy's pairwise summation, so that the hub force is also that of the numpy
+expression a result read from an earlier version's file was saved with.
 """
 
 from __future__ import annotations

@@ -233,9 +233,8 @@ def static_state(
         c = compliance(tire, n_max, rotation)
     c, q = statics.read_only(c), statics.read_only(q)
     fnd = tire.foundation
-    side = float(fnd.law.side) if fnd.unilateral else 0.0  # (side 0 reduces nothing)
     syn = fourier.spectral_scales(n_max, m)[0]
-    x, w_lin, reduced, size = statics.linear_state(c, q, syn, m, side, fnd.pre_deformation)
+    x, w_lin, reduced, size = statics.linear_state(c, q, syn, m, _law_side(fnd), fnd.pre_deformation)
     check_loads(tire, q, size)
     f, history = None, []
     if fnd.unilateral:
@@ -265,12 +264,18 @@ def solved_state(
     syn, dec = fourier.spectral_scales(x.shape[0] - 1, m)
     x, grid, springs, numbers = statics.finish(
         x, c, np.zeros(0) if f is None else f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation,
-        tire.ring.thickness, fnd.law.retained, f is not None, float(fnd.law.side) if fnd.unilateral else 0.0,
+        tire.ring.thickness, fnd.law.retained, f is not None, _law_side(fnd),
         COMPLEMENTARITY_TOL, *fourier.grid_trig(m),
     )  # fmt: skip
     if rotation is not None:  # the rolling ring's dampers add to the foundation's forces and to the hub's
         return StaticState(x, reduced, history, grid, None, None)
     return StaticState(x, reduced, history, grid, springs, numbers)
+
+
+def _law_side(foundation: Any) -> float:
+    """The side of the foundation's law as the kernels take it (:mod:`ringtire.engine.statics`): 0, a law that
+    reduces nothing and has nothing to check, unless the foundation is unilateral."""
+    return float(foundation.law.side) if foundation.unilateral else 0.0
 
 
 def check_loads(tire: Tire, q: NDArray[np.complex128], size: float | None = None) -> None:
@@ -461,7 +466,7 @@ def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.floa
     springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
     hub = st.hub_springs if st.hub_springs is not None else springs
     fnd = [t.foundation for t in st.tires]
-    per_design = np.array([[f.k_r, f.law.side if f.unilateral else 0] for f in fnd], dtype=float).T
+    per_design = np.array([[f.k_r, _law_side(f)] for f in fnd]).T
     return statics.state_numbers(
         *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
         *map(statics.read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
