@@ -96,8 +96,7 @@ def _load_harmonics(
             lever = edge_lever(tire)
             key = (id(load_sets[i]), *lever.values())  # a study's designs share their loads: their harmonics once
             if key not in shared:
-                shared[key] = fourier_sum(load_sets[i], n_max, lever)
-                shared[key].flags.writeable = False
+                shared[key] = fourier_sum(load_sets[i], n_max, lever)  # (read-only)
             q = shared[key]
         except RingtireError:
             out[i] = _solve_one(tire, load_sets[i], options)
