@@ -191,7 +191,7 @@ def solve_contact(
     theta = fourier.grid(m)
     rho = road_distance(road, theta, tire.outer_radius - delta)
     check_resolvable(tire)
-    pb, c, q_ext, x_lin = _contact_problem(tire, rho - tire.outer_radius, n_max, m, tuple(loads), rotation, delta)
+    pb, linear = _contact_problem(tire, rho - tire.outer_radius, n_max, m, tuple(loads), rotation, delta)
     f, p, chi, act, window_mask, history, w, g = _solve_in_window(
         pb, tire.outer_radius, method, _warm or {}, max_iter, rtol, foundation_method, delta
     )
@@ -207,9 +207,7 @@ def solve_contact(
         raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
     _check_ring_position(tire, w, delta, r_rim)
     _check_complementarity(p, g, window_mask, method, tol, history)
-    static, numbers = _ring_solution(
-        tire, pb, c, q_ext, x_lin, f, p, chi, tuple(loads), foundation_method, history, rotation
-    )
+    static, numbers = _ring_solution(tire, pb, linear, f, p, chi, tuple(loads), foundation_method, history, rotation)
     try:
         check_solution(static, rtol, numbers)
     except ConvergenceError as exc:
@@ -309,9 +307,9 @@ def _check_deflection(tire: Tire, delta: float, rim_radius: float | None) -> flo
 
 def _contact_problem(
     tire: Tire, g0: NDArray[np.float64], n_max: int, m: int, loads: tuple[Any, ...], rotation: Any, delta: float
-) -> tuple[ContactProblem, NDArray[np.complex128], NDArray[np.complex128], NDArray[np.complex128]]:
-    """The grid problem of the contact: operator, w_lin of the other loads, g0; and the compliance, those loads and
-    the response to them (:func:`_linear_part`)."""
+) -> tuple[ContactProblem, tuple[NDArray[np.complex128], ...]]:
+    """The grid problem of the contact: operator, w_lin of the other loads, g0; and (the compliance, those loads'
+    harmonics, the response to them) of :func:`_linear_part`."""
     if not np.any(g0 < 0):
         raise NoContactError(
             f"deflection = {delta:g} m lifts the tire off the road: the closest road point is {float(np.min(g0)):.4g} m "
@@ -323,7 +321,7 @@ def _contact_problem(
     pb = ContactProblem(
         op=op, k_t=tire.tread_stiffness, w_lin=w_lin, g0=g0, beta=op.alpha * op.u0, unilateral=fnd.unilateral
     )
-    return pb, c, q_ext, x_lin
+    return pb, (c, q_ext, x_lin)
 
 
 def _linear_part(
@@ -406,13 +404,15 @@ def _check_ring_position(tire: Tire, w: NDArray[np.float64], delta: float, r_rim
 
 
 def _ring_solution(
-    tire: Tire, pb: ContactProblem, c: Any, q_ext: Any, x_lin: Any, f: Any, p: Any, chi: Any, loads: tuple[Any, ...],
+    tire: Tire, pb: ContactProblem, linear: tuple[Any, ...], f: Any, p: Any, chi: Any, loads: tuple[Any, ...],
     foundation_method: str, history: list[float], rotation: Any,
 ) -> tuple[StaticResult, NDArray[np.float64] | None]:  # fmt: skip
-    """The ring's static solution under the loads (their response ``x_lin``) and the contact pressure (a radial load
-    −P at the outer edge), and the numbers of its checks (:func:`~ringtire.solvers.static.solved_state`; None
-    rolling)."""
+    """The ring's static solution under the loads and the contact pressure (a radial load −P at the outer edge), from
+    ``linear`` = (compliance, the loads' harmonics, their response) of :func:`_linear_part`, and the numbers of its
+    checks (:func:`~ringtire.solvers.static.solved_state`; None rolling)."""
     from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
+
+    c, q_ext, x_lin = linear
 
     q_contact = q_ext.copy()
     q_contact[:, UR] -= fourier.decompose(p, q_ext.shape[0] - 1)
