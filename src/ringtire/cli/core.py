@@ -1,6 +1,6 @@
-"""What every subcommand shares: its declaration (:func:`command`, :func:`arg`), the exit codes, the text
-that describes a case, :func:`section`, which prints a command's summary, and :func:`emit`, which writes
-the outputs its flags ask for."""
+"""What every subcommand shares: its declaration (:func:`command`, :func:`arg`, :func:`case_file`), the exit
+codes, the text that describes a case, :func:`section`, which prints a command's summary, :func:`emit`, which
+writes the outputs its flags ask for, and :func:`report`, which does both under the command's header."""
 
 from __future__ import annotations
 
@@ -17,10 +17,12 @@ from typing import Any
 from ..exceptions import ParameterError
 from ..io.config import Case
 from ..io.results import save_result, write_json
+from ..version import __version__
 
 __all__ = [
     "Argument",
     "arg",
+    "case_file",
     "Range",
     "check_arguments",
     "output_file",
@@ -45,6 +47,7 @@ __all__ = [
     "section",
     "require_plotting",
     "emit",
+    "report",
     "describe_case",
     "describe_contact",
     "describe_roll",
@@ -118,6 +121,11 @@ def arg(*args: str, check: Range | None = None, **kwargs: Any) -> Argument:
     """Declare an argument of a subcommand, as for ``ArgumentParser.add_argument``; ``check`` is the range
     of a numeric value, checked by :func:`check_arguments` (``--harmonics 0: must be >= 1``)."""
     return Argument(args, kwargs, check)
+
+
+def case_file(help: str) -> Argument:
+    """The positional case file (TOML) of a command; ``help`` says which of its sections the command reads."""
+    return arg("case", type=Path, help=help)
 
 
 def check_arguments(arguments: Iterable[Argument], args: argparse.Namespace) -> None:
@@ -351,6 +359,21 @@ def emit(
     for path in written:
         out(f"wrote {path}")
     return EXIT_OK
+
+
+def report(
+    args: argparse.Namespace,
+    case: Case,
+    header: str,
+    lines: Iterable[str],
+    document: Callable[[], dict[str, Any]],
+    plot: Callable[[Any], Any],
+    result: Any = None,
+) -> int:
+    """The last step of a command on a case: print its summary ``lines`` under ``ringtire VERSION COMMAND:
+    header`` (:func:`section`), then write the outputs its flags ask for (:func:`emit`); returns EXIT_OK."""
+    section(f"ringtire {__version__} {args.command}: {header}", lines)
+    return emit(args, case.source, document, plot, result)
 
 
 #: Largest --json document of a time history [bytes]: a JSON number costs ~20 bytes on disk and ~50 in

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-from pathlib import Path
 from typing import Any
 
 from ..exceptions import ParameterError
@@ -15,6 +14,7 @@ from .core import (
     HARMONICS,
     Range,
     arg,
+    case_file,
     command,
     emit,
     out,
@@ -178,7 +178,7 @@ def _rolling(case: Case, args: argparse.Namespace) -> tuple[Any, list[str]]:
     "rig",
     "virtual rig tests: vertical (load-deflection), footprint (contact length), modal (belt modes, fixed hub)",
     arg("test", choices=RIG_TESTS, help="the rig test"),
-    arg("case", type=Path, help="case file: [ring] (density for modal), [foundation], [tread], [contact]"),
+    case_file("case file: [ring] (density for modal), [foundation], [tread], [contact]"),
     *outputs(json="the test's results (SI, with units)", plot="the test's figure"),
     *_LOAD_OPTIONS,
     arg("--modes", type=int, default=6, metavar="N", check=Range(low=1, high=100), help="modal: wave numbers 0..N"),
@@ -218,7 +218,7 @@ def cmd_rig(args: argparse.Namespace) -> int:
     "export",
     "export the rigid-ring (MF-Swift style) parameters of a case from its rig tests: a .tir property file",
     arg("format", choices=("tir",), help="the file format (tir: MF-Tyre/MF-Swift 6.2 property file)"),
-    arg("case", type=Path, help="case file: [ring] with density, [foundation], [tread], [contact]"),
+    case_file("case file: [ring] with density, [foundation], [tread], [contact]"),
     arg("--out", type=output_file, required=True, metavar="TIRE.tir", help="the .tir file to write"),
     arg(
         "--base", type=output_file, metavar="BASE.tir", help="update a copy of this .tir: only the computed keys change"

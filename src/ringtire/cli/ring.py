@@ -6,10 +6,10 @@ import argparse
 import dataclasses
 import math
 from functools import partial
-from pathlib import Path
+from typing import Any
 
 from ..exceptions import ParameterError
-from ..io.config import read_case
+from ..io.config import Case, read_case
 from ..io.results import (
     dynamic_result_to_json,
     dynamic_summary_lines,
@@ -23,22 +23,22 @@ from ..io.results import (
 from ..model.ring import ring_section
 from ..solvers.dynamic import solve_dynamic
 from ..solvers.modal import natural_frequencies
+from ..solvers.options import StaticOptions
 from ..solvers.static import METHODS, solve_static
-from ..version import __version__
 from .core import (
     MAX_HARMONICS,
     PROGRESS,
     Range,
     arg,
+    case_file,
     check_json_size,
     command,
     describe_case,
-    emit,
     harmonics_option,
     output_file,
     outputs,
+    report,
     require_density,
-    section,
 )
 
 __all__ = ["MODES_HARMONICS"]
@@ -61,42 +61,48 @@ def _solver_overrides(args: argparse.Namespace) -> dict[str, object]:
     return {k: getattr(args, k) for k in ("harmonics", "method") if getattr(args, k) is not None}
 
 
-@command(
+def _solver(case: Case, args: argparse.Namespace) -> StaticOptions:
+    """The case's [solver] options with the --harmonics and --method of the command line."""
+    return dataclasses.replace(case.solver, **_solver_overrides(args))
+
+
+def _solver_command(name: str, help: str, case_help: str, *, json: str, plot: str, progress: bool = False) -> Any:
+    """Register a command that solves a case with its [solver] options: the case file (``case_help``), the
+    outputs --json, --plot (``json``, ``plot``: what they hold) and --save, with ``progress`` --progress,
+    then the solver options --harmonics and --method (read back by :func:`_solver`)."""
+    files = outputs(json=json, plot=plot, save=True)
+    return command(name, help, case_file(case_help), *files, *([PROGRESS] if progress else []), *_SOLVER_OPTIONS)
+
+
+@_solver_command(
     "static",
     "solve a static case file (TOML)",
-    arg("case", type=Path, help="case file (TOML): [ring], [foundation], [[loads]], [solver]"),
-    *outputs(
-        json="the result document (fields on the grid, SI units)",
-        plot="a figure: deformed ring, displacements, load",
-        save=True,
-    ),
-    *_SOLVER_OPTIONS,
+    "case file (TOML): [ring], [foundation], [[loads]], [solver]",
+    json="the result document (fields on the grid, SI units)",
+    plot="a figure: deformed ring, displacements, load",
 )
 def cmd_static(args: argparse.Namespace) -> int:
     """Solve one case; print a summary; write the requested outputs."""
     case = read_case(args.case)
-    options = dataclasses.replace(case.solver, **_solver_overrides(args))
-    result = solve_static(case.tire, case.loads, **options.kwargs())
-    section(f"ringtire {__version__} static: {describe_case(case)}", summary_lines(result))
-    return emit(args, case.source, partial(result_to_json, result), lambda p: p.static_figure(result), result)
+    result = solve_static(case.tire, case.loads, **_solver(case, args).kwargs())
+    document = partial(result_to_json, result)
+    return report(
+        args, case, describe_case(case), summary_lines(result), document, lambda p: p.static_figure(result), result
+    )
 
 
-@command(
+@_solver_command(
     "dynamic",
     "solve a dynamic case file (TOML): time response to an excitation (thesis Ch. 3)",
-    arg("case", type=Path, help="case file: [ring] (with density), [foundation], [[loads]], [time], [[excitation]]"),
-    *outputs(
-        json="the time histories (t, hub_force, u_r_bottom, ...)",
-        plot="a figure: hub force, u_r(θ=0), collapse, snapshots",
-        save=True,
-    ),
-    PROGRESS,
-    *_SOLVER_OPTIONS,
+    "case file: [ring] (with density), [foundation], [[loads]], [time], [[excitation]]",
+    json="the time histories (t, hub_force, u_r_bottom, ...)",
+    plot="a figure: hub force, u_r(θ=0), collapse, snapshots",
+    progress=True,
 )
 def cmd_dynamic(args: argparse.Namespace) -> int:
     """Integrate one case in time; print a summary; write the requested outputs."""
     case = read_case(args.case)
-    case = dataclasses.replace(case, solver=dataclasses.replace(case.solver, **_solver_overrides(args)))
+    case = dataclasses.replace(case, solver=_solver(case, args))
     kwargs = case.dynamic_kwargs()
     steps = case.time.end / case.time.step
     if steps > MAX_DYNAMIC_STEPS:
@@ -109,14 +115,17 @@ def cmd_dynamic(args: argparse.Namespace) -> int:
     result = solve_dynamic(case.tire, case.excitation, **kwargs, progress=args.progress)
     n = len(case.excitation)
     terms = f"{n} excitation term{'s' if n != 1 else ''}"
-    section(f"ringtire {__version__} dynamic: {describe_case(case)}, {terms}", dynamic_summary_lines(result))
-    return emit(args, case.source, partial(dynamic_result_to_json, result), lambda p: p.dynamic_figure(result), result)
+    document = partial(dynamic_result_to_json, result)
+    header = f"{describe_case(case)}, {terms}"
+    return report(
+        args, case, header, dynamic_summary_lines(result), document, lambda p: p.dynamic_figure(result), result
+    )
 
 
 @command(
     "modes",
     "natural frequencies and mode shapes of a case's ring on its linear foundation",
-    arg("case", type=Path, help="case file: [ring] (with density) and [foundation]; loads are not needed"),
+    case_file("case file: [ring] (with density) and [foundation]; loads are not needed"),
     *outputs(
         json="the mode table: modes = [{n, frequency_hz, kind}]", plot="a figure: frequency vs n, and mode shapes"
     ),
@@ -136,18 +145,18 @@ def cmd_modes(args: argparse.Namespace) -> int:
     modes = natural_frequencies(case.tire, args.harmonics)
     kind = case.tire.foundation.kind
     note = "" if kind == "linear" else f" (the {kind} foundation taken as linear: fully supported)"
-    section(f"ringtire {__version__} modes: {case.source}, n = 0..{args.harmonics}{note}", modes_summary_lines(modes))
-    return emit(args, case.source, partial(modes_to_json, modes), lambda p: p.modes_figure(modes))
+    header = f"{case.source}, n = 0..{args.harmonics}{note}"
+    return report(
+        args, case, header, modes_summary_lines(modes), partial(modes_to_json, modes), lambda p: p.modes_figure(modes)
+    )
 
 
 @command(
     "section",
     "the ring's section: EA, EI, coupling, kGA, mass per length, neutral radius, equivalent (E_theta, G, h)",
-    arg(
-        "case",
-        type=Path,
-        help="case file: [ring] (with [[ring.plies]] and [materials.NAME], or homogeneous); "
-        "[foundation] and the other sections are not needed",
+    case_file(
+        "case file: [ring] (with [[ring.plies]] and [materials.NAME], or homogeneous); "
+        "[foundation] and the other sections are not needed"
     ),
     arg("--json", type=output_file, metavar="OUT.json", help="write the section document (SI units)"),
 )
@@ -155,5 +164,4 @@ def cmd_section(args: argparse.Namespace) -> int:
     """Print and write the section constants of a case's ring (docs/model.md §20)."""
     case = read_case(args.case, ring_only=True)
     sec = ring_section(case.tire)
-    section(f"ringtire {__version__} section: {case.source}", section_summary_lines(sec))
-    return emit(args, case.source, partial(section_to_json, sec), lambda p: None)
+    return report(args, case, case.source, section_summary_lines(sec), partial(section_to_json, sec), lambda p: None)

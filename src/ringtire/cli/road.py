@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 from functools import partial
-from pathlib import Path
 from typing import Any
 
 from ..contact import CONTACT_METHODS, cleat_pass, solve_contact, stiffness_curve, warn_unconverged
@@ -19,8 +18,7 @@ from ..io.results import (
     stiffness_to_json,
 )
 from ..roads import is_plane
-from ..version import __version__
-from .core import Range, arg, command, describe_contact, emit, harmonics_option, outputs, section
+from .core import Argument, Range, arg, case_file, command, describe_contact, harmonics_option, outputs, report
 
 __all__ = ["CLEAT_START", "CLEAT_STOP", "CLEAT_STEPS"]
 
@@ -54,23 +52,46 @@ def _contact_overrides(args: argparse.Namespace) -> dict[str, Any]:
     return {k: getattr(args, k, None) for k in ("harmonics", "method")}
 
 
+def _contact_command(name: str, help: str, case_help: str, *arguments: Argument) -> Any:
+    """Register a command that solves contacts of a case on its road: the case file (``case_help``),
+    ``arguments``, then the contact options --harmonics and --method (read back by
+    :func:`_contact_overrides`)."""
+    return command(name, help, case_file(case_help), *arguments, *_CONTACT_OPTIONS)
+
+
+def _deflection_option(help: str) -> Argument:
+    """The --deflection M option [m] of a contact at one axle deflection, ``help`` its help."""
+    return arg("--deflection", type=float, metavar="M", check=DEFLECTION, help=help)
+
+
+def _shift_option(name: str, metavar: str, default: float, which: str) -> Argument:
+    """--start or --stop of a cleat pass: the ``which`` (first, last) road shift [m], within ±MAX_SHIFT."""
+    return arg(
+        name,
+        type=float,
+        default=default,
+        metavar=metavar,
+        check=Range(-MAX_SHIFT, MAX_SHIFT),
+        help=f"{which} road shift [m] (default {default})",
+    )
+
+
 def _positions(start: float, stop: float, steps: int) -> list[float]:
     """The road shifts of --start, --stop, --steps: ``steps`` evenly spaced values, both ends included."""
     return [start + (stop - start) * i / (steps - 1) for i in range(steps)]
 
 
-@command(
+@_contact_command(
     "contact",
     "road contact of the laminated ring (thesis Ch. 4): pressure, patch, deformation at a deflection or a load",
-    arg("case", type=Path, help="case file: [ring], [foundation], [tread], [road] (default flat), [contact]"),
+    "case file: [ring], [foundation], [tread], [road] (default flat), [contact]",
     *outputs(
         json="the result (deflection, force, pressure, ...; SI)",
         plot="a figure: deformed ring and road, pressure, u_r, u_θ",
         save=True,
     ),
-    arg("--deflection", type=float, metavar="M", check=DEFLECTION, help="axle deflection [m] (overrides [contact])"),
+    _deflection_option("axle deflection [m] (overrides [contact])"),
     arg("--load", type=float, metavar="N", check=LOAD, help="vertical load [N] to carry (overrides [contact])"),
-    *_CONTACT_OPTIONS,
 )
 def cmd_contact(args: argparse.Namespace) -> int:
     """Solve the contact of one case; print a summary; write the requested outputs."""
@@ -80,16 +101,15 @@ def cmd_contact(args: argparse.Namespace) -> int:
     options = case.contact_options(deflection=args.deflection, load=args.load, **_contact_overrides(args))
     result = solve_contact(case.tire, case.road, **options.kwargs())
     warn_unconverged(case.tire, case.road, result, **options.kwargs())
-    section(
-        f"ringtire {__version__} contact: {describe_contact(case)}", contact_summary_lines(result, load=options.load)
-    )
-    return emit(args, case.source, partial(contact_result_to_json, result), lambda p: p.contact_figure(result), result)
+    lines = contact_summary_lines(result, load=options.load)
+    document = partial(contact_result_to_json, result)
+    return report(args, case, describe_contact(case), lines, document, lambda p: p.contact_figure(result), result)
 
 
-@command(
+@_contact_command(
     "stiffness",
     "vertical force-deflection curve of the laminated ring on its road (thesis Table 4)",
-    arg("case", type=Path, help="case file: [ring], [foundation], [tread], [road], [contact] (options)"),
+    "case file: [ring], [foundation], [tread], [road], [contact] (options)",
     arg(
         "--deflections",
         type=_floats,
@@ -101,37 +121,23 @@ def cmd_contact(args: argparse.Namespace) -> int:
     *outputs(
         json="deflection and force_z lists (and more per point)", plot="a figure: F_z vs deflection and the pressures"
     ),
-    *_CONTACT_OPTIONS,
 )
 def cmd_stiffness(args: argparse.Namespace) -> int:
     """Solve the contact at each deflection; print the table; write the requested outputs."""
     case = read_case(args.case)
     options = case.contact_options(deflection=args.deflections[0], **_contact_overrides(args))
     results = stiffness_curve(case.tire, case.road, args.deflections, **options.solver_kwargs())
-    section(f"ringtire {__version__} stiffness: {describe_contact(case)}", stiffness_summary_lines(results))
-    return emit(args, case.source, partial(stiffness_to_json, results), lambda p: p.stiffness_figure(results))
+    document = partial(stiffness_to_json, results)
+    lines = stiffness_summary_lines(results)
+    return report(args, case, describe_contact(case), lines, document, lambda p: p.stiffness_figure(results))
 
 
-@command(
+@_contact_command(
     "cleat",
     "quasi-static rolling over the case's obstacle at a fixed deflection: axle force vs position (Figs. 17-18)",
-    arg("case", type=Path, help="case file: [ring], [foundation], [tread], [road] (the obstacle), [contact]"),
-    arg(
-        "--start",
-        type=float,
-        default=CLEAT_START,
-        metavar="X0",
-        check=Range(-MAX_SHIFT, MAX_SHIFT),
-        help=f"first road shift [m] (default {CLEAT_START})",
-    ),
-    arg(
-        "--stop",
-        type=float,
-        default=CLEAT_STOP,
-        metavar="X1",
-        check=Range(-MAX_SHIFT, MAX_SHIFT),
-        help=f"last road shift [m] (default {CLEAT_STOP})",
-    ),
+    "case file: [ring], [foundation], [tread], [road] (the obstacle), [contact]",
+    _shift_option("--start", "X0", CLEAT_START, "first"),
+    _shift_option("--stop", "X1", CLEAT_STOP, "last"),
     arg(
         "--steps",
         type=int,
@@ -140,17 +146,10 @@ def cmd_stiffness(args: argparse.Namespace) -> int:
         check=STEPS,
         help=f"number of positions, 2 to {MAX_CLEAT_STEPS} (default {CLEAT_STEPS})",
     ),
-    arg(
-        "--deflection",
-        type=float,
-        metavar="M",
-        check=DEFLECTION,
-        help="axle deflection [m] (default: [contact] deflection)",
-    ),
+    _deflection_option("axle deflection [m] (default: [contact] deflection)"),
     *outputs(
         json="position, force_x, force_z lists (and more per point)", plot="a figure: F_z and F_x vs cleat position"
     ),
-    *_CONTACT_OPTIONS,
 )
 def cmd_cleat(args: argparse.Namespace) -> int:
     """Shift the road through the contact at a fixed deflection; print the extremes; write the outputs."""
@@ -167,7 +166,14 @@ def cmd_cleat(args: argparse.Namespace) -> int:
         )
     positions = _positions(args.start, args.stop, args.steps)
     results = cleat_pass(case.tire, case.road, positions, deflection=options.deflection, **options.solver_kwargs())
-    section(f"ringtire {__version__} cleat: {describe_contact(case)}", cleat_summary_lines(positions, results))
     document = partial(cleat_pass_to_json, positions, results, road=case.road)
     label = f"δ = {options.deflection * 1e3:g} mm"
-    return emit(args, case.source, document, lambda p: p.plot_cleat_pass(positions, results, label=label))
+    lines = cleat_summary_lines(positions, results)
+    return report(
+        args,
+        case,
+        describe_contact(case),
+        lines,
+        document,
+        lambda p: p.plot_cleat_pass(positions, results, label=label),
+    )

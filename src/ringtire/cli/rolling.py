@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import math
 from functools import partial
-from pathlib import Path
 
 from ..exceptions import ParameterError
 from ..io.config import parse_speed, read_case
@@ -26,6 +25,7 @@ from .core import (
     Argument,
     Range,
     arg,
+    case_file,
     check_json_size,
     command,
     describe_roll,
@@ -33,6 +33,7 @@ from .core import (
     harmonics_option,
     out,
     outputs,
+    report,
     require_density,
     section,
 )
@@ -110,12 +111,9 @@ def _speeds_option(default: str) -> Argument:
 @command(
     "roll",
     "roll over the case's road at speed: axle force history with the ring rotating (thesis Ch. 5, Figs. 22-25)",
-    arg(
-        "case",
-        type=Path,
-        help="case file: [ring] (with density), [foundation], [tread], [road], [contact] "
-        "(deflection), [rotation], [roll]",
-    ),  # fmt: skip
+    case_file(
+        "case file: [ring] (with density), [foundation], [tread], [road], [contact] (deflection), [rotation], [roll]"
+    ),
     arg(
         "--speed",
         type=_speed,
@@ -171,12 +169,10 @@ def _load_list(text: str) -> list[float]:
 @command(
     "resistance",
     "rolling resistance from steady rolling on a flat road, against speed and load (docs/model.md §18)",
-    arg(
-        "case",
-        type=Path,
-        help="case file: [ring] (with density; damping_r, damping_theta, loss_factor), [foundation] "
-        "(c_r, c_theta), [tread], [rotation] (hoop_tension), [contact] (harmonics, grid_points)",
-    ),  # fmt: skip
+    case_file(
+        "case file: [ring] (with density; damping_r, damping_theta, loss_factor), [foundation] "
+        "(c_r, c_theta), [tread], [rotation] (hoop_tension), [contact] (harmonics, grid_points)"
+    ),
     _speeds_option(RESISTANCE_SPEEDS),
     arg(
         "--loads",
@@ -209,19 +205,17 @@ def cmd_resistance(args: argparse.Namespace) -> int:
         case.tire, [v * KM_H for v in args.speeds], args.loads, harmonics=harmonics, grid_points=grid,
         hoop_tension_choice=case.hoop_tension, progress=args.progress,
     )  # fmt: skip
-    section(f"ringtire {__version__} resistance: {header}", resistance_summary_lines(sweep))
-    return emit(args, case.source, partial(resistance_to_json, sweep), lambda p: p.plot_resistance(sweep))
+    document = partial(resistance_to_json, sweep)
+    return report(args, case, header, resistance_summary_lines(sweep), document, lambda p: p.plot_resistance(sweep))
 
 
 @command(
     "campbell",
     "damped frequencies of the rotating ring against road speed, and its critical speeds (thesis Figs. 27-29)",
-    arg(
-        "case",
-        type=Path,
-        help="case file: [ring] (with density), [foundation], [rotation] (hoop_tension); "
-        "[tread], [contact] (deflection) set the rolling radius and, with --partial, the contact",
-    ),  # fmt: skip
+    case_file(
+        "case file: [ring] (with density), [foundation], [rotation] (hoop_tension); "
+        "[tread], [contact] (deflection) set the rolling radius and, with --partial, the contact"
+    ),
     _speeds_option(CAMPBELL_SPEEDS),
     *outputs(
         json="speed, omega_rad_s, modes, critical_speed, ...",
@@ -270,5 +264,5 @@ def cmd_campbell(args: argparse.Namespace) -> int:
         progress=args.progress,
     )
     header = f"{case.source}, {case.tire.foundation.kind} foundation, hoop_tension = {case.hoop_tension!r}"
-    section(f"ringtire {__version__} campbell: {header}", campbell_summary_lines(sweep))
-    return emit(args, case.source, partial(campbell_to_json, sweep), lambda p: p.campbell_figure(sweep))
+    document = partial(campbell_to_json, sweep)
+    return report(args, case, header, campbell_summary_lines(sweep), document, lambda p: p.campbell_figure(sweep))
