@@ -65,7 +65,7 @@ from ..solvers.results import collapsed_arcs
 from . import ccx
 from .ccx import CalculixError, NodeRow, fmt, lines
 
-__all__ = ["CalculixError", "FEStaticResult", "NodeRow", "solve_static_fe", "ELEMENTS"]
+__all__ = ["CalculixError", "FEStaticResult", "NodeRow", "solve_static_fe", "ELEMENTS", "run_record"]
 
 FloatArray = NDArray[np.float64]
 
@@ -177,6 +177,17 @@ class FEStaticResult:
         law = fnd.law.force(fnd.k_r * self.spring_weight, self.deformation)
         scale = max(np.abs(self.spring_tension).max(), np.finfo(float).tiny)
         return float(np.abs(self.spring_tension - law)[self.collapsed].max() / scale)
+
+
+def run_record(run: ccx.Run, iterations: int | None = None) -> dict[str, Any]:
+    """What an FE result records of its CalculiX run: ``iterations`` (default the Newton iterations CalculiX
+    printed), ``wall_time``, ``ccx_version`` and ``workdir`` (keyword arguments of the result)."""
+    return {
+        "iterations": run.iterations if iterations is None else iterations,
+        "wall_time": run.wall_time,
+        "ccx_version": run.version,
+        "workdir": run.workdir,
+    }
 
 
 # ----------------------------------------------------------------------------------------------- model
@@ -353,10 +364,7 @@ def solve_static_fe(
         collapsed=collapsed,
         hub_force=(float(hub[0]), float(hub[1])),
         load_resultant=(float(applied[0]), float(applied[1])),
-        iterations=run.iterations,
-        wall_time=run.wall_time,
-        ccx_version=run.version,
-        workdir=run.workdir,
+        **run_record(run),
     )
 
 

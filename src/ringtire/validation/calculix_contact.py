@@ -63,6 +63,7 @@ from numpy.typing import NDArray
 from ..exceptions import ParameterError
 from ..params import Tire
 from . import ccx
+from .calculix import run_record
 from .ccx import CalculixError, NodeRow, fmt, lines
 
 __all__ = ["FEContactResult", "solve_contact_fe", "contact_agreement", "graded_angles", "CONTACT_KINDS", "TREAD_KINDS"]
@@ -527,10 +528,7 @@ def _read_result(
         collapsed=collapsed,
         force=(float(road_force[0]), float(road_force[1])),
         hub_force=(float(hub[0]), float(hub[1])),
-        iterations=run.iterations,
-        wall_time=run.wall_time,
-        ccx_version=run.version,
-        workdir=run.workdir,
+        **run_record(run),
     )
 
 

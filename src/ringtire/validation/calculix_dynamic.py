@@ -51,7 +51,7 @@ from ..excitations import Forcing, as_forcings
 from ..loads import Load
 from ..params import Tire
 from . import ccx
-from .calculix import ELEMENTS
+from .calculix import ELEMENTS, run_record
 from .calculix_modal import plane_model_with_mass, ring_density
 from .ccx import CalculixError, fmt, lines
 
@@ -327,10 +327,7 @@ def solve_dynamic_fe(
         t=t,
         hub_force=hub,
         u_r_bottom=u,
-        iterations=iterations,
-        wall_time=run.wall_time,
-        ccx_version=run.version,
-        workdir=run.workdir,
+        **run_record(run, iterations),
     )
 
 
