@@ -1,4 +1,4 @@
-"""What the plotting modules share: matplotlib on demand, new Axes, the ring in the x–z plane, saving.
+"""What the plotting modules share: matplotlib on demand, new Axes (one, a column or a row of them), the ring in the x–z plane, saving.
 
 The ring is drawn in the x–z plane of the model's frame: x forward (right), z up, θ = 0 at the bottom (the
 road side) and θ counter-clockwise, so that a point of the centroid line is at (R + u_r) e_r + u_θ e_θ
@@ -67,6 +67,13 @@ def stacked_axes(axes: Any, rows: int, figsize: tuple[float, float]) -> NDArray[
     """``axes`` as a flat array, or ``rows`` new Axes above each other sharing x when it is None."""
     if axes is None:
         _, axes = require_matplotlib().subplots(rows, 1, figsize=figsize, sharex=True)
+    return np.atleast_1d(np.asarray(axes)).ravel()
+
+
+def row_axes(axes: Any, columns: int, figsize: tuple[float, float]) -> NDArray[np.object_]:
+    """``axes`` as a flat array, or ``columns`` new Axes side by side when it is None."""
+    if axes is None:
+        _, axes = require_matplotlib().subplots(1, columns, figsize=figsize, squeeze=False)
     return np.atleast_1d(np.asarray(axes)).ravel()
 
 

@@ -19,6 +19,7 @@ from .common import (
     on_ring,
     require_matplotlib,
     ring_view,
+    row_axes,
 )
 
 
@@ -150,10 +151,7 @@ def plot_modes(
     bad = [n for n in n_list if not (0 <= n < modes.n.size)]
     if bad:
         raise ValueError(f"n_list: {bad} outside the computed wave numbers 0..{modes.n.size - 1}")
-    if axes is None:
-        plt = require_matplotlib()
-        _, axes = plt.subplots(1, len(n_list), figsize=(2.8 * len(n_list), 3.2), squeeze=False)
-    axes = np.atleast_1d(axes).ravel()
+    axes = row_axes(axes, len(n_list), figsize=(2.8 * len(n_list), 3.2))
     R = modes.tire.ring.radius
     theta = np.linspace(-np.pi, np.pi, n_points)
     for ax, n in zip(axes, n_list, strict=True):

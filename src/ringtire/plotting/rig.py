@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from .common import axes_or_new, finish, require_matplotlib
+from .common import axes_or_new, finish, require_matplotlib, row_axes
 from .modal import plot_frequency_table
 
 __all__ = [
@@ -98,9 +98,7 @@ def plot_hub_transmissibility(
 def plot_envelope_test(test: Any, *, axes: Any = None) -> Any:
     """F_z against obstacle position per pass: the ring's (solid) and the two-cam rigid ring's (dashed)."""
     obstacles = sorted({getattr(p.obstacle, "label", str(p.obstacle)) for p in test.passes})
-    if axes is None:
-        _, axes = require_matplotlib().subplots(1, len(obstacles), figsize=(5 * len(obstacles), 4), squeeze=False)
-    axes = np.atleast_1d(np.asarray(axes)).ravel()
+    axes = row_axes(axes, len(obstacles), figsize=(5 * len(obstacles), 4))
     for p in test.passes:
         ax = axes[obstacles.index(getattr(p.obstacle, "label", str(p.obstacle)))]
         line = ax.plot(p.position * 1e3, p.force_z, "-", label=f"ring, {p.load:g} N")[0]

@@ -14,6 +14,7 @@ from .common import (
     finish,
     obstacle_axis,
     require_matplotlib,
+    row_axes,
     stacked_axes,
     zero_line,
 )
@@ -275,9 +276,7 @@ def plot_resistance(sweep: Any, *, axes: Any = None) -> Any:
         The two Axes.
     """
     plt = require_matplotlib()
-    if axes is None:
-        _, axes = plt.subplots(1, 2, figsize=(12, 4.8))
-    axes = np.atleast_1d(np.asarray(axes)).ravel()
+    axes = row_axes(axes, 2, figsize=(12, 4.8))
     force, coef = sweep.grid("force"), sweep.grid("coefficient")
     v, loads = sweep.speeds * _KMH, sweep.loads
     for j, load in enumerate(loads):
