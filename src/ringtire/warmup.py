@@ -1,13 +1,13 @@
 """Compile the numba kernels ahead of their use: at install time, or in a background process on a first run.
 
 The compiled kernels are cached on disk by numba, but the first run on a machine compiles them: on a two-core
-machine about 45 s of CPU for the static and contact kernels with the rigid ring's (:func:`compile_solvers`),
-25-30 s for the rolling steps (:func:`compile_rolling`) and 15 s for the unilateral Newmark steps
-(:func:`compile_newmark`).
+machine about 30 s of CPU for the static and contact kernels with the rigid ring's (:func:`compile_solvers`),
+35-40 s for the rolling steps (:func:`compile_rolling`; about 20 s after the solvers in the same process, which
+share the static kernels of its initial state) and 45 s for the unilateral Newmark steps (:func:`compile_newmark`).
 
 * At install time: ``pip install -e .`` runs :func:`compile_all` (the build hook ``hatch_build.py``), which
-  compiles the solvers here and the rolling and Newmark steps in a second process, into the source tree's
-  cache that the editable install then loads. ``RINGTIRE_NO_PRECOMPILE=1`` skips it.
+  compiles the solvers and the rolling steps here and the Newmark steps in a second process, into the source
+  tree's cache that the editable install then loads. ``RINGTIRE_NO_PRECOMPILE=1`` skips it.
 * On a first run without that cache: a job such as ``ringtire demo`` or ``ringtire roll`` needs the rolling
   steps only after its static and contact solves, which compile the other kernels. :func:`start` runs
   :func:`compile_rolling` in a second process meanwhile; :meth:`Background.wait` is called before the roll,
@@ -96,13 +96,18 @@ def compile_newmark() -> None:
 
 
 def compile_all() -> None:
-    """Compile every kernel into numba's cache, on two cores where there are two: the rolling and Newmark steps
-    (:data:`JOBS`, about 40 % of the CPU) in a second process while this one runs :func:`compile_solvers`."""
-    background = Background(_spawn("rolling", "newmark") if len(os.sched_getaffinity(0)) >= 2 else None)
+    """Compile every kernel into numba's cache, on two cores where there are two: the Newmark steps (:data:`JOBS`)
+    in a second process while this one runs :func:`compile_solvers` and then :func:`compile_rolling`.
+
+    The split balances the two processes (about 46 and 51 s of CPU on this project's 2-core machine) and keeps the
+    static kernels, which the solvers and the rolling run's initial state share, in one process: they are
+    compiled once, where the rolling steps beside them in another process compiled them again.
+    """
+    background = Background(_spawn("newmark") if len(os.sched_getaffinity(0)) >= 2 else None)
     compile_solvers()
+    compile_rolling()
     background.wait()
-    for name in ("rolling", "newmark"):
-        JOBS[name]()  # loads what the second process compiled, or compiles what it did not
+    compile_newmark()  # loads what the second process compiled, or compiles what it did not
 
 
 def compile_rolling() -> None:
