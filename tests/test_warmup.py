@@ -46,7 +46,7 @@ from ringtire import warmup
 from ringtire.demo import solve_demo
 from ringtire.engine import kernels, statics, steps
 from ringtire.enveloping import cam_maximum
-from ringtire.model.blocks import block_inverse
+from ringtire.model.blocks import block_inverse, harmonic_blocks, shift_modes, unshift_modes
 from ringtire.io.case_reading import read_case
 from ringtire.rigidring import newmark_steps, residual_scalar
 from ringtire.solvers.dynamic import solve_dynamic
@@ -56,7 +56,8 @@ for job in ("solvers", "newmark", "rolling"):
 compiled = [kernels.active_set, kernels.compensation, steps.unilateral_steps, steps.contact_steps,
             newmark_steps, residual_scalar, cam_maximum, kernels.gram,  # kernels.sweeps: inside the rolling steps
             kernels.spectra, kernels.product, kernels.reduced_of, block_inverse, statics.linear_state,
-            statics.finish, statics.spring_stack, statics.hub_forces, statics.state_numbers]
+            statics.finish, statics.spring_stack, statics.hub_forces, statics.state_numbers, harmonic_blocks,
+            shift_modes, unshift_modes]
 before = [len(k.signatures) for k in compiled]
 solve_demo()
 case = read_case({pulse!r})

@@ -1,11 +1,11 @@
-"""The compiled inverse of the per-harmonic blocks against LAPACK's, on well and ill-conditioned blocks."""
+"""The compiled per-harmonic blocks: K(n)'s assembly, and their inverse against LAPACK's on well and ill-conditioned blocks."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from ringtire.model.blocks import block_inverse
+from ringtire.model.blocks import block_inverse, harmonic_blocks, shift_modes, unshift_modes
 
 #: Residual ||A X − I||_max allowed per unit condition number: double precision's 2.2e-16 times a factor of
 #: ten for the few operations of a 3 × 3 elimination (LAPACK's inverse measured 3.0e-13 at condition 1e4).
@@ -39,3 +39,43 @@ def test_a_singular_block_is_named():
     a = _blocks(np.random.default_rng(0), 3, 10.0, 4)
     a[2] = 0.0
     assert block_inverse(a)[1] == 2
+
+
+def test_harmonic_blocks_are_numpys_broadcast_expression_to_the_bit():
+    """K(n) = A0 − n² A2 + i n A1 with the rounding of numpy's real and imaginary parts written apart."""
+    a = np.random.default_rng(3).standard_normal((3, 3, 3)) * np.array([1e7, 1e5, 1e3])[:, None, None]
+    n = np.arange(65, dtype=float)
+    k = harmonic_blocks(a, n)
+    nn = n[:, None, None]
+    assert np.array_equal(k.real, a[0] - nn * nn * a[2])
+    assert np.array_equal(k.imag, nn * a[1])
+
+
+@pytest.mark.parametrize("zero_block", [False, True])
+def test_shifted_inverse_of_blocks_with_a_null_vector_is_their_pseudo_inverse(zero_block):
+    """(A + s zz*)⁻¹ − zz*/s on Hermitian blocks with a null vector z is numpy's Moore-Penrose inverse; a block
+    that is 0 entirely (its only direction the mode: k = 1) takes the stack's scale."""
+    rng = np.random.default_rng(5)
+    count, k = 6, 1 if zero_block else 3
+    at = np.array([1, 4], dtype=np.intp)
+    a = np.empty((count, k, k), dtype=complex)
+    zz = np.empty((2, k, k), dtype=complex)
+    for b in range(count):
+        m = rng.standard_normal((k, k)) + 1j * rng.standard_normal((k, k))
+        a[b] = m @ m.conj().T + k * np.eye(k)
+    for j, b in enumerate(at):
+        z = rng.standard_normal(k) + 1j * rng.standard_normal(k)
+        z /= np.linalg.norm(z)
+        zz[j] = np.outer(z, z.conj())
+        a[b] = (np.eye(k) - zz[j]) @ a[b] @ (np.eye(k) - zz[j])  # z is a null vector of the block
+        if zero_block:
+            a[b] = 0.0  # (k = 1: the projection leaves round-off)
+    shifted = a.copy()
+    scale = shift_modes(shifted, at, zz)
+    expected = np.abs(a).max() if zero_block else np.abs(a[at]).max(axis=(1, 2))
+    assert np.array_equal(scale, np.broadcast_to(expected, (2,)))
+    inv, singular = block_inverse(shifted)
+    assert singular == -1
+    unshift_modes(inv, at, zz, scale)
+    # Residual allowed: round-off of a well-conditioned 3 × 3 inverse (condition < 1e2 here) relative to |A⁻¹|.
+    assert np.allclose(inv, np.linalg.pinv(a, hermitian=True), rtol=0, atol=1e-12 * np.abs(inv).max())

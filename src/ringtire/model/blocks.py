@@ -1,4 +1,8 @@
-"""The inverse of a stack of small complex blocks, compiled: the per-harmonic 3 × 3 of the ring's K(n).
+"""The per-harmonic 3 × 3 blocks of the ring's K(n), compiled: their assembly and the inverse of a stack of them.
+
+:func:`harmonic_blocks` assembles K(n) = A0 + (in) A1 + (in)² A2 for every wave number in one pass (numpy's
+broadcast expressions took ~9 µs for N = 50, a loop of the same operations ~1 µs). :func:`shift_modes` and
+:func:`unshift_modes` turn the inverse of the blocks with a rigid mode into their Moore-Penrose inverse.
 
 numpy's batched inverse (LAPACK gesv against the identity, a call per block) took ~30 µs for the 51 blocks of
 N = 50, a fifth of a new design's static solve; this loop takes ~3 µs. It is the same algorithm, LU with
@@ -13,7 +17,21 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["block_inverse", "lu_factor", "lu_solve"]
+__all__ = ["harmonic_blocks", "block_inverse", "shift_modes", "unshift_modes", "lu_factor", "lu_solve"]
+
+
+@njit(cache=True)
+def harmonic_blocks(a, n):
+    """K(n) = A0 − n² A2 + i n A1, (len(n), 3, 3) complex, from a = (A0, A1, A2) (3, 3, 3) and the wave numbers n:
+    the real part A0 − (n n) A2 and the imaginary part n A1, as numpy's broadcast expressions round them."""
+    out = np.empty((n.size, 3, 3), dtype=np.complex128)
+    for h in range(n.size):
+        wave = n[h]
+        square = wave * wave
+        for i in range(3):
+            for j in range(3):
+                out[h, i, j] = complex(a[0, i, j] - square * a[2, i, j], wave * a[1, i, j])
+    return out
 
 
 @njit(cache=True, inline="always")
@@ -81,3 +99,38 @@ def block_inverse(a):
             for i in range(k):
                 out[b, i, e] = x[i]
     return out, -1
+
+
+@njit(cache=True)
+def shift_modes(a, at, zz):
+    """a[at[j]] += s_j zz[j] in place for the blocks ``at`` with a null vector u_j and the projectors zz[j] = u_j u_j*
+    onto it; returns the scales s_j, each its block's largest |entry| (the whole stack's where the block is 0).
+
+    A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A (:func:`unshift_modes`)
+    for any s > 0.
+    """
+    scale = np.empty(at.size)
+    largest = -1.0
+    for j in range(at.size):
+        block = a[at[j]]
+        s = 0.0
+        for i in range(block.shape[0]):
+            for k in range(block.shape[1]):
+                s = max(s, abs(block[i, k]))
+        if s == 0.0:
+            if largest < 0.0:
+                largest = 0.0
+                for value in a.ravel():
+                    largest = max(largest, abs(value))
+            s = largest
+        scale[j] = s
+    for j in range(at.size):
+        a[at[j]] += scale[j] * zz[j]
+    return scale
+
+
+@njit(cache=True)
+def unshift_modes(inv, at, zz, scale):
+    """inv[at[j]] −= zz[j] / s_j in place: the inverse of :func:`shift_modes`'s blocks made their Moore-Penrose inverse."""
+    for j in range(at.size):
+        inv[at[j]] -= zz[j] / scale[j]

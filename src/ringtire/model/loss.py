@@ -37,14 +37,15 @@ def material_stiffness(tire: Tire, n: ArrayLike) -> NDArray[np.complex128]:
     The foundation at the inner edge adds K_r on w and K_θ on u_θf = v − (h/2)β to A0 (docs/model.md §3-§4);
     no pre-tension or inflation term is included.
     """
-    a0, a1, a2 = operator_matrices(tire)
+    from .blocks import harmonic_blocks  # compiled; importing numba is kept out of `import ringtire`
+
+    a = np.array(operator_matrices(tire))
     fnd, h = tire.foundation, tire.ring.thickness
     lever = np.array([0.0, 1.0, -h / 2])  # u_θf = leverᵀ (w, v, β)
-    a0 = a0 - fnd.k_theta * np.outer(lever, lever)
-    a0[0, 0] -= fnd.k_r
-    nn = np.asarray(n, dtype=float).reshape(-1)
-    s = 1j * nn.reshape(-1, 1, 1)
-    k = a0 + s * a1 + s**2 * a2
+    a[0] -= fnd.k_theta * np.outer(lever, lever)
+    a[0, 0, 0] -= fnd.k_r
+    nn = np.ascontiguousarray(n, dtype=float).reshape(-1)
+    k = harmonic_blocks(a, nn)
     layers = layerwise_correction(tire.ring, nn)
     return k if layers is None else k + layers
 

@@ -117,12 +117,18 @@ def ring_section(tire: Tire) -> EquivalentSection:
 
 def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """(A0, A1, A2), each (3, 3), of the static EOMs (2.8) per radian (docs/model.md §3)."""
+    a0, a1, a2 = _operator_array(tire)
+    return a0, a1, a2
+
+
+def _operator_array(tire: Tire) -> NDArray[np.float64]:
+    """:func:`operator_matrices` as one (3, 3, 3) array."""
     ring, fnd = tire.ring, tire.foundation
     R, h = ring.radius, ring.thickness
     c = section_constants(ring)
     Dm, Dmb, Db, Ds = c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R
     Kr, Kt = fnd.k_r, fnd.k_theta
-    a0, a1, a2 = np.array(  # (one array for the three: a new design builds them once a solve)
+    return np.array(  # (one array for the three: a new design builds them once a solve)
         [
             [
                 [Dm + Kr, 0.0, 0.0],
@@ -141,7 +147,6 @@ def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float
             ],
         ]
     )
-    return a0, a1, a2
 
 
 def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
@@ -151,14 +156,11 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     geometric stiffness of U_G = (N0/2R)∫(w' − v)² dθ, and with inflation the follower-pressure term of
     U_p = −(N_p/2R)∫(w² + v² − 2vw') dθ (docs/model.md §3, §13).
     """
-    a0, a1, a2 = operator_matrices(tire)
-    nn = np.asarray(n, dtype=float).reshape(-1, 1, 1)
-    # A0 + (in) A1 + (in)² A2, its real and imaginary parts written apart (the same values, four real operations).
-    k = np.empty((nn.shape[0], 3, 3), dtype=complex)
-    np.subtract(a0, nn * nn * a2, out=k.real)
-    np.multiply(nn, a1, out=k.imag)
-    k = _tensioned(k, tire, nn, tension)
-    layers = layerwise_correction(tire.ring, nn[:, 0, 0])
+    from .blocks import harmonic_blocks  # compiled; importing numba is kept out of `import ringtire`
+
+    nn = np.ascontiguousarray(n, dtype=float).reshape(-1)
+    k = _tensioned(harmonic_blocks(_operator_array(tire), nn), tire, nn[:, None, None], tension)
+    layers = layerwise_correction(tire.ring, nn)
     return k if layers is None else k + layers
 
 
@@ -315,11 +317,26 @@ def _projector_of(z: NDArray[np.complex128]) -> NDArray[np.complex128]:
 
 
 @lru_cache(maxsize=64)
-def _projector(mode: bytes) -> NDArray[np.complex128]:
-    """:func:`_projector_of` a mode (0, R, 1) or (1, i, 0) of :func:`rigid_modes` given as its bytes; read-only."""
-    zz = _projector_of(np.frombuffer(mode, dtype=complex))
-    zz.flags.writeable = False
-    return zz
+def _projectors(modes: tuple[tuple[int, bytes], ...]) -> tuple[NDArray[np.intp], NDArray[np.complex128]]:
+    """The blocks (k,) and the :func:`_projector_of` (k, 3, 3) of modes (0, R, 1) or (1, i, 0) of :func:`rigid_modes`
+    given as (block, the mode's bytes); read-only."""
+    at = np.array([i for i, _ in modes], dtype=np.intp)
+    zz = np.array([_projector_of(np.frombuffer(mode, dtype=complex)) for _, mode in modes]).reshape(-1, 3, 3)
+    return _read_only(at), _read_only(zz)
+
+
+def _reduced_projectors(
+    basis: NDArray[np.complex128], modes: dict[int, NDArray[np.complex128]]
+) -> tuple[NDArray[np.intp], NDArray[np.complex128]]:
+    """The blocks and the projectors of ``modes`` in the reduced coordinates z of U = T z (:func:`constraint_basis`)."""
+    k = basis.shape[-1]
+    zz = [_projector_of(np.linalg.lstsq(basis[i], u, rcond=None)[0]) for i, u in modes.items()]
+    return _read_only(np.fromiter(modes, dtype=np.intp)), _read_only(np.array(zz).reshape(-1, k, k))
+
+
+def _read_only(a: NDArray[Any]) -> NDArray[Any]:
+    a.flags.writeable = False
+    return a
 
 
 def reduced_inverse(
@@ -335,22 +352,21 @@ def reduced_inverse(
     # T invertible (the unconstrained ring, T = I): T (TᴴAT)⁻¹ Tᴴ = A⁻¹
     square = basis is None or basis.shape[-1] == a.shape[-1]
     th = None if square else np.conj(np.swapaxes(basis, 1, 2))
-    red = a.copy() if square else th @ a @ basis
-    zs = {}
-    for i, mode in (modes or {}).items():
-        zz = _projector(mode.tobytes()) if square else _projector_of(np.linalg.lstsq(basis[i], mode, rcond=None)[0])
-        # Any positive scale works; the block's own (it is 0 when the mode is the block's only direction).
-        s = np.abs(red[i]).max() or np.abs(red).max()
-        # A u = 0 and A is Hermitian, so (A + s z z*)⁻¹ − z z*/s is the Moore-Penrose inverse of A.
-        red[i] += s * zz
-        zs[i] = (zz, s)
-    from .blocks import block_inverse  # compiled; importing numba is kept out of `import ringtire`
+    red = np.array(a, dtype=complex, order="C") if square else np.ascontiguousarray(th @ a @ basis)
+    from .blocks import block_inverse, shift_modes, unshift_modes  # compiled; numba is kept out of `import ringtire`
 
-    inv, singular = block_inverse(np.ascontiguousarray(red, dtype=complex))
+    if modes:
+        at, zz = (
+            _projectors(tuple((i, u.tobytes()) for i, u in modes.items()))
+            if square
+            else _reduced_projectors(basis, modes)
+        )
+        scale = shift_modes(red, at, zz)
+    inv, singular = block_inverse(red)
     if singular >= 0:  # an exact zero pivot: LAPACK's elimination (raises LinAlgError if it meets one too)
         inv = np.linalg.inv(red)
-    for i, (zz, s) in zs.items():
-        inv[i] -= zz / s
+    if modes:
+        unshift_modes(inv, at, zz, scale)
     return inv if square else basis @ inv @ th
 
 
