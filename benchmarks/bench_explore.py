@@ -1,6 +1,6 @@
 """Benchmark of the design explorer in a real browser (issue 15 targets): page ready and redraw times.
 
-Run:  python benchmarks/bench_explore.py [--moves 8] [--port 5199]
+Run:  python benchmarks/bench_explore.py [--moves 8] [--starts 3] [--port 5199]
 
 Starts ``ringtire explore --no-browser`` and drives Debian's Chromium (``/usr/bin/chromium``) with Playwright,
 as the browser tests do (``pip install -e ".[app,test]"``; no browser download). It prints
@@ -15,14 +15,16 @@ as the browser tests do (``pip install -e ".[app,test]"``; no browser download).
   the redrawn force-deflection line (the last fast view the server sends), each followed by one painted
   frame: target 200 ms, here < 100 ms.
 
-Medians over the moves; the browser is headless and software-rendered (no GPU), and shares the 2 cores with
-the server.
+The starts are repeated (``--starts`` pairs, cold and again: the machine is shared, one start says little) and
+printed as the median and the range, with the load average before and after. Medians over the moves; the browser
+is headless and software-rendered (no GPU), and shares the 2 cores with the server.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import socket
 import statistics
 import subprocess
@@ -30,6 +32,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from playwright.sync_api import sync_playwright
 
@@ -119,18 +122,49 @@ def first_page(p, port: int, cache_home: str):
     return t_listen - t_cmd, first, server, browser
 
 
+def stop(server: subprocess.Popen) -> None:
+    server.terminate()
+    server.wait(10)
+
+
+def spread(values: list[float], unit: str = "s", digits: int = 2) -> str:
+    """``median (range low-high, n runs)``."""
+    if len(values) == 1:
+        return f"{values[0]:.{digits}f} {unit}"
+    return (f"{statistics.median(values):.{digits}f} {unit} (range {min(values):.{digits}f}-{max(values):.{digits}f}, "
+            f"{len(values)} starts)")  # fmt: skip
+
+
+def starts(p, port: int, count: int) -> tuple[dict[str, list[float]], Any, Any, str]:
+    """``count`` pairs of starts, each a cold one (a fresh cache of first views) and one again (the views it kept):
+    the seconds to listening and to the first page of each kind; the last server and browser left running, with
+    the cache's folder (removed by the caller)."""
+    found: dict[str, list[float]] = {"listen_cold": [], "cold": [], "listen": [], "first": []}
+    for k in range(count):
+        cache_home = tempfile.mkdtemp(prefix="rt-bench-")
+        listen_cold, cold, server, browser = first_page(p, port, cache_home)
+        browser.close()
+        stop(server)
+        listen, first, server, browser = first_page(p, port, cache_home)
+        for key, value in zip(found, (listen_cold, cold, listen, first), strict=True):
+            found[key].append(value)
+        if k < count - 1:
+            browser.close()
+            stop(server)
+            shutil.rmtree(cache_home, ignore_errors=True)
+    return found, server, browser, cache_home
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--moves", type=int, default=8)
+    ap.add_argument("--starts", type=int, default=3, help="pairs of starts, cold and again (default 3)")
     ap.add_argument("--port", type=int, default=5199)
     args = ap.parse_args()
     url = f"http://127.0.0.1:{args.port}/"
-    with tempfile.TemporaryDirectory() as cache_home, sync_playwright() as p:
-        listen_cold, cold, server, browser = first_page(p, args.port, cache_home)
-        browser.close()
-        server.terminate()
-        server.wait(10)
-        listen, first, server, browser = first_page(p, args.port, cache_home)
+    load_before = os.getloadavg()[0]
+    with sync_playwright() as p:
+        found, server, browser, cache_home = starts(p, args.port, max(1, args.starts))
         try:
             t = time.perf_counter()
             ctx, page = open_page(browser, url)
@@ -145,13 +179,17 @@ def main() -> None:
             ctx.close()
             browser.close()
         finally:
-            server.terminate()
-            server.wait(10)
+            stop(server)
+            shutil.rmtree(cache_home, ignore_errors=True)
     numbers, every = [t[0] for t in times], [t[1] for t in times]
-    print(f"cold start (first views computed): server listening {listen_cold:.2f} s after the command, first page "
-          f"ready {cold:.2f} s after it   (target {READY_TARGET_S:g} s here) {verdict(cold < READY_TARGET_S)}")  # fmt: skip
-    print(f"start again (first views cached):  server listening {listen:.2f} s after the command, first page "
-          f"ready {first:.2f} s after it   (target {READY_TARGET_S:g} s here) {verdict(first < READY_TARGET_S)}")  # fmt: skip
+    cold, first = statistics.median(found["cold"]), statistics.median(found["first"])
+    print(f"load average (1 min) {load_before:.2f} before, {os.getloadavg()[0]:.2f} after, on {os.cpu_count()} cores")
+    print(f"cold start (first views computed): server listening {spread(found['listen_cold'])} after the command, "
+          f"first page ready {spread(found['cold'])} after it   (target {READY_TARGET_S:g} s here) "
+          f"{verdict(cold < READY_TARGET_S)}")  # fmt: skip
+    print(f"start again (first views cached):  server listening {spread(found['listen'])} after the command, "
+          f"first page ready {spread(found['first'])} after it   (target {READY_TARGET_S:g} s here) "
+          f"{verdict(first < READY_TARGET_S)}")  # fmt: skip
     print(f"a new page ready {again:.2f} s after its request (its HTML after {html_s:.2f} s, its scripts loaded "
           f"and evaluated after {scripts_s:.2f} s; the rest: the document pulled, built and drawn)")  # fmt: skip
     print(f"redraw after a K_r slider move, median of {args.moves}: new number {statistics.median(numbers):.0f} ms "
