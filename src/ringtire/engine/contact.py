@@ -12,6 +12,9 @@ References
 ----------
 .. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
    tire-road contact, PhD diss., Clemson Univ., 2015.
+
+scipy's LAPACK is imported in the functions that call it: importing ``scipy.linalg`` takes ~0.35 s, which
+every command's start-up (and the explorer's first page) would otherwise pay.
 """
 
 from __future__ import annotations
@@ -23,7 +26,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 
 from ..exceptions import ConvergenceError, EquilibriumError
 from . import energy
@@ -66,6 +68,8 @@ def solve_sets(
     pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.intp]
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """f and P on fixed collapsed set ``chi`` and contact set ``act`` (grid indices), by the Schur complement."""
+    from scipy.linalg.lapack import dgetrs
+
     m = pb.m
     op = pb.op
     f = np.zeros(m)
@@ -143,6 +147,8 @@ def _fourier_sets(op: GridOperator, fac: tuple[str, Any], act: NDArray[np.intp],
     block nor its solve with S: O(k² |I|) per set pair instead of O(|C| k |I|) and their gathers. Returns (fac,
     Q⁻¹ Fᵀ_I, F_I D, LU of A).
     """
+    from scipy.linalg.lapack import dgetrs
+
     if not act.size:
         return fac, None, None, None
     lu, piv, _, fourier = fac[1]
@@ -156,6 +162,8 @@ def _fourier_sets(op: GridOperator, fac: tuple[str, Any], act: NDArray[np.intp],
 
 def _factor_block(a: NDArray[np.float64], symmetric: bool) -> tuple[str, Any]:
     """Factorisation of the contact set's matrix: Cholesky when symmetric (undamped), LU otherwise."""
+    from scipy.linalg.lapack import dgetrf, dpotrf
+
     if symmetric:
         c, info = dpotrf(a, lower=True, clean=False)
         fac = ("cholesky", c)
@@ -171,6 +179,8 @@ def _factor_block(a: NDArray[np.float64], symmetric: bool) -> tuple[str, Any]:
 
 
 def _solve_factored(fac: tuple[str, Any], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    from scipy.linalg.lapack import dgetrs, dpotrs
+
     kind, data = fac
     x, _ = dpotrs(data, b, lower=True) if kind == "cholesky" else dgetrs(*data, b)
     return x

@@ -22,6 +22,9 @@ References
 ----------
 .. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
    tire-road contact, PhD diss., Clemson Univ., 2015.
+
+scipy's LAPACK is imported in the functions that call it: importing ``scipy.linalg`` takes ~0.35 s, which
+every command's start-up (and the explorer's first page) would otherwise pay.
 """
 
 from __future__ import annotations
@@ -30,7 +33,6 @@ from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import LinAlgError, cho_factor, cho_solve
 
 from ..exceptions import ConvergenceError, EquilibriumError
 from ..solvers.limits import check_memory
@@ -93,6 +95,8 @@ def _set_coefficients(op: GridOperator, chi, act, beta: float, k_t: float, g):
 
 def _newton(op: GridOperator, a: NDArray[np.float64], b: NDArray[np.float64], z_lin: NDArray[np.float64]):
     """z of the Newton point on fixed sets (r = a w + b where a ≠ 0), and whether springs had to be restored."""
+    from scipy.linalg import cho_factor, cho_solve
+
     basis, lam = op.basis()
     rhs = z_lin / lam + basis.T @ b
     for restore in (0.0, *RESTORE):
@@ -100,7 +104,7 @@ def _newton(op: GridOperator, a: NDArray[np.float64], b: NDArray[np.float64], z_
         hess[np.diag_indices_from(hess)] += 1.0 / lam
         try:
             fac = cho_factor(hess, lower=True, check_finite=False)
-        except LinAlgError:
+        except np.linalg.LinAlgError:
             continue
         if np.all(np.diag(fac[0]) > 1e-10 * np.sqrt(np.abs(np.diag(hess)))):
             return cho_solve(fac, rhs), restore > 0
@@ -220,6 +224,8 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
     the smoothed Hessian's least eigenvalue is ~α μ²/d² and its steps drown in the round-off of a gradient of
     size α|w| (seed 11, #503). The caller then goes on with the semi-smooth steps from where it stood.
     """
+    from scipy.linalg import cho_factor, cho_solve
+
     basis, lam = op.basis()
     alpha = op.alpha if unilateral else 0.0
     stiff = 1.0 / lam - alpha
@@ -239,7 +245,7 @@ def _smoothed(op, w, w_lin, z_lin, beta, k_t, g, unilateral, start, history):
             hess[np.diag_indices_from(hess)] += stiff
             try:
                 fac = cho_factor(hess, lower=True, check_finite=False)
-            except LinAlgError:
+            except np.linalg.LinAlgError:
                 return None
             step = cho_solve(fac, -grad, check_finite=False)
             dw = basis @ step
@@ -287,6 +293,8 @@ def _predicted(op, z, w, fac, mu, mu_next, stiff, lin, k_t, g, unilateral, conta
     step whatever the path's curvature (no step where it is none). It took the 21 slowest random designs
     (seeds 7, 11, 8, 12) from 1,764 to 1,470 factorisations and from 11,297 to 7,623 evaluations of the laws.
     """
+    from scipy.linalg import cho_solve
+
     basis, _ = op.basis()
     rate = np.zeros(op.m)
     if unilateral:

@@ -12,6 +12,9 @@ References
 ----------
 .. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
    tire-road contact, PhD diss., Clemson Univ., 2015.
+
+scipy's LAPACK is imported in the functions that call it: importing ``scipy.linalg`` takes ~0.35 s, which
+every command's start-up (and the explorer's first page) would otherwise pay.
 """
 
 from __future__ import annotations
@@ -24,7 +27,6 @@ from typing import Any
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
 from numpy.typing import NDArray
-from scipy.linalg.lapack import dgetrf, dgetrs, dpotrf, dpotrs
 
 from ..model.ring import UR, compliance
 from ..solvers.limits import check_memory
@@ -182,6 +184,8 @@ class GridOperator:
         return None if fac is None else self.factors.put(key, fac)
 
     def _dense_factor(self, idx: NDArray[np.intp]) -> tuple[str, object] | None:
+        from scipy.linalg.lapack import dgetrf, dpotrf
+
         if self.symmetric:
             a = self.block(idx, idx, slope=True)
             np.negative(a, out=a)
@@ -209,6 +213,8 @@ class GridOperator:
         singular exactly when S is: refused with a pivot below 1e-13 of its column's largest entry or of |1/t̂|
         (B⁻¹ scales the columns of Q = (I − G B) B⁻¹). A slope spectrum with a zero (α = 0, no radial springs)
         has no B⁻¹: the set is factorised on its points. The data are (LU of Q, pivots, the set, F)."""
+        from scipy.linalg.lapack import dgetrf, dpotrf
+
         root = self._slope_root()
         inverse = None if root is not None else self._mixing("inverse")
         if root is None and inverse is None:
@@ -319,6 +325,8 @@ class GridOperator:
     @staticmethod
     def solve(fac: tuple[str, Any], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
         """(I − Ĥ_CC)⁻¹ rhs (rhs: vector or matrix) with a factorisation from :meth:`factor`."""
+        from scipy.linalg.lapack import dgetrs, dpotrs
+
         kind, data = fac
         if kind == "cholesky":
             x, _ = dpotrs(data, rhs, lower=True)

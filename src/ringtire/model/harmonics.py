@@ -21,7 +21,6 @@ from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.fft import next_fast_len
 
 from ..exceptions import ParameterError
 
@@ -34,6 +33,8 @@ def default_grid_size(n_max: int) -> int:
 
     Rounded up to an even 5-smooth size, on which the FFTs are fast (8 · 401 = 3208 for N = 400 is not).
     """
+    from scipy.fft import next_fast_len  # (imported on first use: scipy.fft costs 0.15-0.3 s of start-up)
+
     m = next_fast_len(max(64, 8 * (n_max + 1)), real=True)
     while m % 2:
         m = next_fast_len(m + 1, real=True)
