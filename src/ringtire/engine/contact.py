@@ -12,9 +12,6 @@ References
 ----------
 .. [Wang2015] C. Wang, A laminated ring on elastic foundation model with application to analysis of
    tire-road contact, PhD diss., Clemson Univ., 2015.
-
-scipy's LAPACK is imported in the functions that call it: importing ``scipy.linalg`` takes ~0.35 s, which
-every command's start-up (and the explorer's first page) would otherwise pay.
 """
 
 from __future__ import annotations
