@@ -53,6 +53,7 @@ __all__ = [
     "check_loads",
     "SolvedStates",
     "state_errors",
+    "design_error",
     "StaticState",
     "static_state",
     "foundation_force",
@@ -372,22 +373,28 @@ def check_solution(
 
     Raises ParameterError (not finite; a displacement of orders of the radius), ConvergenceError
     (equilibrium or complementarity off by more than its tolerance): :func:`state_errors` of the one state, with
-    its check numbers when its solver has them (:attr:`StaticState.numbers`).
+    its check numbers when its solver has them (:attr:`StaticState.numbers`; then the rules of
+    :func:`design_error` directly).
     """
-    springs = hub = None  # a linear solve at rest needs no balance: its harmonics are exact
-    if numbers is None and (res.tire.foundation.unilateral or res.rotation is not None):
-        springs = res.spring_force()
-        hub = springs if res.rotation is None else springs + res.ring_damping_force()
-    error = state_errors(
-        SolvedStates(
-            tires=(res.tire,), coeffs=res.coeffs[None], load_coeffs=res.load_coeffs[None], fields=res.grid_fields()[None],
-            loads=res.load_density()[None], springs=None if springs is None else springs[None],
-            hub_springs=None if hub is None else hub[None], reduced=res.collapsed[None],
-            histories=(res.residual_history,), methods=(res.method,), rotating=(res.rotation is not None,),
-        ),
-        rtol,
-        None if numbers is None else numbers[None],
-    )[0]  # fmt: skip
+    if numbers is not None:
+        error = design_error(
+            res.tire, res.load_coeffs, numbers, res.residual_history, res.method, res.rotation is not None, rtol
+        )
+    else:
+        springs = hub = None  # a linear solve at rest needs no balance: its harmonics are exact
+        if res.tire.foundation.unilateral or res.rotation is not None:
+            springs = res.spring_force()
+            hub = springs if res.rotation is None else springs + res.ring_damping_force()
+        error = state_errors(
+            SolvedStates(
+                tires=(res.tire,), coeffs=res.coeffs[None], load_coeffs=res.load_coeffs[None],
+                fields=res.grid_fields()[None], loads=res.load_density()[None],
+                springs=None if springs is None else springs[None], hub_springs=None if hub is None else hub[None],
+                reduced=res.collapsed[None], histories=(res.residual_history,), methods=(res.method,),
+                rotating=(res.rotation is not None,),
+            ),
+            rtol,
+        )[0]  # fmt: skip
     if error is not None:
         raise error
 
@@ -415,48 +422,56 @@ class SolvedStates:
 def state_errors(
     st: SolvedStates, rtol: float = StaticOptions.rtol, numbers: NDArray[np.float64] | None = None
 ) -> list[RingtireError | None]:
-    """Per design, the error that refuses its state (None: it stands), the rules of :func:`check_solution`.
+    """Per design, the error that refuses its state (None: it stands): :func:`design_error` of each, from the
+    states' check numbers (D, 8) ``numbers`` when their solver has them, else computed here from the stacked grids
+    (:func:`ringtire.engine.statics.state_numbers`)."""
+    if numbers is None:
+        if st.springs is None and any(t.foundation.unilateral or r for t, r in zip(st.tires, st.rotating, strict=True)):
+            raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
+        numbers = _state_numbers(st, np.array([t.foundation.pre_deformation for t in st.tires]))
+    return [
+        design_error(tire, st.load_coeffs[i], numbers[i], st.histories[i], st.methods[i], st.rotating[i], rtol)
+        for i, tire in enumerate(st.tires)
+    ]
+
+
+def design_error(
+    tire: Tire,
+    load_coeffs: NDArray[np.complex128],
+    numbers: NDArray[np.float64],
+    history: Sequence[float],
+    method: str,
+    rotating: bool,
+    rtol: float,
+) -> RingtireError | None:
+    """The error that refuses one solved state (None: it stands), from its check numbers (8,)
+    (:func:`ringtire.engine.statics.state_numbers`) and its loads' harmonics (N+1, 3).
 
     Not finite, or max|u| beyond DISPLACEMENT_LIMIT radii (ParameterError); with a unilateral foundation or
     rolling, the hub force off the load resultant by more than EQUILIBRIUM_TOL of the gross forces, or springs
-    off their law by more than COMPLEMENTARITY_TOL (ConvergenceError). Vectorised over the designs. ``numbers``
-    (D, 8): the states' check numbers when their solver has them (:func:`ringtire.engine.statics.state_numbers`).
+    off their law by more than COMPLEMENTARITY_TOL (ConvergenceError; :func:`_balance_error`). A linear solve at
+    rest is not balanced: its hub force and load resultant come from the same exact harmonics.
     """
     from ..engine import statics  # compiled; importing numba is kept out of `import ringtire`
 
-    fnd = [t.foundation for t in st.tires]
-    u0 = np.array([f.pre_deformation for f in fnd])
-    given = numbers is not None
-    if numbers is None:
-        numbers = _state_numbers(st, u0)
-    errors: list[RingtireError | None] = [None] * len(fnd)
-    balance = []  # the designs whose hub force and springs' law are checked
-    for i, tire in enumerate(st.tires):
-        worst = numbers[i, statics.WORST]
-        if not numbers[i, statics.FINITE]:
-            errors[i] = ParameterError(
-                "the solved displacement is not finite: the loads or the parameters are beyond double precision "
-                f"(largest load harmonic {np.abs(st.load_coeffs[i]).max():.3g} N/rad)"
-            )
-        elif not (worst <= DISPLACEMENT_LIMIT * tire.ring.radius):
-            errors[i] = ParameterError(
-                f"loads: the solved displacement max|u| = {worst:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
-                f"Ring.radius = {DISPLACEMENT_LIMIT * tire.ring.radius:.4g} m: no ring deforms by orders of its "
-                "radius; the loads are outside any physical range"
-            )
-        elif fnd[i].unilateral or st.rotating[i]:
-            # (a linear solve at rest is not: its hub force and load resultant come from the same exact harmonics)
-            balance.append(i)
-    if not balance:
-        return errors
-    if st.springs is None and not given:
-        raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
-    qx, qz = resultant(st.load_coeffs)
-    unbalance = np.maximum(np.abs(numbers[:, statics.HUB_X] - qx), np.abs(numbers[:, statics.HUB_Z] - qz))
-    size = np.maximum(numbers[:, statics.LARGEST_R], np.abs(u0))
-    for i in balance:
-        errors[i] = _balance_error(st, i, numbers[i], float(unbalance[i]), float(size[i]), rtol)
-    return errors
+    worst = numbers[statics.WORST]
+    if not numbers[statics.FINITE]:
+        return ParameterError(
+            "the solved displacement is not finite: the loads or the parameters are beyond double precision "
+            f"(largest load harmonic {np.abs(load_coeffs).max():.3g} N/rad)"
+        )
+    if not (worst <= DISPLACEMENT_LIMIT * tire.ring.radius):
+        return ParameterError(
+            f"loads: the solved displacement max|u| = {worst:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
+            f"Ring.radius = {DISPLACEMENT_LIMIT * tire.ring.radius:.4g} m: no ring deforms by orders of its "
+            "radius; the loads are outside any physical range"
+        )
+    if not (tire.foundation.unilateral or rotating):
+        return None
+    qx, qz = resultant(load_coeffs)
+    unbalance = max(abs(numbers[statics.HUB_X] - qx), abs(numbers[statics.HUB_Z] - qz))
+    size = max(numbers[statics.LARGEST_R], abs(tire.foundation.pre_deformation))
+    return _balance_error(history, method, numbers, float(unbalance), float(size), rtol)
 
 
 def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -474,9 +489,9 @@ def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.floa
 
 
 def _balance_error(
-    st: SolvedStates, i: int, numbers: NDArray[np.float64], error: float, size: float, rtol: float
+    history: Sequence[float], method: str, numbers: NDArray[np.float64], error: float, size: float, rtol: float
 ) -> ConvergenceError | None:
-    """Design i's equilibrium and complementarity (:func:`state_errors`) from its check numbers
+    """One design's equilibrium and complementarity (:func:`design_error`) from its check numbers
     (:func:`ringtire.engine.statics.state_numbers`), its unbalance [N] and the solution's scale max(|w|, |u0|) [m]."""
     from ..engine import statics
 
@@ -484,8 +499,7 @@ def _balance_error(
     # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
     # spring force, but its compensation cancels K_r u0 at every point).
     scale = float(numbers[statics.GROSS])
-    history = st.histories[i]
-    tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if st.methods[i] == "compensation" else 0.0)
+    tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if method == "compensation" else 0.0)
     # Points the threshold safeguard held at d = 0 (a negative history entry) carry a partial force that the
     # result's spring law does not know: its hub force then balances only up to those points' forces.
     held = any(h < 0 for h in history)
