@@ -31,7 +31,7 @@ from .outputs import (
 )
 from .spec import Study
 
-__all__ = ["Batch", "evaluate_batch", "output_shape", "FAILURES"]
+__all__ = ["Batch", "evaluate_batch", "output_shape", "warm", "FAILURES"]
 
 #: What a design may raise and still be a failed design rather than a failed study: the library's own errors
 #: and the numerical ones of numpy and scipy (a singular matrix, a root search that finds no bracket).
@@ -64,13 +64,16 @@ def evaluate_batch(study: Study, designs: dict[str, np.ndarray], index: np.ndarr
     values = {k: np.full((size, *output_shape(study, k)), math.nan) for k in study.outputs}
     status = ["ok"] * size
     cases: list[Any] = [None] * size
+    make = study.case_maker(designs)  # study.case of each design, what they share done once
+    per_design = "critical_speed" in study.outputs or (study.contact and any(k in LOAD_OUTPUTS for k in study.outputs))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", ModelValidityWarning)
         for i in range(size):
             start = len(caught)
             try:
-                cases[i] = study.case({k: v[i] for k, v in designs.items()})
-                _per_design(study, cases[i], values, i)
+                cases[i] = make(i)
+                if per_design:
+                    _per_design(study, cases[i], values, i)
             except FAILURES as err:
                 status[i] = _message(err)
                 for v in values.values():
@@ -87,6 +90,21 @@ def evaluate_batch(study: Study, designs: dict[str, np.ndarray], index: np.ndarr
         for i in good:
             values["mass"][i] = ring_mass(cases[i].tire)
     return Batch(index=np.asarray(index), values=values, status=tuple(status))
+
+
+def warm(study: Study) -> None:
+    """Evaluate the study's :func:`~ringtire.study.sampling.probe_designs` and drop them: this process then has
+    the kernels and the modules its batches use loaded (a worker process does it as it starts). Best effort:
+    their warnings are not shown, and an error that a batch would raise is left to that batch to raise."""
+    from .sampling import probe_designs
+
+    designs = probe_designs(study)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            evaluate_batch(study, designs, np.arange(len(next(iter(designs.values())))))
+        except Exception:  # the batches that meet it report it
+            pass
 
 
 def _per_design(study: Study, case: Any, values: dict[str, np.ndarray], i: int) -> None:
@@ -113,8 +131,13 @@ def _static_outputs(
     """The load outputs of the static designs (no tread): their solves at once per set of solver options
     (:func:`~ringtire.study.outputs.static_load_outputs`); a failed design's values are NaN, its message kept."""
     groups: dict[tuple[Any, ...], list[int]] = {}
+    options: dict[int, tuple[Any, ...]] = {}  # by solver object: the designs that do not vary it share the base's
     for i in good:
-        groups.setdefault(tuple(sorted(cases[i].solver.kwargs().items())), []).append(i)
+        solver = cases[i].solver
+        key = options.get(id(solver))
+        if key is None:
+            key = options[id(solver)] = tuple(sorted(solver.kwargs().items()))
+        groups.setdefault(key, []).append(i)
     wanted = [k for k in study.outputs if k in LOAD_OUTPUTS]
     for members in groups.values():
         try:

@@ -15,7 +15,11 @@ import numpy as np
 
 from .spec import Study
 
-__all__ = ["unit_sample", "design_values", "design"]
+__all__ = ["unit_sample", "design_values", "design", "probe_designs", "PROBES"]
+
+
+#: Most designs of :func:`probe_designs`.
+PROBES = 8
 
 
 def unit_sample(method: str, points: int, dims: int, seed: int) -> np.ndarray:
@@ -54,3 +58,14 @@ def design_values(study: Study) -> dict[str, np.ndarray]:
 def design(values: dict[str, np.ndarray], i: int) -> dict[str, Any]:
     """The varied keys of design ``i``: ``{"ring.thickness": 0.02, ...}``."""
     return {k: v[i] for k, v in values.items()}
+
+
+def probe_designs(study: Study) -> dict[str, np.ndarray]:
+    """A few designs (PROBES at most) that together take each list value and both ends of each range (of the first
+    list values, if there are more), as arrays like :func:`design_values`' (without sampling them): a batch of
+    them meets the code paths that the study's designs take (a foundation kind, a beam), so that a process
+    that evaluates it has loaded their kernels and modules."""
+    counts = [len(a.values) if a.values is not None else 2 for a in study.axes]
+    rows = np.arange(min(max(counts, default=1), PROBES))
+    return {a.key: a.from_unit((rows % n + 0.5) / n if a.values is not None else (rows % n).astype(float))
+            for a, n in zip(study.axes, counts, strict=True)}  # fmt: skip

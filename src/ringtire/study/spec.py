@@ -35,7 +35,7 @@ import json
 import math
 import stat
 import tomllib
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -43,7 +43,7 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ParameterError
-from ..io.case_keys import DottedKey, case_part, split_key, with_keys
+from ..io.case_keys import DottedKey, KeyedCases, case_part, split_key, with_keys
 from ..io.case_reading import parse_case
 from ..io.case_schema import SCHEMA, field_specs
 from ..io.units import show_key, show_value, to_si
@@ -194,6 +194,28 @@ class Study:
             return with_keys(self.base_case, self.field_values(values))
         except ParameterError as err:
             raise ParameterError(f"{self.base} ({self.label(values)}): {err}") from None
+
+    def case_maker(self, designs: Mapping[str, np.ndarray]) -> Callable[[int], Any]:
+        """``make(i)``: the case of design ``i`` of ``designs`` (the varied values by key, arrays), that is
+        ``self.case({k: v[i] for k, v in designs.items()})`` with the same errors, what all the designs share
+        done once: their values read as Python values, the base case's fields looked up
+        (:class:`~ringtire.io.case_keys.KeyedCases`)."""
+        keys = list(designs)
+        if not self.replaceable:
+            return lambda i: self.parse({k: designs[k][i] for k in keys})
+        integers = {a.key for a in self.axes if a.integer}
+        plain = [[_plain(v) for v in np.asarray(designs[k]).tolist()] for k in keys]
+        given = [[int(v) for v in col] if k in integers else col for k, col in zip(keys, plain, strict=True)]
+        build = KeyedCases(self.base_case, keys)
+
+        def make(i: int) -> Any:
+            try:
+                return build([col[i] for col in given])
+            except ParameterError as err:
+                label = self.label({k: col[i] for k, col in zip(keys, plain, strict=True)})
+                raise ParameterError(f"{self.base} ({label}): {err}") from None
+
+        return make
 
     def parse(self, values: Mapping[str, Any]) -> Any:
         """The case of one design read from the base case's tables with the varied keys set (as a file)."""
