@@ -21,7 +21,7 @@ from .evaluate import Batch, output_shape
 from .outputs import OUTPUTS
 from .spec import Study
 
-__all__ = ["build_dataset", "write_netcdf", "write_zarr", "count_status", "NETCDF_ENGINES"]
+__all__ = ["build_dataset", "prepare_dataset", "write_netcdf", "write_zarr", "count_status", "NETCDF_ENGINES"]
 
 #: NetCDF-4 writers, in order of preference (NetCDF-3 cannot hold the status texts).
 NETCDF_ENGINES = ("netcdf4", "h5netcdf")
@@ -31,6 +31,16 @@ def count_status(status: Sequence[str]) -> dict[str, int]:
     """``{"ok": ..., "warning": ..., "error": ...}``: designs by status."""
     kinds = [s.split(":", 1)[0] for s in status]
     return {k: kinds.count(k) for k in ("ok", "warning", "error")}
+
+
+def prepare_dataset() -> None:
+    """Import xarray now (a third of a second, the first time): a run calls it while its workers compute, so that
+    :func:`build_dataset` does not add the import to the end of the run (nor is xarray missing an error here
+    rather than there)."""
+    try:
+        import xarray  # noqa: F401
+    except ImportError:
+        pass
 
 
 def build_dataset(study: Study, designs: dict[str, np.ndarray], batches: Sequence[Batch]) -> Any:

@@ -28,8 +28,8 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import ParameterError, RingtireError
-from .dataset import build_dataset, count_status, write_netcdf, write_zarr
-from .evaluate import Batch, evaluate_batch
+from .dataset import build_dataset, count_status, prepare_dataset, write_netcdf, write_zarr
+from .evaluate import Batch, evaluate_batch, warm
 from .sampling import design_values
 from .sensitivity import analyze, sensitivity_study
 from .spec import Study, read_study
@@ -97,22 +97,44 @@ def connect(address: str) -> Any:
         ) from None
 
 
-def _single_thread_worker() -> None:
-    """Initialiser of a local worker process: one BLAS thread (the solvers' blocks are 3 × 3 to 9 × 9)."""
+#: In a local worker process: the study whose batches it runs (set as it starts, by _start_worker).
+_WORKER: dict[str, Study] = {}
+
+
+def _start_worker(study: Study) -> None:
+    """Initialiser of a local worker process: one BLAS thread (the solvers' blocks are 3 × 3 to 9 × 9); the study
+    kept for its batches (a forked worker inherits it: it is not pickled, nor its base case read again, per
+    task); and its kernels loaded (:func:`~ringtire.study.evaluate.warm`) while the parent reads the designs."""
     from threadpoolctl import threadpool_limits
 
     threadpool_limits(1)
+    _WORKER["study"] = study
+    warm(study)
+
+
+def _worker_batch(designs: dict[str, np.ndarray], index: np.ndarray) -> Batch:
+    return evaluate_batch(_WORKER["study"], designs, index)
+
+
+def _start_pool(study: Study, workers: int) -> ProcessPoolExecutor:
+    """The local worker processes, started now (a pool starts its processes with its first task): they start
+    up and warm while this process reads the designs."""
+    study.replaceable  # noqa: B018 - the base case read once, here: forked workers inherit it
+    pool = ProcessPoolExecutor(max_workers=workers, initializer=_start_worker, initargs=(study,))
+    pool.submit(int)
+    return pool
 
 
 def _local(
-    study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], workers: int
+    study: Study, tasks: list[tuple[int, dict[str, np.ndarray], np.ndarray]], pool: ProcessPoolExecutor | None
 ) -> Iterator[tuple[int, Batch]]:
-    if workers == 1:
+    if pool is None:
         for k, designs, index in tasks:
             yield k, evaluate_batch(study, designs, index)
         return
-    with ProcessPoolExecutor(max_workers=workers, initializer=_single_thread_worker) as pool:
-        pending = {pool.submit(evaluate_batch, study, d, i): k for k, d, i in tasks}
+    with pool:
+        pending = {pool.submit(_worker_batch, d, i): k for k, d, i in tasks}
+        prepare_dataset()  # while the workers compute
         try:
             while pending:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)
@@ -138,6 +160,7 @@ def _dask(
 
     shared = client.scatter(study, broadcast=True)
     futures = {client.submit(evaluate_batch, shared, d, i, pure=False): k for k, d, i in tasks}
+    prepare_dataset()  # while the cluster computes
     try:
         for f in as_completed(futures):
             try:
@@ -213,18 +236,18 @@ def run(
     own_client = None
     if client is None and scheduler is not None:
         client = own_client = connect(scheduler)
-    designs = design_values(study)
     plan = batches_of(study.size, batch_size)
     store = None if out is None else PartStore(f"{out}.parts", study, batch_size, resume=resume, force=force)
     finished: dict[int, Batch] = {}
     if store is not None:
         finished = {k: store.read(k) for k in sorted(store.done()) if k < len(plan)}
-    tasks = [(k, {n: v[idx] for n, v in designs.items()}, idx) for k, idx in enumerate(plan) if k not in finished]
-    runner = (
-        _dask(study, tasks, client) if client is not None else _local(study, tasks, min(workers, max(len(tasks), 1)))
-    )
-    start = time.perf_counter()
+    workers = min(workers, len(plan) - len(finished))
+    pool = _start_pool(study, workers) if client is None and workers > 1 else None
     try:
+        designs = design_values(study)  # (the workers start meanwhile)
+        tasks = [(k, {n: v[idx] for n, v in designs.items()}, idx) for k, idx in enumerate(plan) if k not in finished]
+        runner = _dask(study, tasks, client) if client is not None else _local(study, tasks, pool)
+        start = time.perf_counter()
         with _progress_bar(study.size, sum(len(b.index) for b in finished.values()), progress) as bar:
             for k, batch in runner:
                 if store is not None:
@@ -234,6 +257,8 @@ def run(
                 if on_batch is not None:
                     on_batch(k, batch)
     finally:
+        if pool is not None:
+            pool.shutdown(cancel_futures=True)
         if own_client is not None:
             own_client.close()
     ds = build_dataset(study, designs, [finished[k] for k in sorted(finished)])
@@ -253,7 +278,22 @@ def run(
     return ds
 
 
+class _NoBar:
+    """The progress bar of a run without one."""
+
+    def __enter__(self) -> _NoBar:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        pass
+
+    def update(self, n: int) -> None:
+        pass
+
+
 def _progress_bar(total: int, initial: int, progress: bool | None) -> Any:
+    if progress is False:
+        return _NoBar()  # tqdm not even imported
     from tqdm import tqdm
 
     return tqdm(
