@@ -44,8 +44,25 @@ writes the ``--json``, ``--save`` and ``--plot`` outputs. Adding a subcommand me
 
 from __future__ import annotations
 
-from .core import COMMANDS, arg, command
+from typing import Any
+
+from .core import arg, command
 from .main import build_parser, main
-from .road import CLEAT_START, CLEAT_STEPS, CLEAT_STOP
 
 __all__ = ["main", "build_parser", "command", "COMMANDS", "arg", "CLEAT_START", "CLEAT_STOP", "CLEAT_STEPS"]
+
+
+def __getattr__(name: str) -> Any:
+    """``COMMANDS`` with every command registered, and the cleat defaults, imported on first use (PEP 562):
+    ``ringtire explore`` imports none of the other commands' groups."""
+    if name == "COMMANDS":
+        from . import core
+        from .main import register_commands
+
+        register_commands()
+        return core.COMMANDS
+    if name in ("CLEAT_START", "CLEAT_STEPS", "CLEAT_STOP"):
+        from . import road
+
+        return getattr(road, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

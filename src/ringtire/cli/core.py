@@ -12,12 +12,13 @@ import tempfile
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..exceptions import ParameterError
-from ..io.config import Case
-from ..io.results import save_result, write_json
 from ..version import __version__
+
+if TYPE_CHECKING:  # the commands' modules import the case reader; ``ringtire explore`` starts without it
+    from ..io.config import Case
 
 __all__ = [
     "Argument",
@@ -346,6 +347,8 @@ def emit(
     written as ``BASE.npz`` + ``BASE.json``; with --plot, ``plot(plotting)`` draws the figure with the
     :mod:`ringtire.plotting` module and returns its axes.
     """
+    from ..io.results import save_result, write_json
+
     written = []
     if args.json:
         doc = document()

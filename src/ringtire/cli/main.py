@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -12,12 +13,15 @@ from ..exceptions import ModelValidityWarning, ParameterError, RingtireError
 from ..version import __version__
 from .core import COMMANDS, EXIT_FAILED, EXIT_USAGE, check_arguments, check_case_file, check_outputs, require_plotting
 
-# The command groups register their commands on import, in the order of ``ringtire --help``.
-# isort: off
-from . import ring, road, rolling, study, fit, rig, demo, explore  # noqa: F401
-# isort: on
+__all__ = ["main", "build_parser", "register_commands", "Parser"]
 
-__all__ = ["main", "build_parser", "Parser"]
+#: The command groups, in the order of ``ringtire --help``; each registers its commands on import. They are
+#: imported when a parser is built: ``ringtire explore`` imports its own group only (the others import the
+#: library, ~0.3 s, before its server could listen).
+GROUPS = ("ring", "road", "rolling", "study", "fit", "rig", "demo", "explore")
+#: Commands whose group is imported alone when the command line names them (the parser then has that command
+#: only; its usage, help and errors are the same).
+ALONE = {"explore": "explore"}
 
 #: The short usage of ``ringtire`` in a one-line usage error.
 SYNOPSIS = "ringtire [--version] [--debug] COMMAND [options]"
@@ -58,8 +62,24 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"error: {text} (usage: {self.synopsis}; see {self.prog} --help)\n")
 
 
-def build_parser() -> Parser:
-    """The argument parser, with one subparser per registered :data:`~ringtire.cli.COMMANDS` entry."""
+def register_commands(groups: Sequence[str] = GROUPS) -> None:
+    """Import the command groups ``groups`` (modules of :mod:`ringtire.cli`), which register their commands."""
+    for group in groups:
+        importlib.import_module(f"{__package__}.{group}")
+
+
+def _alone(argv: Sequence[str]) -> str | None:
+    """The group of the command ``argv`` names, if it is imported alone (see :data:`ALONE`), else None."""
+    command = next((token for token in argv if not token.startswith("-")), None)
+    return ALONE.get(command) if command is not None else None
+
+
+def build_parser(groups: Sequence[str] = GROUPS) -> Parser:
+    """The argument parser, with one subparser per registered :data:`~ringtire.cli.COMMANDS` entry (of
+    ``groups``, imported first: by default all of them)."""
+    register_commands(groups)
+    modules = {f"{__package__}.{group}" for group in groups}
+    names = {name for name, cmd in COMMANDS.items() if tuple(groups) == GROUPS or cmd.run.__module__ in modules}
     parser = Parser(
         prog="ringtire",
         description=(
@@ -74,7 +94,10 @@ def build_parser() -> Parser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True, title="commands")
-    for cmd in COMMANDS.values():
+    order = {f"{__package__}.{group}": k for k, group in enumerate(GROUPS)}  # as registered by the full import
+    for cmd in sorted(
+        (c for c in COMMANDS.values() if c.name in names), key=lambda c: order.get(c.run.__module__, len(order))
+    ):
         p = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help, parents=[common], synopsis=cmd.synopsis)
         for a in cmd.arguments:
             p.add_argument(*a.args, **a.kwargs)
@@ -98,8 +121,9 @@ def _warning_printer(original: Callable[..., None]) -> Callable[..., None]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit code (0 ok, 1 failed computation, 2 bad input)."""
-    parser = build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
+    alone = _alone(argv)
+    parser = build_parser(GROUPS if alone is None else (alone,))
     try:
         stray = parser.stray_option(argv)
         if stray is not None:

@@ -5,8 +5,10 @@ Before it can answer a page, the server imports Bokeh (~0.7 s) and the first des
 (loading the compiled kernels from Numba's cache and the solves, 0.5-0.9 s). Both hold Python's lock, so a thread
 would not run them side by side; a forked child computes the views on the other core and hands them over through
 a pipe (:func:`views_ahead`), to the sessions' cache of first views, and they are kept on disk for the next start
-of the same design with the same ringtire (:func:`cache_dir`): then neither the child nor its share of the two
-cores, which the browser needs while it loads the page, is needed. The server's own process has not loaded the
+of the same case file with the same ringtire (:func:`cache_dir`): then neither the child nor its share of the two
+cores, which the browser needs while it loads the page, is needed. The cache is looked up by the case file's text,
+without the library (0.5-0.7 s of imports): the server listens first, and the browser loads BokehJS while the
+server imports the library and Bokeh and loads the cached views in the background. The server's own process has not loaded the
 kernels yet: :func:`warm_up` loads them (and builds the unit parser) in a background thread once the first page is
 drawn, before the first change needs them.
 """
@@ -21,13 +23,14 @@ import sys
 import threading
 import traceback
 from collections.abc import Callable
+from importlib.metadata import version
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ..io.units import unit_registry
 from ..version import __version__
-from .design import Design
-from .session import REFUSED, first_views, keep_first_views
-from .views import contact_view
+
+if TYPE_CHECKING:
+    from .design import Design
 
 __all__ = ["views_ahead", "warm_up", "cache_dir", "CACHE_KEPT"]
 
@@ -43,12 +46,21 @@ def cache_dir() -> Path:
     return Path(base) / "ringtire" / "explore"
 
 
-def _cache_file(key: str) -> Path:
-    """The cache's file of the design whose case-file text is ``key``, for this ringtire: its version, its sources
-    (path, size and time of every module: a changed solver is a new cache), Python's and NumPy's versions."""
-    import numpy as np
+def _start_key(case_path: str | Path | None) -> str:
+    """What the start is asked for, known without the library: the case file's path and text (a file that cannot be
+    read is its path; the demo tire is ``demo``)."""
+    if case_path is None:
+        return "demo"
+    try:
+        return f"{Path(case_path).resolve()}\n{Path(case_path).read_bytes().decode('utf-8', 'replace')}"
+    except OSError:
+        return f"{case_path} (unreadable)"
 
-    digest = hashlib.sha256(f"{__version__} {platform.python_version()} {np.__version__}\n{key}".encode())
+
+def _cache_file(key: str) -> Path:
+    """The cache's file of the start ``key`` (:func:`_start_key`), for this ringtire: its version, its sources
+    (path, size and time of every module: a changed solver is a new cache), Python's and NumPy's versions."""
+    digest = hashlib.sha256(f"{__version__} {platform.python_version()} {version('numpy')}\n{key}".encode())
     root = Path(__file__).resolve().parents[1]
     for path in sorted(root.rglob("*.py")):
         stat = path.stat()
@@ -56,13 +68,17 @@ def _cache_file(key: str) -> Path:
     return cache_dir() / f"first-views-{digest.hexdigest()[:32]}.pickle"
 
 
-def _cached(path: Path, key: str) -> tuple | None:
+def _cached(path: Path, key: str) -> bytes | None:
+    """The views' part of the cache's file (still pickled: loading it imports the library), if the file is the
+    start's: it begins with the start's key, pickled on its own."""
     try:
+        data = path.read_bytes()
         with open(path, "rb") as source:
-            stored, views = pickle.load(source)
+            stored = pickle.load(source)
+            offset = source.tell()
     except Exception:  # none, or unreadable: computed anew (and written anew)
         return None
-    return views if stored == key else None
+    return data[offset:] if stored == key else None
 
 
 def _keep(path: Path, payload: bytes) -> None:
@@ -79,22 +95,46 @@ def _keep(path: Path, payload: bytes) -> None:
         pass
 
 
-def _first_payload(design: Design) -> bytes:
+def _first_payload(case_path: str | Path | None) -> bytes:
+    from .design import Design
+    from .session import first_views
+
+    design, _ = Design.from_file(case_path)
     views = first_views(design)
     views[0].curve  # noqa: B018 (computed here, as it is part of the first page)
     return pickle.dumps((design.to_toml(), views), protocol=pickle.HIGHEST_PROTOCOL)
 
 
+def _keep_for_sessions(payload: bytes) -> bool:
+    """The first views of a payload (:func:`_first_payload`) kept for the sessions; False if it does not load."""
+    from .session import keep_first_views
+
+    try:
+        stored, views = pickle.loads(payload)
+    except Exception:  # a cache's file cut short: the sessions compute them
+        return False
+    keep_first_views(stored, views)
+    return True
+
+
 def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
     """The first views of ``case_path``'s design: from the cache, or being computed in a forked process; the
     function returned waits for them and keeps them for the sessions (and in the cache; a child that failed
-    leaves the sessions to compute them). Without ``os.fork`` (Windows) and no cache the function does nothing."""
-    design, _ = Design.from_file(case_path)
-    key = design.to_toml()
+    leaves the sessions to compute them). Without ``os.fork`` (Windows) and no cache the function does nothing.
+
+    Only the cache's file is looked up here, by the case file's text (no library imported: the server listens
+    next); the function returned loads the views and the library (the server calls it in a background thread).
+    The sessions key the views by their design, so a design that differs from the one cached (a file it refers
+    to has changed) is computed by its session."""
+    key = _start_key(case_path)
     path = _cache_file(key)
-    views = _cached(path, key)
-    if views is not None:
-        return lambda: keep_first_views(key, views)
+    cached = _cached(path, key)
+    if cached is not None:
+
+        def load() -> None:
+            _keep_for_sessions(cached)
+
+        return load
     if not hasattr(os, "fork"):
         return lambda: None
     sys.stdout.flush()
@@ -106,7 +146,7 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         try:
             os.close(read)
             with os.fdopen(write, "wb") as sink:
-                sink.write(_first_payload(design))
+                sink.write(_first_payload(case_path))
             code = 0
         except BaseException:
             traceback.print_exc()
@@ -118,10 +158,8 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         with os.fdopen(read, "rb") as source:
             payload = source.read()
         os.waitpid(pid, 0)
-        if payload:
-            stored, views = pickle.loads(payload)
-            keep_first_views(stored, views)
-            _keep(path, payload)
+        if payload and _keep_for_sessions(payload):
+            _keep(path, pickle.dumps(key, protocol=pickle.HIGHEST_PROTOCOL) + payload)
 
     return collect
 
@@ -132,6 +170,10 @@ def warm_up(design: Design) -> None:
     if _warmed.is_set():
         return
     _warmed.set()
+
+    from ..io.units import unit_registry
+    from .session import REFUSED
+    from .views import contact_view
 
     def run() -> None:
         unit_registry()
