@@ -14,7 +14,11 @@ process on a subset and scaled to the same number of designs:
   peak_pressure, collapsed_arc, hub_deflection at 3 kN; the loop: ``solve_contact(load=3000)``.
 
 "one process" runs the batched path with one worker, the fair comparison with the loop per process; the
-issue's ratio is the batched path (all cores) against the loop. Targets (issue 12, on this 2-core
+issue's ratio is the batched path (all cores) against the loop. The first static run is that of a new process
+(it imports scipy.stats for the Sobol' sample and xarray for the Dataset, ~0.5 s each here); "again" runs the
+same study once more in the same process. The Dask comparison alternates three local and three LocalCluster
+runs and compares their medians (the machine is shared: one run differs from the next by up to 1.8x). The
+load average is printed at the start and the end. Targets (issue 12, on this 2-core
 machine): static >= 5,000 designs/s, contact >= 1,000/s, frequencies
 >= 5,000/s; batched >= 10x the single-design loop; a Dask LocalCluster (2 workers, 127.0.0.1) within 25 %
 of the local run for the 10,000-design static study.
@@ -24,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import tempfile
 import time
 from pathlib import Path
@@ -118,7 +123,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     workers = os.cpu_count() or 1
     folder = Path(tempfile.mkdtemp())
-    print(f"{workers} cores, batches of 200, one BLAS thread a worker")
+    print(f"{workers} cores, batches of 200, one BLAS thread a worker; load average {_load()}")
 
     static = _study(folder, "static", default_case_text(), args.designs,
                     ["vertical_stiffness", "collapsed_arc", "hub_deflection", "mass"], "1 kN")  # fmt: skip
@@ -132,7 +137,11 @@ def main(argv: list[str] | None = None) -> int:
     keys = ["vertical_stiffness", "collapsed_arc", "hub_deflection", "mass"]
     one = _one_process_rate(folder, "static", default_case_text(), min(args.designs, 2000), keys, "1 kN")
     _report("static", static.size, seconds, one, _loop_rate(static, one_static, 300), 5000)
-    print(f"             failed {ds.attrs['failed']}, warned {ds.attrs['warned']}")
+    again, _ = _timed_run(static, workers=workers)
+    print(
+        f"             failed {ds.attrs['failed']}, warned {ds.attrs['warned']}; again in this process: "
+        f"{static.size / again:.0f} designs/s ({again:.2f} s)"
+    )
 
     freq = _study(folder, "freq", default_case_text(), args.designs, ["frequencies"], "1 kN")
     seconds, _ = _timed_run(freq, workers=workers)
@@ -153,17 +162,26 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_dask:
         from dask.distributed import Client, LocalCluster
 
-        local, _ = _timed_run(static, workers=workers)
+        locals_, remotes = [], []
         with LocalCluster(n_workers=workers, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster, \
                 Client(cluster) as client:  # fmt: skip
             client.run(_warm, static)  # the workers load the kernels before the clock starts
-            remote, _ = _timed_run(static, client=client)
+            for _ in range(3):
+                locals_.append(_timed_run(static, workers=workers)[0])
+                remotes.append(_timed_run(static, client=client)[0])
+        local, remote = statistics.median(locals_), statistics.median(remotes)
         slower = remote / local - 1
         print(
-            f"dask         {static.size} static designs: LocalCluster {remote:.2f} s, local {local:.2f} s: "
+            f"dask         {static.size} static designs, medians of 3 alternate runs: LocalCluster {remote:.2f} s "
+            f"({min(remotes):.2f}-{max(remotes):.2f}), local {local:.2f} s ({min(locals_):.2f}-{max(locals_):.2f}): "
             f"{100 * slower:+.0f} % ({'PASS' if slower <= 0.25 else 'FAIL'} within 25 %)"
         )
+    print(f"load average {_load()}")
     return 0
+
+
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
 if __name__ == "__main__":
