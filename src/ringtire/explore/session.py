@@ -22,7 +22,6 @@ from typing import Any
 from ..exceptions import ConvergenceError, ModelValidityWarning, ParameterError
 from ..io.case_writing import case_to_dict
 from ..io.documents import jsonable
-from ..io.results import contact_result_to_json
 from .design import Design, parse_upload
 from .views import NUMBERS, Cancelled, ContactView, RollingView, contact_view, rolling_view
 
@@ -213,6 +212,8 @@ class Session:
     def results_json(self) -> str:
         """The present design's results as a JSON document: the key numbers with their units, the contact
         (as ``ringtire contact --json`` writes it), the Campbell diagram when computed, and the design."""
+        from ..io.results import contact_result_to_json  # (not needed before a download)
+
         doc: dict[str, Any] = {
             "numbers": self.numbers(),
             "units": {k: NUMBERS[k][0] for k in self.numbers()},

@@ -137,6 +137,8 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         return load
     if not hasattr(os, "fork"):
         return lambda: None
+    from . import design, session  # noqa: F401 (imported once, before the fork: the child does not import them again)
+
     sys.stdout.flush()
     sys.stderr.flush()
     read, write = os.pipe()

@@ -23,12 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from ..contact import solve_contact, stiffness_curve
 from ..exceptions import ConvergenceError, ParameterError
 from ..io.case import Case
-from ..plotting.common import on_ring
-from ..solvers.modal import campbell, critical_speed, natural_frequencies
-from ..study.outputs import ring_mass
 
 __all__ = [
     "ContactView",
@@ -112,6 +108,8 @@ class RollingView:
 
 def _ring_geometry(res: Any) -> tuple[dict[str, np.ndarray], list[np.ndarray]]:
     """The deformed ring (true scale) on its road: inner and outer edge, tread surface, undeformed tread."""
+    from ..plotting.common import on_ring  # (imported here: a first page from the cache of first views needs none)
+
     tire, static = res.tire, res.static
     ring = tire.ring
     theta = np.linspace(-np.pi, np.pi, RING_POINTS)
@@ -141,6 +139,10 @@ def contact_view(case: Case) -> ContactView:
     ParameterError, ConvergenceError
         As :func:`~ringtire.contact.solve_contact` (a deflection beyond the rim, a contact that does not converge).
     """
+    from ..contact import solve_contact
+    from ..solvers.modal import natural_frequencies
+    from ..study.outputs import ring_mass
+
     res = solve_contact(case.tire, case.road, **case.contact_kwargs())
     delta, fz = float(res.deflection), float(res.force[1])
     ring, collapsed = _ring_geometry(res)
@@ -177,6 +179,8 @@ def force_deflection(case: Case, point: tuple[float, float]) -> tuple[np.ndarray
     for top in (1.5 * delta, delta):
         deflections = np.linspace(top / CURVE_POINTS, top, CURVE_POINTS)
         try:
+            from ..contact import stiffness_curve
+
             curve = stiffness_curve(case.tire, case.road, deflections, **kw)
         except (ParameterError, ConvergenceError):
             continue
@@ -196,6 +200,7 @@ def rolling_view(case: Case, deflection: float, cancelled: Callable[[], bool] = 
         No density (the rotating ring needs the mass).
     """
     from ..resistance import rolling_resistance
+    from ..solvers.modal import campbell, critical_speed
 
     tire = case.tire
     radius = tire.outer_radius - deflection
