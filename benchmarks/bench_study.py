@@ -101,7 +101,12 @@ def _report(name: str, n: int, seconds: float, one_rate: float, loop_rate: float
 
 
 def _one_process_rate(folder: Path, name: str, base: str, points: int, keys: list[str], load: str) -> float:
+    """The batched path in this process, its kernels loaded first (as the single-design loop, timed after it,
+    finds them): the all-cores run loaded them in its workers only."""
+    from ringtire.study.evaluate import warm
+
     study = _study(folder, name + "_one", base, points, keys, load)
+    warm(study)
     seconds, _ = _timed_run(study, workers=1)
     return study.size / seconds
 
