@@ -5,8 +5,8 @@ Per design the same computation as :func:`~ringtire.solvers.static.solve_static`
 compliance (for the unconstrained rings one stacked LAPACK inverse of every design's 3×3 blocks,
 :func:`~ringtire.model.ring.compliance_stack`, equal to each design's own), its solved state (per design: each has its own
 sets, :func:`~ringtire.solvers.static.static_state`), and the
-checks of every solved state at once (:func:`~ringtire.solvers.static.state_errors` on the stacked grid
-fields). A design that any step refuses is solved again alone, so that its error is exactly the one it meets
+checks of every solved state from its solver's check numbers (:func:`~ringtire.solvers.static.design_error`).
+A design that any step refuses is solved again alone, so that its error is exactly the one it meets
 alone.
 """
 
@@ -26,15 +26,7 @@ from ..model.ring import compliance, compliance_stack, constrained
 from ..params import Tire
 from .options import StaticOptions, checked
 from .results import StaticResult, _as_tuple, edge_lever
-from .static import (
-    SolvedStates,
-    StaticState,
-    check_resolvable,
-    solve_static,
-    state_errors,
-    static_result,
-    static_state,
-)
+from .static import StaticState, check_resolvable, design_error, solve_static, static_result, static_state
 
 __all__ = ["solve_static_many"]
 
@@ -139,25 +131,12 @@ def _check(
     options: dict[str, Any],
     share: float,
 ) -> None:
-    """The solved designs' checks at once, on their stacked grid values; each its result or error."""
-    idx = list(solved)
-    coeffs = np.stack([solved[i].coeffs for i in idx])
-    q = np.stack([forces[i] for i in idx])
-    grid = np.stack([solved[i].grid for i in idx])
-    reduced = np.stack([solved[i].reduced for i in idx])
-    springs = np.stack([solved[i].springs for i in idx])
-    method = [opts.method if tires[i].foundation.unilateral else "linear" for i in idx]
-    errors = state_errors(
-        SolvedStates(
-            tires=[tires[i] for i in idx], coeffs=coeffs, load_coeffs=q, fields=grid[..., :3], loads=grid[..., 3:],
-            springs=springs, hub_springs=springs, reduced=reduced, histories=[solved[i].history for i in idx],
-            methods=method, rotating=[False] * len(idx),
-        ),
-        opts.rtol,
-        np.stack([solved[i].numbers for i in idx]),
-    )  # fmt: skip
-    for k, i in enumerate(idx):
-        if errors[k] is not None:
+    """The solved designs' checks (:func:`~ringtire.solvers.static.design_error` of each from its solver's check
+    numbers); each its result or error."""
+    for i, state in solved.items():
+        method = opts.method if tires[i].foundation.unilateral else "linear"
+        error = design_error(tires[i], forces[i], state.numbers, state.history, method, False, opts.rtol)
+        if error is not None:
             out[i] = _solve_one(tires[i], load_sets[i], options)
             continue
-        out[i] = static_result(tires[i], load_sets[i], solved[i], forces[i], method[k], seconds=share)
+        out[i] = static_result(tires[i], load_sets[i], state, forces[i], method, seconds=share)
