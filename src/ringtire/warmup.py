@@ -6,8 +6,9 @@ machine about 30 s of CPU for the static and contact kernels with the rigid ring
 share the static kernels of its initial state) and 45 s for the unilateral Newmark steps (:func:`compile_newmark`).
 
 * At install time: ``pip install -e .`` runs :func:`compile_all` (the build hook ``hatch_build.py``), which
-  compiles the solvers and the rolling steps here and the Newmark steps in a second process, into the source
-  tree's cache that the editable install then loads. ``RINGTIRE_NO_PRECOMPILE=1`` skips it.
+  compiles the static and contact solvers and the rolling steps here and the Newmark steps with the remaining
+  solvers' kernels in a second process, into the source tree's cache that the editable install then loads.
+  ``RINGTIRE_NO_PRECOMPILE=1`` skips it.
 * On a first run without that cache: a job such as ``ringtire demo`` or ``ringtire roll`` needs the rolling
   steps only after its static and contact solves, which compile the other kernels. :func:`start` runs
   :func:`compile_rolling` in a second process meanwhile; :meth:`Background.wait` is called before the roll,
@@ -32,6 +33,8 @@ __all__ = [
     "start",
     "compile_all",
     "compile_solvers",
+    "compile_core",
+    "compile_side",
     "compile_newmark",
     "compile_rolling",
     "rolling_cached",
@@ -52,25 +55,40 @@ def _ring():
 def compile_solvers() -> None:
     """Small runs of the static and contact solvers, the rigid ring's time loop, the two-cam effective road and
     the energy descent's Hessian, with the types their commands use: statics by both methods (a set small
-    enough to factorise, and one for conjugate gradients), contact on a treaded ring."""
+    enough to factorise, and one for conjugate gradients), contact on a treaded ring (:func:`compile_core` and
+    :func:`compile_side`)."""
+    compile_core()
+    compile_side()
+
+
+def compile_core() -> None:
+    """The active-set static solves, the result's hub force and the contact on a treaded ring."""
     import ringtire as rt
     from ringtire.contact import solve_contact
+    from ringtire.params import Tread
+
+    foundation = rt.Foundation(k_r=1e5, kind="collapsible")
+    for harmonics in (16, 50):
+        res = rt.solve_static(rt.Tire(ring=_ring(), foundation=foundation), _load(), harmonics=harmonics)
+    assert res.hub_force  # the result's hub force (its pairwise sums), which the demo prints
+    treaded = rt.Tire(ring=_ring(), foundation=foundation, tread=Tread(thickness=0.01, modulus=1.0e7))
+    solve_contact(treaded, deflection=0.01, harmonics=16)
+
+
+def compile_side() -> None:
+    """The compensation's static solves, the rigid ring's time loop, the two-cam effective road and the energy
+    descent's Hessian (stiff foundations' fallback): what no other job's kernels call."""
+    import ringtire as rt
     from ringtire.engine import kernels
     from ringtire.enveloping import TwoCam
-    from ringtire.params import Tread
     from ringtire.rigidring import RigidRing
     from ringtire.roads import Cleat
 
     foundation = rt.Foundation(k_r=1e5, kind="collapsible")
-    load = rt.GaussianLoad(radial=-1000.0, sigma=0.02)
-    for method in ("active-set", "compensation"):
-        for harmonics in (16, 50):
-            res = rt.solve_static(
-                rt.Tire(ring=_ring(), foundation=foundation), load, harmonics=harmonics, method=method
-            )
-    assert res.hub_force  # the result's hub force (its pairwise sums), which the demo prints
-    treaded = rt.Tire(ring=_ring(), foundation=foundation, tread=Tread(thickness=0.01, modulus=1.0e7))
-    solve_contact(treaded, deflection=0.01, harmonics=16)
+    for harmonics in (16, 50):
+        rt.solve_static(
+            rt.Tire(ring=_ring(), foundation=foundation), _load(), harmonics=harmonics, method="compensation"
+        )
     belt = RigidRing(
         unloaded_radius=0.31, belt_mass=5.0, belt_inertia=0.5, belt_stiffness=1e6, belt_damping=100.0,
         rotation_stiffness=1e4, rotation_damping=1.0, vertical_c1=2e5, vertical_c2=1e6,
@@ -79,8 +97,14 @@ def compile_solvers() -> None:
     belt.simulate(t, np.zeros_like(t), deflection=0.01)
     cams = TwoCam(half_length=0.05, height=0.02, order=2.0, spacing=0.03)
     cams.effective(Cleat(shape="rectangular", height=0.01, width=0.02), t)
-    harmonic = np.array([0, 1, 1], dtype=np.int64)  # the energy descent's Hessian (stiff foundations' fallback)
+    harmonic = np.array([0, 1, 1], dtype=np.int64)
     kernels.gram(np.ones(8), harmonic, np.array([False, False, True]), np.ones(3))
+
+
+def _load():
+    import ringtire as rt
+
+    return rt.GaussianLoad(radial=-1000.0, sigma=0.02)
 
 
 def compile_newmark() -> None:
@@ -96,18 +120,20 @@ def compile_newmark() -> None:
 
 
 def compile_all() -> None:
-    """Compile every kernel into numba's cache, on two cores where there are two: the Newmark steps (:data:`JOBS`)
-    in a second process while this one runs :func:`compile_solvers` and then :func:`compile_rolling`.
+    """Compile every kernel into numba's cache, on two cores where there are two: the Newmark steps and then
+    :func:`compile_side` (:data:`JOBS`) in a second process while this one runs :func:`compile_core` and then
+    :func:`compile_rolling`.
 
-    The split balances the two processes (about 46 and 51 s of CPU on this project's 2-core machine) and keeps the
-    static kernels, which the solvers and the rolling run's initial state share, in one process: they are
-    compiled once, where the rolling steps beside them in another process compiled them again.
+    The split balances the two processes (about 50 s of CPU each on this project's 2-core machine) and keeps the
+    static kernels, which the solvers and the rolling run's initial state share, in this process: the second
+    reaches the compensation's static solves after the Newmark steps, when this one has cached those kernels.
     """
-    background = Background(_spawn("newmark") if len(os.sched_getaffinity(0)) >= 2 else None)
-    compile_solvers()
+    background = Background(_spawn("newmark", "side") if len(os.sched_getaffinity(0)) >= 2 else None)
+    compile_core()
     compile_rolling()
     background.wait()
-    compile_newmark()  # loads what the second process compiled, or compiles what it did not
+    compile_side()  # loads what the second process compiled, or compiles what it did not
+    compile_newmark()
 
 
 def compile_rolling() -> None:
@@ -184,7 +210,14 @@ def _spawn(*jobs: str) -> subprocess.Popen[bytes]:
 
 
 #: What ``python -m ringtire.warmup NAME...`` runs (no name: the rolling steps).
-JOBS = {"solvers": compile_solvers, "newmark": compile_newmark, "rolling": compile_rolling, "all": compile_all}
+JOBS = {
+    "solvers": compile_solvers,
+    "core": compile_core,
+    "side": compile_side,
+    "newmark": compile_newmark,
+    "rolling": compile_rolling,
+    "all": compile_all,
+}
 
 if __name__ == "__main__":
     for job in sys.argv[1:] or ["rolling"]:
