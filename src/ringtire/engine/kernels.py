@@ -94,8 +94,8 @@ def apply(f, transfer, m):
 
 @njit(cache=True)
 def reduced_of(side, w, u0):
-    """The set a law of ``side`` reduces at the displacement w (m,) and pre-deformation u0, from Python
-    (:meth:`ringtire.engine.operator.GridOperator.reduced`; :func:`reduced_into`)."""
+    """The set a law of ``side`` reduces at the displacement w (m,) and pre-deformation u0 (:func:`reduced_into`):
+    the set solvers' next trial set, and from Python :meth:`ringtire.engine.operator.GridOperator.reduced`."""
     out = np.empty(w.size, dtype=np.bool_)
     reduced_into(out, side, w, u0)
     return out
@@ -347,7 +347,7 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
             if not ok:
                 history[it] = np.inf  # the fixed point on the set did not contract to its tolerance
                 return INNER_FAIL, f, chi, chi, it
-        new = reduced_set(side, w + u0, max(np.abs(w).max(), abs(u0)))
+        new = reduced_of(side, w, u0)
         switched = np.count_nonzero(new != chi)
         history[it] = switched
         if switched == 0:
@@ -402,7 +402,7 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
         history[it] = change
         chi_older, chi_old, chi = chi_old, chi, chi_older  # (the oldest buffer takes the next set)
         if change <= rtol:
-            return OK, f, reduced_set(side, w + u0, max(np.abs(w).max(), abs(u0))), chi_old, it + 1
+            return OK, f, reduced_of(side, w, u0), chi_old, it + 1
         if window > 0 and it >= 2 * window and it % window == 0:
             past = history[it - window]
             if not change < past or it + window * np.log(rtol / change) / np.log(change / past) > limit:

@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..params import Tire
-from .ring import layerwise_correction, operator_matrices
+from .ring import _operator_array, layerwise_correction
 
 __all__ = ["material_stiffness", "hysteretic_matrix"]
 
@@ -39,7 +39,7 @@ def material_stiffness(tire: Tire, n: ArrayLike) -> NDArray[np.complex128]:
     """
     from .blocks import harmonic_blocks  # compiled; importing numba is kept out of `import ringtire`
 
-    a = np.array(operator_matrices(tire))
+    a = _operator_array(tire)  # (a new array)
     fnd, h = tire.foundation, tire.ring.thickness
     lever = np.array([0.0, 1.0, -h / 2])  # u_θf = leverᵀ (w, v, β)
     a[0] -= fnd.k_theta * np.outer(lever, lever)

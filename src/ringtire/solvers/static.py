@@ -419,16 +419,13 @@ class SolvedStates:
     rotating: Sequence[bool]
 
 
-def state_errors(
-    st: SolvedStates, rtol: float = StaticOptions.rtol, numbers: NDArray[np.float64] | None = None
-) -> list[RingtireError | None]:
+def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[RingtireError | None]:
     """Per design, the error that refuses its state (None: it stands): :func:`design_error` of each, from the
-    states' check numbers (D, 8) ``numbers`` when their solver has them, else computed here from the stacked grids
-    (:func:`ringtire.engine.statics.state_numbers`)."""
-    if numbers is None:
-        if st.springs is None and any(t.foundation.unilateral or r for t, r in zip(st.tires, st.rotating, strict=True)):
-            raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
-        numbers = _state_numbers(st, np.array([t.foundation.pre_deformation for t in st.tires]))
+    check numbers of the stacked grids (:func:`ringtire.engine.statics.state_numbers`; a solver that has them
+    calls :func:`design_error` itself)."""
+    if st.springs is None and any(t.foundation.unilateral or r for t, r in zip(st.tires, st.rotating, strict=True)):
+        raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
+    numbers = _state_numbers(st, np.array([t.foundation.pre_deformation for t in st.tires]))
     return [
         design_error(tire, st.load_coeffs[i], numbers[i], st.histories[i], st.methods[i], st.rotating[i], rtol)
         for i, tire in enumerate(st.tires)
