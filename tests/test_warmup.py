@@ -58,7 +58,8 @@ compiled = [kernels.active_set, kernels.compensation, steps.unilateral_steps, st
             newmark_steps, residual_scalar, cam_maximum, kernels.gram,  # kernels.sweeps: inside the rolling steps
             kernels.spectra, kernels.product, kernels.reduced_of, block_inverse, statics.linear_state,
             statics.finish, statics.spring_stack, statics.hub_forces, statics.state_numbers, harmonic_blocks,
-            shift_modes, unshift_modes, statics.solve_designs, steps.linear_steps, predicted_sets, rest_compliance]
+            shift_modes, unshift_modes, statics.solve_designs, steps.linear_steps, predicted_sets, rest_compliance,
+            kernels.unsupported]
 before = [len(k.signatures) for k in compiled]
 solve_demo()
 case = read_case({pulse!r})

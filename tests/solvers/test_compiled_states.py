@@ -94,11 +94,18 @@ def test_the_check_numbers_carry_the_loads_resultant_bit_for_bit():
         assert (state.numbers[statics.LOAD_X], state.numbers[statics.LOAD_Z]) == resultant(q[d])
 
 
+#: The closed-form eigenvalue against numpy's of the same 2 × 2 matrix: rounding of sums of M terms of order 1.
+EIGEN_RTOL = 1e-12
+
+
 @pytest.mark.parametrize("retained", [0.0, 1e-10])
-def test_a_set_the_pass_calls_supported_is_one_that_check_support_accepts(retained):
-    """The pass's support flag (its own sums of the translation stiffness) is True only where the check's bound is
-    met twice over, and False on sets that the check refuses: the check is run where it is False."""
+def test_the_support_check_refuses_the_sets_whose_translation_stiffness_is_below_its_bound(retained):
+    """The support rule (``kernels.unsupported``, which the static pass and ``check_support`` both call) refuses a
+    set exactly where the smaller eigenvalue of the springs' translation stiffness, computed here by numpy from its
+    2 × 2 matrix, is below SUPPORT_TOL K_r π (sets clearly away from the bound), over arcs of every width; the
+    static pass flags the same sets."""
     from ringtire.engine.foundation import SUPPORT_TOL, check_support
+    from ringtire.engine.kernels import unsupported
     from ringtire.exceptions import EquilibriumError
 
     fnd = rt.Foundation(k_r=1e5, kind="collapsible")
@@ -108,15 +115,23 @@ def test_a_set_the_pass_calls_supported_is_one_that_check_support_accepts(retain
         for start in (0, M // 3):
             reduced = np.ones(M, dtype=bool)
             reduced[(start + np.arange(active)) % M] = False
-            flag = statics._supported(reduced, fnd.k_r, 0.0, retained, s, cos, SUPPORT_TOL)
+            weight = np.where(reduced, retained, 1.0)
+            sc = weight @ (s * cos)
+            matrix = np.array([[weight @ (s * s), -sc], [-sc, weight @ (cos * cos)]])
+            lowest = fnd.k_r * 2 * np.pi / M * np.linalg.eigvalsh(matrix)[0]
+            bound = SUPPORT_TOL * fnd.k_r * np.pi
+            if abs(lowest - bound) <= EIGEN_RTOL * fnd.k_r * np.pi:
+                continue  # on the bound itself: either verdict is right
+            refused = lowest < bound
+            assert unsupported(reduced, fnd.k_r, 0.0, retained, s, cos, SUPPORT_TOL) == refused, (active, start)
             try:
                 check_support(fnd, reduced)
-                refused = False
+                raised = False
             except EquilibriumError:
-                refused = True
-            assert not (flag and refused), (active, start)
-            outcomes.add((bool(flag), refused))
-    assert {(True, False), (False, True)} <= outcomes  # both sides met
+                raised = True
+            assert raised == refused, (active, start)
+            outcomes.add(refused)
+    assert outcomes == {True, False}  # both sides met
 
 
 def test_the_budget_by_unknowns_is_active_set_budget_of_the_operator():

@@ -20,7 +20,6 @@ References: [Wang2015]_, listed in :mod:`ringtire`.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -217,32 +216,19 @@ def check_support(foundation: object, reduced: NDArray[np.bool_]) -> None:
 
     ``reduced`` marks the reduced springs on the quadrature grid (:func:`ringtire.model.harmonics.grid`).
     """
-    k_r, k_theta = foundation.k_r, foundation.k_theta  # type: ignore[attr-defined]
-    retained = foundation.law.retained  # type: ignore[attr-defined]  # a reduced spring keeps this fraction
-    if k_theta > 0 or retained >= SUPPORT_TOL:  # (every spring then keeps >= retained of the full K_r π)
-        return
-    active = ~reduced
-    m = reduced.size
-    wq = 2 * np.pi / m
-    weight = active.astype(float) if retained == 0 else np.where(active, 1.0, retained)
-    # The translation stiffness k_r wq Σ weight [[s², −sc], [−sc, c²]]; its smaller eigenvalue in closed form.
-    a, b, d = (_translation_rows(m) @ weight).tolist()
-    lowest = k_r * wq * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))
-    if lowest < SUPPORT_TOL * k_r * np.pi:
+    from .kernels import unsupported
+
+    k_r, k_theta = float(foundation.k_r), float(foundation.k_theta)  # type: ignore[attr-defined]
+    retained = float(foundation.law.retained)  # type: ignore[attr-defined]  # a reduced spring keeps this fraction
+    reduced = np.array(reduced, dtype=np.bool_, order="C")  # (the compiled check's one signature)
+    if unsupported(reduced, k_r, k_theta, retained, *grid_trig(reduced.size), SUPPORT_TOL):
+        active = ~reduced
+        m = reduced.size
         raise EquilibriumError(
             f"the supported region cannot hold the ring: {int(active.sum())} of {m} radial springs "
             f"are active ({foundation.kind} foundation, k_theta = 0) and they do not restrain a rigid translation, "  # type: ignore[attr-defined]
             "so there is no unique equilibrium"
         )
-
-
-@lru_cache(maxsize=64)
-def _translation_rows(m: int) -> NDArray[np.float64]:
-    """(sin², sin cos, cos²) of the grid θ_j (3, m): a spring's share of the translation stiffness."""
-    s, c = grid_trig(m)
-    rows = np.stack([s * s, s * c, c * c])
-    rows.flags.writeable = False
-    return rows
 
 
 def _failure(

@@ -504,6 +504,25 @@ def sweeps(w_lin, dw_lin, g0, beta, chi, iidx, f, p, a_inv, h_ii, transfer, slop
     return False, f, p, np.fft.irfft(spectrum * transfer, m)
 
 
+@njit(cache=True, inline="always")
+def unsupported(reduced, k_r, k_theta, retained, s, c, support_tol):
+    """Whether the springs of a reduced set no longer hold the ring against a rigid translation: without K_θ and with
+    a reduced spring keeping less than ``support_tol`` of its stiffness, the smaller eigenvalue of the translation
+    stiffness K_r Δθ Σ_j w_j [[s_j², −s_j c_j], [−s_j c_j, c_j²]] (w_j = 1 where active, ``retained`` where
+    ``reduced``; sin θ_j, cos θ_j ``s``, ``c`` on the grid) below ``support_tol`` K_r π (π K_r is a full foundation's).
+    The one rule of the support check: the static pass and :func:`ringtire.engine.foundation.check_support` call it."""
+    if k_theta > 0 or retained >= support_tol:  # every spring then keeps >= retained of the full K_r π
+        return False
+    a = b = d = 0.0
+    for j in range(reduced.size):
+        weight = retained if reduced[j] else 1.0
+        a += s[j] * s[j] * weight
+        b += s[j] * c[j] * weight
+        d += c[j] * c[j] * weight
+    lowest = k_r * (2 * np.pi / reduced.size) * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))
+    return lowest < support_tol * k_r * np.pi
+
+
 @njit(cache=True)
 def gram(d, harm, is_sin, norm):
     """Fᵀ diag(d) F (k, k) in a real Fourier basis from one FFT of d (:meth:`GridOperator.gram` documents it).

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import OK, active_set, reduced_into, spectra
+from .kernels import OK, active_set, reduced_into, spectra, unsupported
 from .steps import from_grid, to_grid
 
 __all__ = [
@@ -150,10 +150,9 @@ def solve_designs(c, q, which, constants, unilateral, syn, dec, m, wave, rtol, l
     Returns per design (status, iterations, history (limit + 1,), harmonics, grid, springs, numbers, reduced set, the
     loads' size, supported) as :func:`finish` and the active set give them; a design whose active set ends with another
     status than OK has only its status, history and set (its caller's fallbacks take it from there,
-    :func:`ringtire.engine.foundation.solve_foundation`). ``supported`` is True where the support check of the reduced
-    set (:func:`ringtire.engine.foundation.check_support`) has nothing to refuse: K_θ > 0, a retained fraction of at
-    least ``support_tol``, or a translation stiffness of the active springs above twice the check's bound (the check's
-    own sums round differently, by ~1e-13 of them: the caller checks the others).
+    :func:`ringtire.engine.foundation.solve_foundation`). ``supported`` is the verdict of the support check on the
+    reduced set (:func:`~ringtire.engine.kernels.unsupported`, the rule :func:`ringtire.engine.foundation.check_support`
+    applies): the caller raises its error where it is False.
     """
     designs, per = c.shape[0], c.shape[1]
     status = np.zeros(designs, dtype=np.int64)
@@ -183,7 +182,7 @@ def solve_designs(c, q, which, constants, unilateral, syn, dec, m, wave, rtol, l
                 side, rtol, limit, contraction, gain, contraction > direct_above, symmetric,
                 budget if symmetric else np.inf, history[d],
             )  # fmt: skip
-            supported[d] = _supported(chi, k[K_R], k[K_THETA], k[RETAINED], s, cos, support_tol)
+            supported[d] = not unsupported(chi, k[K_R], k[K_THETA], k[RETAINED], s, cos, support_tol)
         reduced[d] = chi
         if status[d] != OK:
             continue
@@ -201,23 +200,6 @@ def _unknowns(transfer, per):
         if transfer[n] != 0:
             k += 1 if n == 0 else 2
     return k
-
-
-@njit(cache=True, inline="always")
-def _supported(reduced, k_r, k_theta, retained, s, c, support_tol):
-    """Whether the active springs of the reduced set clearly hold a rigid translation (:func:`solve_designs`): the
-    smaller eigenvalue of K_r Δθ Σ weight [[s², −sc], [−sc, c²]] (weight 1 where active, ``retained`` where reduced)
-    above twice ``support_tol`` K_r π, or nothing to check (K_θ > 0, retained >= support_tol)."""
-    if k_theta > 0 or retained >= support_tol:
-        return True
-    a = b = d = 0.0
-    for j in range(reduced.size):
-        weight = retained if reduced[j] else 1.0
-        a += s[j] * s[j] * weight
-        b += s[j] * c[j] * weight
-        d += c[j] * c[j] * weight
-    lowest = k_r * (2 * np.pi / reduced.size) * (0.5 * (a + d) - np.hypot(0.5 * (a - d), b))
-    return lowest > 2 * support_tol * k_r * np.pi
 
 
 @njit(cache=True, inline="always")
