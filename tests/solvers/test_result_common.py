@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from ringtire.model.harmonics import grid
-from ringtire.solvers.result_common import collapsed_arcs, collapsed_arcs_per_row
+from ringtire.solvers.result_common import collapsed_arcs, collapsed_arcs_per_row, collapsed_arcs_stack
 
 
 @settings(max_examples=200, deadline=None)
@@ -32,3 +32,23 @@ def test_arcs_over_the_top_and_everywhere():
     assert rows[1] == [[-np.pi, np.pi]] and rows[2] == []
     (arc,) = rows[0]
     assert arc[1] > arc[0] and np.isclose(arc[1] - arc[0], 2 * (2 * np.pi / 8))
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.integers(3, 40).flatmap(
+        lambda m: arrays(
+            np.float64, st.tuples(st.integers(1, 6), st.just(m)), elements=st.sampled_from([-1.5, -0.5, 0.0, 0.25, 2.0])
+        )
+    )
+)
+def test_the_stacked_arcs_of_every_row_are_its_own(d):
+    """Rows of several designs at once (ends padded per row): each row's arcs are those of the row alone, to the
+    bit, with edges interpolated in d (zeros and flat steps included)."""
+    theta = grid(d.shape[1])
+    masks = d < 0
+    rows, starts, ends = collapsed_arcs_stack(masks, d, theta)
+    assert np.all(np.diff(rows) >= 0)
+    for r in range(d.shape[0]):
+        alone = collapsed_arcs(masks[r], d[r], theta)
+        assert [[a, b] for a, b in zip(starts[rows == r].tolist(), ends[rows == r].tolist(), strict=True)] == alone

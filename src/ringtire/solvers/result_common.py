@@ -24,6 +24,7 @@ __all__ = [
     "SUMMARY",
     "edge_lever",
     "collapsed_arcs",
+    "collapsed_arcs_stack",
     "collapsed_arcs_per_row",
     "as_tuple",
 ]
@@ -52,29 +53,52 @@ def collapsed_arcs(mask: NDArray[np.bool_], d: NDArray[np.float64], theta: NDArr
     ``d`` is the foundation deformation w + u0 on the uniform periodic grid ``theta``; each edge is placed
     by linear interpolation between the last point inside and the first point outside (Sec. 2.4.2). Arcs
     run counter-clockwise from start (in [−π, π)) to end = start + length, so an arc over the top
-    (θ = ±π) has end > π. A foundation collapsed everywhere gives [[−π, π]].
+    (θ = ±π) has end > π. A foundation collapsed everywhere gives [[−π, π]]. The one row of
+    :func:`collapsed_arcs_stack`.
     """
-    m = mask.size
-    after = np.empty_like(mask)  # mask[j + 1], periodic
-    after[:-1], after[-1] = mask[1:], mask[0]
-    starts = np.flatnonzero(after > mask)  # j outside, j+1 inside
-    if starts.size == 0:
-        return [[-np.pi, np.pi]] if mask[0] else []
-    ends = np.flatnonzero(mask > after)  # j inside, j+1 outside
-    # Both kinds of edge at once: linear interpolation of d between j and j + 1 (the midpoint where d is flat).
-    j = np.concatenate([starts, ends])
-    d0, d1 = d[j], d[(j + 1) % m]
+    _, starts, ends = collapsed_arcs_stack(mask[None], d[None], theta)
+    return [[a, b] for a, b in zip(starts.tolist(), ends.tolist(), strict=True)]
+
+
+def collapsed_arcs_stack(
+    masks: NDArray[np.bool_], d: NDArray[np.float64], theta: NDArray[np.float64]
+) -> tuple[NDArray[np.intp], NDArray[np.float64], NDArray[np.float64]]:
+    """The arcs of :func:`collapsed_arcs` of every row of ``masks`` and ``d`` (rows, M) at once (a design study's
+    states): (row, start, end) of each arc, sorted by row, then start, then end.
+
+    The transitions of all rows are found at once; both kinds of edge are placed by linear interpolation of d
+    between j and j + 1 (the midpoint where d is flat); each start is paired with the first end counter-clockwise
+    from it in its row (the least (end − start) mod 2π; ends padded per row).
+    """
+    masks = np.asarray(masks, dtype=bool)
+    rows, m = masks.shape
+    after = np.roll(masks, -1, axis=1)  # mask[j + 1], periodic
+    row_s, col_s = np.nonzero(after > masks)  # j outside, j+1 inside
+    row_e, col_e = np.nonzero(masks > after)  # j inside, j+1 outside
+    full = np.flatnonzero(masks.all(axis=1))
+    row = np.concatenate([row_s, row_e])
+    j = np.concatenate([col_s, col_e])
+    d0, d1 = d[row, j], d[row, (j + 1) % m]
     flat = d0 == d1
     frac = np.where(flat, 0.5, d0 / np.where(flat, 1.0, d0 - d1))
     edge = theta[j] + np.minimum(np.maximum(frac, 0.0), 1.0) * (2 * np.pi / m)
-    a = (edge[: starts.size] + np.pi) % (2 * np.pi) - np.pi
-    b = edge[starts.size :]
-    out = []
-    for s in a.tolist():
-        # The end of this arc is the first end crossing counter-clockwise from its start.
-        e = b[np.argmin((b - s) % (2 * np.pi))]
-        out.append([s, s + float((e - s) % (2 * np.pi))])
-    return sorted(out)
+    a = (edge[: row_s.size] + np.pi) % (2 * np.pi) - np.pi
+    b = edge[row_s.size :]
+    # Ends padded per row, in column order (past a row's last: no end): the first least distance wins, as argmin.
+    count = np.bincount(row_e, minlength=rows)
+    first = np.cumsum(count) - count
+    padded = np.zeros((rows, int(count.max()) if rows else 0))
+    padded[row_e, np.arange(row_e.size) - first[row_e]] = b
+    ahead = padded[row_s]
+    there = np.arange(padded.shape[1]) < count[row_s][:, None]
+    distance = np.where(there, (ahead - a[:, None]) % (2 * np.pi), np.inf)
+    e = ahead[np.arange(row_s.size), np.argmin(distance, axis=1)] if row_s.size else b
+    end = a + (e - a) % (2 * np.pi)
+    row_all = np.concatenate([row_s, full])
+    start_all = np.concatenate([a, np.full(full.size, -np.pi)])
+    end_all = np.concatenate([end, np.full(full.size, np.pi)])
+    order = np.lexsort((end_all, start_all, row_all))
+    return row_all[order], start_all[order], end_all[order]
 
 
 def collapsed_arcs_per_row(masks: NDArray[np.bool_], theta: NDArray[np.float64]) -> list[list[list[float]]]:

@@ -38,7 +38,7 @@ from .static import (
     static_state,
 )
 
-__all__ = ["solve_static_many", "COMPILED_CHUNK"]
+__all__ = ["solve_static_many", "static_states_many", "COMPILED_CHUNK"]
 
 #: Designs per compiled pass: its arrays hold ~4 M + 16 N doubles a design (the grid of M points, 5 fields and 2
 #: forces), ~1 MB for 32 designs at N = 50, M = 432.
@@ -64,6 +64,44 @@ def solve_static_many(
     call's time shared among its designs.
     """
     t_start = time.perf_counter()
+    out, forces, load_sets, opts = _solved(tires, loads, harmonics, method, grid_points, rtol, max_iter)
+    share = (time.perf_counter() - t_start) / max(len(out), 1)
+    for i, got in enumerate(out):
+        if isinstance(got, StaticState):
+            method_i = opts.method if tires[i].foundation.unilateral else "linear"
+            out[i] = static_result(tires[i], load_sets[i], got, forces[i], method_i, seconds=share)
+    return out
+
+
+@single_threaded
+def static_states_many(
+    tires: Sequence[Tire],
+    loads: Sequence[Any],
+    *,
+    harmonics: int = StaticOptions.harmonics,
+    method: str = StaticOptions.method,
+    grid_points: int | None = None,
+    rtol: float = StaticOptions.rtol,
+    max_iter: int | None = None,
+) -> list[StaticState | StaticResult | RingtireError]:
+    """:func:`solve_static_many` without the result objects of the designs solved together (a design study reads
+    a few numbers of each): element i is the checked :class:`~ringtire.solvers.static.StaticState` of a design
+    solved in the stack (the state its result holds), the :class:`StaticResult` of one solved alone (refused by a
+    step of the stack, :func:`solve_static`), or the library error it raises."""
+    return _solved(tires, loads, harmonics, method, grid_points, rtol, max_iter)[0]
+
+
+def _solved(
+    tires: Sequence[Tire],
+    loads: Sequence[Any],
+    harmonics: int,
+    method: str,
+    grid_points: int | None,
+    rtol: float,
+    max_iter: int | None,
+) -> tuple[list[Any], dict[int, NDArray[np.complex128]], list[tuple[Any, ...]], StaticOptions]:
+    """Per design its checked state, its result alone or its error (:func:`static_states_many`), with the designs'
+    generalised forces, load sets and the checked options."""
     opts = checked(
         StaticOptions, harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter
     )
@@ -74,10 +112,8 @@ def solve_static_many(
     out: list[Any] = [None] * len(tires)
     forces = _load_harmonics(tires, load_sets, opts.harmonics, out, options)
     solved = _solve(tires, forces, opts, out, load_sets, options)
-    if solved:
-        share = (time.perf_counter() - t_start) / len(tires)
-        _check(tires, load_sets, forces, solved, opts, out, options, share)
-    return out
+    _check(tires, load_sets, forces, solved, opts, out, options)
+    return out, forces, load_sets, opts
 
 
 def _solve_one(tire: Any, loads: tuple[Any, ...], options: dict[str, Any]) -> StaticResult | RingtireError:
@@ -172,14 +208,10 @@ def _check(
     opts: StaticOptions,
     out: list[Any],
     options: dict[str, Any],
-    share: float,
 ) -> None:
     """The solved designs' checks (:func:`~ringtire.solvers.static.design_error` of each from its solver's check
-    numbers); each its result or error."""
+    numbers); each its state, or its result or error alone."""
     for i, state in solved.items():
         method = opts.method if tires[i].foundation.unilateral else "linear"
         error = design_error(tires[i], forces[i], state.numbers, state.history, method, False, opts.rtol)
-        if error is not None:
-            out[i] = _solve_one(tires[i], load_sets[i], options)
-            continue
-        out[i] = static_result(tires[i], load_sets[i], state, forces[i], method, seconds=share)
+        out[i] = state if error is None else _solve_one(tires[i], load_sets[i], options)

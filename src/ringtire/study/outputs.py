@@ -221,14 +221,16 @@ def load_outputs(case: Any, load: float, contact: bool, load_scale: float) -> di
         }
     from ..solvers.static import solve_static
 
-    return _static_values(solve_static(case.tire, scaled_loads(case.loads, load_scale), **case.solver.kwargs()), load)
+    res = solve_static(case.tire, scaled_loads(case.loads, load_scale), **case.solver.kwargs())
+    return _static_values(load, -float(res.displacement([0.0])[0][0]), _arc(res.collapsed_arcs))
 
 
 def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) -> list[dict[str, float] | Exception]:
     """:func:`load_outputs` of static designs (no tread) that share their solver options, solved together by
-    :func:`~ringtire.solvers.static_many.solve_static_many` (the per-harmonic inverses stacked across the designs):
-    per design its outputs, or the library error that its loads or its solve raise."""
-    from ..solvers.static_many import solve_static_many
+    :func:`~ringtire.solvers.static_many.static_states_many` (the per-harmonic inverses stacked across the designs):
+    per design its outputs, or the library error that its loads or its solve raise. The hub deflections and the
+    collapsed arcs of all the solved designs are evaluated at once from their states."""
+    from ..solvers.static_many import static_states_many
 
     out: list[Any] = [None] * len(cases)
     members, loads, scaled = [], [], {}
@@ -243,24 +245,54 @@ def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) ->
             out[i] = err
     if not members:
         return out
-    solved = solve_static_many([cases[i].tire for i in members], loads, **cases[members[0]].solver.kwargs())
+    tires = [cases[i].tire for i in members]
+    solved = static_states_many(tires, loads, **cases[members[0]].solver.kwargs())
     good = [k for k, res in enumerate(solved) if not isinstance(res, Exception)]
-    if good:  # −u_r at θ = 0 of every solved design, one evaluation of the stacked harmonics
-        bottom = -harmonics.evaluate(np.stack([solved[k].coeffs[:, UR] for k in good], axis=1), [0.0])[0]
-        delta = dict(zip(good, bottom.tolist(), strict=True))
-    for k, (i, res) in enumerate(zip(members, solved, strict=True)):
-        out[i] = res if isinstance(res, Exception) else _static_values(res, load, delta[k])
+    for k, res in enumerate(solved):
+        if isinstance(res, Exception):
+            out[members[k]] = res
+    if not good:
+        return out
+    # −u_r at θ = 0 of every solved design, one evaluation of the stacked harmonics
+    bottom = -harmonics.evaluate(np.stack([solved[k].coeffs[:, UR] for k in good], axis=1), [0.0])[0]
+    arcs = _arc_lengths([tires[k] for k in good], [solved[k] for k in good])
+    for k, delta, arc in zip(good, bottom.tolist(), arcs.tolist(), strict=True):
+        out[members[k]] = _static_values(load, delta, arc)
     return out
 
 
-def _static_values(res: Any, load: float, delta: float | None = None) -> dict[str, float]:
-    """The static design's load outputs; ``delta`` its hub deflection −u_r(0) where already evaluated."""
-    delta = -float(res.displacement([0.0])[0][0]) if delta is None else delta
+def _arc_lengths(tires: Sequence[Tire], solved: Sequence[Any]) -> np.ndarray:
+    """The total collapsed arc [rad] of each solved design (a state of the stack or a result alone): the arcs of
+    :attr:`StaticResult.collapsed_arcs <ringtire.solvers.static_result.StaticResult.collapsed_arcs>` of all the
+    unilateral designs at once (:func:`~ringtire.solvers.result_common.collapsed_arcs_stack`), summed as
+    :func:`_arc` sums them; 0 for a linear foundation."""
+    from ..solvers.result_common import collapsed_arcs_stack
+
+    total = np.zeros(len(tires))
+    at = [k for k, tire in enumerate(tires) if tire.foundation.unilateral]
+    if not at:
+        return total
+    masks, d = [], []
+    for k in at:
+        res, u0 = solved[k], tires[k].foundation.pre_deformation
+        if hasattr(res, "grid"):  # a state: its grid's u_r, the result's u_r to the bit
+            masks.append(res.reduced)
+            d.append(res.grid[:, UR] + u0)
+        else:
+            masks.append(res.collapsed)
+            d.append(res.u_r + u0)
+    rows, starts, ends = collapsed_arcs_stack(np.stack(masks), np.stack(d), harmonics.grid(len(masks[0])))
+    total[at] = np.bincount(rows, weights=ends - starts, minlength=len(at))  # in each row's order, as _arc's sum
+    return total
+
+
+def _static_values(load: float, delta: float, arc: float) -> dict[str, float]:
+    """The static design's load outputs from its hub deflection −u_r(0) and its total collapsed arc."""
     return {
         "vertical_stiffness": load / delta,
         "contact_length": math.nan,
         "peak_pressure": math.nan,
-        "collapsed_arc": _arc(res.collapsed_arcs),
+        "collapsed_arc": arc,
         "hub_deflection": delta,
     }
 
