@@ -77,6 +77,13 @@ def row_axes(axes: Any, columns: int, figsize: tuple[float, float]) -> NDArray[n
     return np.atleast_1d(np.asarray(axes)).ravel()
 
 
+def gridded_figure(figsize: tuple[float, float], rows: int, columns: int, **grid_kw: Any) -> tuple[Any, Any]:
+    """A new Figure of ``figsize`` and a ``rows`` × ``columns`` GridSpec on it (``grid_kw`` go to
+    ``add_gridspec``): the start of every ``*_figure`` that composes several plots."""
+    fig = require_matplotlib().figure(figsize=figsize)
+    return fig, fig.add_gridspec(rows, columns, **grid_kw)
+
+
 def finish(ax: Any, title: str | None, *, legend: bool = True, **legend_kw: Any) -> Any:
     """Grid, ``title`` unless None or the Axes has one, and with ``legend`` a legend of the keyword
     arguments ``legend_kw`` (font size 8 by default); returns ``ax``."""
@@ -86,6 +93,12 @@ def finish(ax: Any, title: str | None, *, legend: bool = True, **legend_kw: Any)
     if legend:
         ax.legend(**{"fontsize": 8, **legend_kw})
     return ax
+
+
+def finish_below(ax: Any, title: str, *, ncol: int, drop: float = 0.1) -> Any:
+    """:func:`finish` with the legend in ``ncol`` columns, unframed, centred ``drop`` (in Axes heights) below
+    the Axes: the ring pictures, whose square view leaves no room for it inside."""
+    return finish(ax, title, loc="upper center", bbox_to_anchor=(0.5, -drop), ncol=ncol, frameon=False)
 
 
 def axle_force_panels(axes: Any, x: FloatArray, forces: FloatArray, **style: Any) -> None:

@@ -18,6 +18,8 @@ from .common import (
     draw_arcs,
     draw_undeformed,
     finish,
+    finish_below,
+    gridded_figure,
     obstacle_axis,
     on_ring,
     require_matplotlib,
@@ -218,7 +220,7 @@ def plot_contact_deformed(
         ax.set_ylim(z_road - 0.3 * half, z_road + 0.7 * half)
     amp = "true scale" if scale == 1.0 else f"radial distances from the tread circle ×{scale:g}"
     title = f"Laminated ring on the road, δ = {delta * 1e3:g} mm ({amp})"
-    return finish(ax, title, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, frameon=False)
+    return finish_below(ax, title, ncol=3, drop=0.14)
 
 
 def _draw_road(ax: Any, result: Any, half: float, n_points: int, scale: float, *, depth: float) -> float:
@@ -376,9 +378,7 @@ def contact_figure(result: Any) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    plt = require_matplotlib()
-    fig = plt.figure(figsize=(14, 9))
-    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.4))
+    fig, grid = gridded_figure((14, 9), 2, 2, width_ratios=(1, 1.4))
     plot_contact_deformed(result, ax=fig.add_subplot(grid[0, 0]))
     plot_contact_deformed(result, ax=fig.add_subplot(grid[0, 1]), window=contact_window(result))
     plot_pressure(result, ax=fig.add_subplot(grid[1, 0]))

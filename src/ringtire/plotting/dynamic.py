@@ -16,6 +16,8 @@ from .common import (
     draw_arcs,
     draw_undeformed,
     finish,
+    finish_below,
+    gridded_figure,
     mark_road_side,
     on_ring,
     require_matplotlib,
@@ -266,7 +268,7 @@ def plot_snapshots(
     mark_road_side(ax, R)
     ring_view(ax, R)
     title = f"Deformed centroid line at several instants, displacements ×{scale:.3g}"
-    return finish(ax, title, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3, frameon=False)
+    return finish_below(ax, title, ncol=3)
 
 
 def dynamic_figure(result: DynamicResult) -> Any:
@@ -277,10 +279,8 @@ def dynamic_figure(result: DynamicResult) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    plt = require_matplotlib()
     snaps = result.snapshot_times.size > 0
-    fig = plt.figure(figsize=(14 if snaps else 9, 9))
-    grid = fig.add_gridspec(3, 2 if snaps else 1, width_ratios=(1.3, 1) if snaps else None)
+    fig, grid = gridded_figure((14 if snaps else 9, 9), 3, 2 if snaps else 1, width_ratios=(1.3, 1) if snaps else None)
     left = [fig.add_subplot(grid[0, 0])]
     left += [fig.add_subplot(grid[i, 0], sharex=left[0]) for i in (1, 2)]
     plot_time_history(result, axes=np.array(left[:2]))

@@ -16,8 +16,8 @@ from .common import (
     axes_or_new,
     draw_undeformed,
     finish,
+    gridded_figure,
     on_ring,
-    require_matplotlib,
     ring_view,
     row_axes,
 )
@@ -223,10 +223,8 @@ def modes_figure(modes: Any, n_list: Sequence[int] | None = None) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    plt = require_matplotlib()
     n_list = list(range(min(modes.n.size, 6))) if n_list is None else list(n_list)
-    fig = plt.figure(figsize=(max(10, 2.3 * len(n_list)), 8))
-    grid = fig.add_gridspec(2, len(n_list), height_ratios=(1.6, 1))
+    fig, grid = gridded_figure((max(10, 2.3 * len(n_list)), 8), 2, len(n_list), height_ratios=(1.6, 1))
     plot_frequency_table(modes, ax=fig.add_subplot(grid[0, :]))
     plot_modes(modes, n_list, axes=np.array([fig.add_subplot(grid[1, i]) for i in range(len(n_list))]))
     fig.tight_layout()

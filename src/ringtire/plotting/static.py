@@ -19,9 +19,10 @@ from .common import (
     draw_arcs,
     draw_undeformed,
     finish,
+    finish_below,
+    gridded_figure,
     mark_road_side,
     on_ring,
-    require_matplotlib,
     ring_view,
     zero_line,
 )
@@ -89,7 +90,7 @@ def plot_deformed(
         _mark_collapsed(ax, result, scale, label)
     ring_view(ax, R)
     title = f"Deformed centroid line, displacements ×{scale:.3g}"
-    return finish(ax, title, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
+    return finish_below(ax, title, ncol=2)
 
 
 def _mark_collapsed(ax: Any, result: StaticResult, scale: float, label: str | None) -> None:
@@ -270,9 +271,7 @@ def static_figure(result: StaticResult, *, scale: float | None = None) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    plt = require_matplotlib()
-    fig = plt.figure(figsize=(12, 6))
-    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.25))
+    fig, grid = gridded_figure((12, 6), 2, 2, width_ratios=(1, 1.25))
     plot_deformed(result, ax=fig.add_subplot(grid[:, 0]), scale=scale)
     plot_displacements(result, ax=fig.add_subplot(grid[0, 1]))
     plot_load_density(result, ax=fig.add_subplot(grid[1, 1]))
