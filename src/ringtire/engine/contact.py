@@ -194,38 +194,22 @@ def _hessian_solve(
     rate: NDArray[np.float64] | None = None,
 ) -> tuple[NDArray[np.float64], ...]:
     """f and P on the sets of :func:`_hessian_sets` from its factor ``c`` (``rhs_i`` = w_lin − g0 on I), and with
-    ``rate`` those of the gap ``rate`` alone (:func:`solve_sets`). The products with F take its rows from the first
-    to the last point of the sets (a view: a gather of the sets' rows cost more, in fresh pages, than the points
-    between them)."""
-    from scipy.linalg.blas import dtrsv
+    ``rate`` those of the gap ``rate`` alone (:func:`solve_sets`): compiled (:func:`ringtire.engine.setsolve.
+    fourier_sets_solve`), one call for the two dozen array operations and BLAS calls of its steps."""
+    from .setsolve import fourier_sets_solve  # compiled; importing numba is kept out of `import ringtire`
 
     op = pb.op
-    root, basis = op.spectral_root(), op.fourier_columns()
-    ends = [(x[0], x[-1]) for x in (cidx, act) if x.size]
-    lo, hi = min(e[0] for e in ends), max(e[1] for e in ends) + 1
-    rows = basis[lo:hi]
-    v = np.zeros(hi - lo)  # L Fᵀ (D w_lin + b) = L Fᵀ (f − P) of the laws at w = w_lin
-    if cidx.size:
-        law_c = pb.beta[cidx] if np.ndim(pb.beta) else pb.beta
-        w_lin_c = pb.w_lin[cidx]
-        v[cidx - lo] = law_c + op.alpha * w_lin_c
-    v[act - lo] -= pb.k_t * rhs_i  # −K_t (w_lin − g0) on I
-    out = []
-    for col in range(1 if rate is None else 2):
-        if col:
-            v = np.zeros(hi - lo)
-            v[act - lo] = pb.k_t * rate  # the gap's rate alone: −K_t (0 − rate)
-        # A z = L Fᵀ v by the two triangular solves; per right-hand side, products of vectors (with two, the
-        # matrix products and dpotrs took longer than twice these).
-        z = dtrsv(c, dtrsv(c, (v @ rows) * root, lower=1), lower=1, trans=1)
-        w = rows @ (z * root)  # w − w_lin on the sets' rows
-        f = np.zeros(pb.m)
-        p = np.zeros(pb.m)
-        if cidx.size:
-            f[cidx] = op.alpha * (w_lin_c + w[cidx - lo]) + law_c if col == 0 else op.alpha * w[cidx - lo]
-        p[act] = pb.k_t * ((rhs_i if col == 0 else -rate) + w[act - lo])  # K_t (w − g0) on I
-        out += [f, p]
-    return tuple(out)
+    law_c = pb.beta[cidx] if np.ndim(pb.beta) else np.full(cidx.size, float(pb.beta))
+    f, p, df, dp = fourier_sets_solve(
+        c, op.spectral_root(), op.fourier_columns(), cidx, act, float(op.alpha), float(pb.k_t),
+        np.ascontiguousarray(law_c, dtype=float), np.ascontiguousarray(pb.w_lin, dtype=float),
+        np.ascontiguousarray(rhs_i, dtype=float), _NO_RATE if rate is None else np.ascontiguousarray(rate, dtype=float),
+    )  # fmt: skip
+    return (f, p) if rate is None else (f, p, df, dp)
+
+
+#: The rate of :func:`_hessian_solve` when none is asked for (the compiled solve's empty array).
+_NO_RATE = np.zeros(0)
 
 
 def _fourier_sets(op: GridOperator, fac: tuple[str, Any], act: NDArray[np.intp], k_t: float) -> tuple[Any, ...]:

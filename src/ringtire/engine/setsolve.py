@@ -1,0 +1,111 @@
+"""The compiled solve of a symmetric operator's contact sets in its Fourier coordinates (:mod:`ringtire.engine.contact`).
+
+A numba function, imported where it is called (numba is kept out of ``import ringtire``); with
+``NUMBA_DISABLE_JIT=1`` the same source runs interpreted. It changes no input array.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["fourier_sets_solve"]
+
+
+@njit(cache=True)
+def fourier_sets_solve(c, root, basis, cidx, act, alpha, k_t, law_c, w_lin, rhs_i, rate):
+    """(f, P, ∂f/∂δ, ∂P/∂δ) on the grid of the sets' equations (I − L Fᵀ D F L) z = L Fᵀ v from the Cholesky factor
+    ``c`` (lower, Fortran order, of :meth:`~ringtire.engine.operator.GridOperator.set_factor`), L = ``root``,
+    F = ``basis`` (m, k): v = β + α w_lin on the collapsed points ``cidx`` (``law_c`` = β there) and −K_t (w_lin −
+    g0) on the contact points ``act`` (``rhs_i`` = w_lin − g0 there), added on a point of both; then w − w_lin =
+    F L z on the sets' points and the laws f = α w + β on C, P = K_t (w − g0) on I. With a ``rate`` (∂g0/∂δ on
+    ``act``; size 0 without) also the solution for v = K_t ``rate`` on I alone (w_lin = 0, β = 0), else two empty
+    arrays. Each product with F visits the rows of the sets' points only, both right-hand sides in one pass."""
+    m, k = basis.shape
+    nr = 2 if rate.size else 1
+    v = np.zeros((nr, m))
+    mark = np.zeros(m, dtype=np.bool_)
+    for a in range(cidx.size):
+        j = cidx[a]
+        v[0, j] = law_c[a] + alpha * w_lin[j]
+        mark[j] = True
+    for a in range(act.size):
+        j = act[a]
+        v[0, j] -= k_t * rhs_i[a]
+        if nr == 2:
+            v[1, j] = k_t * rate[a]
+        mark[j] = True
+    runs = _runs(mark)
+    y = np.zeros((nr, k))
+    for r in range(nr):
+        for run in range(runs.shape[0]):  # Fᵀ v on the runs of the sets' rows (v is 0 elsewhere)
+            s, e = runs[run, 0], runs[run, 1]
+            y[r] += np.dot(v[r, s:e], basis[s:e])
+        for q in range(k):
+            y[r, q] *= root[q]
+        _cholesky_solve(c.T, y[r])
+        for q in range(k):
+            y[r, q] *= root[q]
+    w = np.zeros((nr, m))  # w − w_lin on the sets' rows
+    for r in range(nr):
+        for run in range(runs.shape[0]):
+            s, e = runs[run, 0], runs[run, 1]
+            w[r, s:e] = np.dot(basis[s:e], y[r])
+    f = np.zeros(m)
+    p = np.zeros(m)
+    df = np.zeros(m if nr == 2 else 0)
+    dp = np.zeros(m if nr == 2 else 0)
+    for a in range(cidx.size):
+        j = cidx[a]
+        f[j] = alpha * (w_lin[j] + w[0, j]) + law_c[a]
+        if nr == 2:
+            df[j] = alpha * w[1, j]
+    for a in range(act.size):
+        j = act[a]
+        p[j] = k_t * (rhs_i[a] + w[0, j])
+        if nr == 2:
+            dp[j] = k_t * (w[1, j] - rate[a])
+    return f, p, df, dp
+
+
+@njit(cache=True, inline="always")
+def _runs(mark):
+    """The runs of True in ``mark``: (start, end) per row."""
+    m = mark.size
+    count = 0
+    for j in range(m):
+        count += mark[j] and (j == 0 or not mark[j - 1])
+    runs = np.empty((count, 2), dtype=np.int64)
+    r = 0
+    for j in range(m):
+        if mark[j] and (j == 0 or not mark[j - 1]):
+            runs[r, 0] = j
+        if mark[j] and (j == m - 1 or not mark[j + 1]):
+            runs[r, 1] = j + 1
+            r += 1
+    return runs
+
+
+@njit(cache=True, inline="always")
+def _cholesky_solve(u, x):
+    """x ← (uᵀ u)⁻¹ x in place, ``u`` upper triangular in C order (the transpose of a lower Fortran-order factor):
+    uᵀ y = x by columns of uᵀ (rows of u), then u z = y by rows of u, both contiguous."""
+    k = x.size
+    for q in range(k):
+        x[q] /= u[q, q]
+        t = x[q]
+        for i in range(q + 1, k):
+            x[i] -= t * u[q, i]
+    for q in range(k - 1, -1, -1):  # (four partial sums: one running sum waits on each addition)
+        s0 = s1 = s2 = s3 = 0.0
+        i = q + 1
+        while i + 4 <= k:
+            s0 += u[q, i] * x[i]
+            s1 += u[q, i + 1] * x[i + 1]
+            s2 += u[q, i + 2] * x[i + 2]
+            s3 += u[q, i + 3] * x[i + 3]
+            i += 4
+        while i < k:
+            s0 += u[q, i] * x[i]
+            i += 1
+        x[q] = (x[q] - ((s0 + s1) + (s2 + s3))) / u[q, q]
