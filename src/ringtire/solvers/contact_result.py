@@ -21,6 +21,12 @@ from .static_result import StaticResult
 __all__ = ["ContactResult"]
 
 
+def _per_ray(unit: str, description: str, **meta: Any) -> dict[str, Any]:
+    """The :func:`~ringtire.schema.output` metadata of a float array with one value per radial ray, i.e. per
+    point of the quadrature grid θ (shape ``("M",)``)."""
+    return output(unit, description, store="array", dtype="float", shape=("M",), **meta)
+
+
 @dataclass(frozen=True, eq=False)
 class ContactResult:
     """Contact of the laminated ring with a road at one axle deflection, Ch. 4.
@@ -56,16 +62,15 @@ class ContactResult:
                         "tread radius", kind="real")
     )  # fmt: skip
     pressure_force: NDArray[np.float64] = field(
-        metadata=output("N/rad", "contact force per radian P on theta (radial, compressive positive)", store="array",
-                        dtype="float", shape=("M",))
-    )  # fmt: skip
+        metadata=_per_ray("N/rad", "contact force per radian P on theta (radial, compressive positive)")
+    )
     gap: NDArray[np.float64] = field(
-        metadata=output("m", "gap between the tread surface and the road along each ray; null outside the contact "
-                        "window", store="array", dtype="float", shape=("M",), finite=False)
+        metadata=_per_ray("m", "gap between the tread surface and the road along each ray; null outside the contact "
+                          "window", finite=False)
     )  # fmt: skip
     road_distance: NDArray[np.float64] = field(
-        metadata=output("m", "distance hub-road along each radial ray (inf where the ray misses it)", store="array",
-                        dtype="float", shape=("M",), finite=False, document=False)
+        metadata=_per_ray("m", "distance hub-road along each radial ray (inf where the ray misses it)", finite=False,
+                          document=False)
     )  # fmt: skip
     method: str = field(metadata=output("", "contact method: lcp or feedback", kind="text"))
     iterations: int = field(metadata=output("-", "set updates (lcp) or pressure updates (feedback)", kind="count"))

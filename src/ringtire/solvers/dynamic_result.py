@@ -20,6 +20,14 @@ from .result_common import SUMMARY, UVB, XZ, collapsed_arcs, collapsed_arcs_per_
 __all__ = ["DynamicResult"]
 
 
+def _per_step(
+    unit: Any, description: str, *trailing: str | int, dtype: str = "float", store: str = "array", **meta: Any
+) -> dict[str, Any]:
+    """The :func:`~ringtire.schema.output` metadata of a record of the run, one row per time step: an array
+    (``store``, default ``"array"``) of ``dtype`` and shape ``("steps+1", *trailing)``."""
+    return output(unit, description, store=store, dtype=dtype, shape=("steps+1", *trailing), **meta)
+
+
 @dataclass(frozen=True, eq=False)
 class DynamicResult:
     """Time response of the ring, Ch. 3.
@@ -52,9 +60,7 @@ class DynamicResult:
 
     tire: Tire = field(metadata=output("", "the model that was solved", store="tire"))
     forcings: tuple[Any, ...] = field(metadata=output("", "the excitation terms q(t) F(theta)", store="forcings"))
-    t: NDArray[np.float64] = field(
-        metadata=output("s", "time of each step, t[i] = i dt", store="array", dtype="float", shape=("steps+1",))
-    )
+    t: NDArray[np.float64] = field(metadata=_per_step("s", "time of each step, t[i] = i dt"))
     dt: float = field(metadata=output("s", "time step", kind="positive"))
     theta: NDArray[np.float64] = field(
         metadata=output("rad", "quadrature grid of the foundation state", store="array", dtype="float", shape=("M",),
@@ -65,33 +71,29 @@ class DynamicResult:
                         dtype="float", shape=("n_out",))
     )  # fmt: skip
     displacements: NDArray[np.float64] = field(
-        metadata=output({"u_r": "m", "u_theta": "m", "beta": "rad"}, "centroid u_r, u_theta, beta per step and "
-                        "output angle: displacements[name][step][k] at output_angles[k]", store="array",
-                        dtype="float", shape=("steps+1", "n_out", 3), form=UVB)
+        metadata=_per_step({"u_r": "m", "u_theta": "m", "beta": "rad"}, "centroid u_r, u_theta, beta per step and "
+                          "output angle: displacements[name][step][k] at output_angles[k]", "n_out", 3, form=UVB)
     )  # fmt: skip
     hub_force_stiffness: NDArray[np.float64] = field(
-        metadata=output("N", "part of hub_force from the foundation springs K_r, K_theta", store="array",
-                        dtype="float", shape=("steps+1", 2), form=XZ)
-    )  # fmt: skip
+        metadata=_per_step("N", "part of hub_force from the foundation springs K_r, K_theta", 2, form=XZ)
+    )
     hub_force_damping: NDArray[np.float64] = field(
-        metadata=output("N", "part of hub_force from the foundation dampers C_Er, C_Etheta", store="array",
-                        dtype="float", shape=("steps+1", 2), form=XZ)
-    )  # fmt: skip
+        metadata=_per_step("N", "part of hub_force from the foundation dampers C_Er, C_Etheta", 2, form=XZ)
+    )
     collapsed: NDArray[np.bool_] | None = field(
-        metadata=output("", "collapsed set per step (unilateral foundation only)", store="array", dtype="bool",
-                        shape=("steps+1", "M"), optional=True, document=False)
+        metadata=_per_step("", "collapsed set per step (unilateral foundation only)", "M", dtype="bool",
+                          optional=True, document=False)
     )  # fmt: skip
     iterations: NDArray[np.int32] = field(
-        metadata=output("-", "unilateral iterations per step (0 for a linear foundation)", store="array",
-                        dtype="int", shape=("steps+1",))
-    )  # fmt: skip
+        metadata=_per_step("-", "unilateral iterations per step (0 for a linear foundation)", dtype="int")
+    )
     method: str = field(metadata=output("", "unilateral method inside each step", kind="text"))
     harmonics: int = field(metadata=output("-", "cut-off harmonic N", kind="count"))
     energy: dict[str, NDArray[np.float64]] | None = field(
         default=None,
-        metadata=output("J", "linear foundation: kinetic, strain, work (of the loads), dissipated per step; kinetic "
-                        "+ strain - their values at t = 0 + dissipated = work (null for a unilateral foundation)",
-                        store="arrays", dtype="float", shape=("steps+1",), optional=True),
+        metadata=_per_step("J", "linear foundation: kinetic, strain, work (of the loads), dissipated per step; "
+                          "kinetic + strain - their values at t = 0 + dissipated = work (null for a unilateral "
+                          "foundation)", store="arrays", optional=True),
     )  # fmt: skip
     snapshot_times: NDArray[np.float64] = field(
         default_factory=lambda: np.zeros(0),
@@ -111,8 +113,8 @@ class DynamicResult:
     converged: bool = field(default=True, metadata=output("", "whether every step converged", kind="bool"))
     road_force: NDArray[np.float64] | None = field(
         default=None,
-        metadata=output("N", "(F_x, F_z) of the road on the tire per step (rolling over a road only)", store="array",
-                        dtype="float", shape=("steps+1", 2), optional=True, document=False),
+        metadata=_per_step("N", "(F_x, F_z) of the road on the tire per step (rolling over a road only)", 2,
+                          optional=True, document=False),
     )  # fmt: skip
     contact_theta: NDArray[np.float64] | None = field(
         default=None,
@@ -121,8 +123,8 @@ class DynamicResult:
     )  # fmt: skip
     contact_pressure: NDArray[np.float64] | None = field(
         default=None,
-        metadata=output("N/rad", "contact pressure force P per step on contact_theta (rolling over a road only)",
-                        store="array", dtype="float", shape=("steps+1", "n_window"), optional=True, document=False),
+        metadata=_per_step("N/rad", "contact pressure force P per step on contact_theta (rolling over a road only)",
+                          "n_window", optional=True, document=False),
     )  # fmt: skip
 
     #: The derived keys of the result's documents.
