@@ -19,19 +19,16 @@ from collections.abc import Mapping
 from typing import Any
 
 from ..exceptions import ParameterError
+from . import profiles
 from .crg import CRGRoad, MissingDependencyError
 from .geometry import is_plane, ray_distance
 from .iso8608 import ISO8608_CLASSES, ISO8608Road, displacement_psd
-from .profiles import CLEAT_SHAPES, Cleat, Features, Flat, RayHints, Road, Sine
+from .profiles import *  # noqa: F403 (its __all__, exported below as it is)
+from .profiles import Cleat, Flat, Road, Sine  # by name too: ROAD_TYPES and road_from_dict use them
 from .sampled import Profile
 
 __all__ = [
-    "Road",
-    "RayHints",
-    "Features",
-    "Flat",
-    "Cleat",
-    "Sine",
+    *profiles.__all__,
     "Profile",
     "ISO8608Road",
     "CRGRoad",
@@ -39,7 +36,6 @@ __all__ = [
     "is_plane",
     "displacement_psd",
     "ROAD_TYPES",
-    "CLEAT_SHAPES",
     "ISO8608_CLASSES",
     "MissingDependencyError",
     "road_from_dict",

@@ -33,21 +33,9 @@ from numpy.typing import ArrayLike, NDArray
 from ..exceptions import ParameterError
 from ..params import spec, validate
 
-__all__ = [
-    "Road",
-    "RayHints",
-    "Features",
-    "Flat",
-    "Cleat",
-    "Sine",
-    "PiecewiseLinear",
-    "CLEAT_SHAPES",
-    "describe_fields",
-    "validate_fields",
-    "check_integer",
-    "check_shift",
-    "as_floats",
-]
+# What this module adds to the API of ringtire.roads, which exports it as it is. The helpers below (a
+# piecewise-linear road's pieces, the field checks and describe) serve the other road modules.
+__all__ = ["Road", "RayHints", "Features", "Flat", "Cleat", "Sine", "CLEAT_SHAPES"]
 
 FloatArray = NDArray[np.float64]
 
