@@ -44,9 +44,8 @@ COMMANDS_AFTER_WARMUP = """
 import json
 from ringtire import warmup
 from ringtire.demo import solve_demo
-from ringtire.contact.compiled import predicted_sets
 from ringtire.engine import kernels, statics, steps
-from ringtire.engine.setsolve import fourier_sets_solve
+from ringtire.engine.setsolve import fourier_sets_solve, next_sets
 from ringtire.enveloping import cam_maximum
 from ringtire.model.blocks import block_inverse, harmonic_blocks, rest_compliance, shift_modes, unshift_modes
 from ringtire.io.case_reading import read_case
@@ -59,7 +58,7 @@ compiled = [kernels.active_set, kernels.compensation, steps.unilateral_steps, st
             newmark_steps, residual_scalar, cam_maximum, kernels.gram,  # kernels.sweeps: inside the rolling steps
             kernels.spectra, kernels.product, kernels.reduced_of, block_inverse, statics.linear_state,
             statics.finish, statics.spring_stack, statics.hub_forces, statics.state_numbers, harmonic_blocks,
-            shift_modes, unshift_modes, statics.solve_designs, steps.linear_steps, predicted_sets, rest_compliance,
+            shift_modes, unshift_modes, statics.solve_designs, steps.linear_steps, next_sets, rest_compliance,
             kernels.unsupported, fourier_sets_solve]
 before = [len(k.signatures) for k in compiled]
 solve_demo()

@@ -69,7 +69,7 @@ def test_the_compiled_fourier_solve_of_a_symmetric_operator_solves_the_set_equat
     """Sets of more points than the k Fourier columns of a symmetric operator are solved in those columns by the
     compiled solve (:func:`ringtire.engine.setsolve.fourier_sets_solve`): the laws hold on the sets, the gap closes on
     the contact points, and the dense Schur complement on the grid points gives the same forces and rates. The sets
-    wrap around θ = 0 (runs at both ends of the grid) and overlap (points both collapsed and in contact)."""
+    wrap around the grid's ends (runs at both) and overlap (points both collapsed and in contact)."""
     op = static_operator(STATIC_TIRE, 16, 136)
     assert op.symmetric and op.unknowns == 33
     rng = np.random.default_rng(7)

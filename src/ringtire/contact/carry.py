@@ -95,7 +95,7 @@ def _iterate(
 ) -> tuple[float, NDArray[np.bool_], NDArray[np.bool_]] | None:  # fmt: skip
     """The joint iteration of :func:`predict_deflection` from ``bounds`` = (start, touch, limit): (δ, collapsed set,
     contact set) or None."""
-    from .compiled import predicted_sets  # compiled; importing numba is kept out of `import ringtire`
+    from ..engine.setsolve import next_sets  # compiled; importing numba is kept out of `import ringtire`
 
     theta = fourier.grid(m)
     r_t, k_t, unilateral = tire.outer_radius, tire.tread_stiffness, tire.foundation.unilateral
@@ -107,6 +107,7 @@ def _iterate(
     rho = distance(r_t - delta)
     pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
     chi, act = warm.get("chi"), warm.get("act")
+    everywhere = np.ones(m, dtype=bool)  # the contact set's window: the whole grid (where the gap is finite)
     if chi is None or chi.size != m or act is None or act.size != m:
         chi, act = (pb.op.reduced(w_lin) if unilateral else np.zeros(m, bool)), pb.g0 < 0
     for _ in range(PREDICTION_UPDATES):
@@ -122,12 +123,14 @@ def _iterate(
         delta += step
         if not (touch < delta < limit):
             return None
-        rho = np.ascontiguousarray(distance(r_t - delta), dtype=float)
+        rho = distance(r_t - delta)
+        g0 = np.ascontiguousarray(rho - r_t, dtype=float)
         # The sets of f + step ∂f/∂δ, P + step ∂P/∂δ (exact on the sets at the new δ): their w and gap, compiled.
-        new_chi, new_act, held = predicted_sets(
+        new_chi, new_act, switched = next_sets(
             f, df, p, dp, float(step), w_lin, op.transfer, m, float(op.law.side), float(op.u0), bool(unilateral),
-            chi, act, rho, float(r_t), float(k_t),
+            chi, act, g0, everywhere, float(k_t),
         )  # fmt: skip
+        held = switched == 0
         # The rotation follows δ once δ settles: while it moves by more, the sets are far from the load's. A
         # rotation that does not follow δ (none, or a contact's own) leaves the operator as it is.
         moved = abs(r_t - delta - radius) > RADIUS_RTOL * radius and (held or abs(step) < SETTLED * (delta - touch))
@@ -139,7 +142,7 @@ def _iterate(
         if turn:
             radius, rotation = r_t - delta, turned
             op = static_operator(tire, harmonics, m, rotation)
-        pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=rho - r_t, beta=op.alpha * op.u0, unilateral=unilateral)
+        pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=g0, beta=op.alpha * op.u0, unilateral=unilateral)
     return None
 
 

@@ -297,9 +297,16 @@ def lcp(
     descent fails (a ring whose translation the foundation barely restrains is too ill-conditioned for it), the
     set updates go on.
     """
+    from .setsolve import next_sets  # compiled; importing numba is kept out of `import ringtire`
+
     history: list[float] = []
     seen: set[bytes] = set()
     descent = energy.applies(pb.op, pb.beta)
+    op, k_t, side, u0 = pb.op, float(pb.k_t), float(pb.op.law.side), float(pb.op.u0)
+    w_lin, g0 = np.ascontiguousarray(pb.w_lin, dtype=float), np.ascontiguousarray(pb.g0, dtype=float)
+    in_window = np.zeros(pb.m, dtype=bool)
+    in_window[window] = True
+    chi, act, unilateral = np.array(chi, dtype=bool), np.array(act, dtype=bool), bool(pb.unilateral)
     step_cost = float(pb.op.unknowns) ** 3 if descent else 0.0  # a descent step's Cholesky
     spent, early = 0.0, descent
     for it in range(max_iter):
@@ -318,12 +325,10 @@ def lcp(
             if not descent:
                 raise
             return _descend(pb, window, history)
-        w = contact_state(pb, f, p)
-        new_chi = pb.op.reduced(w) if pb.unilateral else chi
-        g = pb.g0 - w + p / pb.k_t
-        new_act = np.zeros(pb.m, dtype=bool)
-        new_act[window] = (p[window] / pb.k_t - g[window]) > 0
-        switched = int(np.count_nonzero(new_chi != chi) + np.count_nonzero(new_act != act))
+        # The sets of w = w_lin + H (f − P) and of the gap g0 − w + P/K_t on the window, compiled.
+        new_chi, new_act, switched = next_sets(
+            f, f, p, p, 0.0, w_lin, op.transfer, pb.m, side, u0, unilateral, chi, act, g0, in_window, k_t
+        )
         history.append(float(switched))
         if switched == 0:
             return f, p, chi, act, history

@@ -1,7 +1,8 @@
-"""The compiled solve of a symmetric operator's contact sets in its Fourier coordinates (:mod:`ringtire.engine.contact`).
+"""The compiled steps of the contact's set iterations (:mod:`ringtire.engine.contact`, :mod:`ringtire.contact.carry`):
+a symmetric operator's sets solved in its Fourier coordinates, and the sets that a solution on them gives.
 
-A numba function, imported where it is called (numba is kept out of ``import ringtire``); with
-``NUMBA_DISABLE_JIT=1`` the same source runs interpreted. It changes no input array.
+Numba functions, imported where they are called (numba is kept out of ``import ringtire``); with
+``NUMBA_DISABLE_JIT=1`` the same source runs interpreted. They change no input array.
 """
 
 from __future__ import annotations
@@ -9,7 +10,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["fourier_sets_solve"]
+from .kernels import apply, reduced_into
+
+__all__ = ["fourier_sets_solve", "next_sets"]
 
 
 @njit(cache=True)
@@ -66,6 +69,39 @@ def fourier_sets_solve(c, root, basis, cidx, act, alpha, k_t, law_c, w_lin, rhs_
         if nr == 2:
             dp[j] = k_t * (w[1, j] - rate[a])
     return f, p, df, dp
+
+
+@njit(cache=True)
+def next_sets(f, df, p, dp, step, w_lin, transfer, m, side, u0, unilateral, chi, act, g0, window, k_t):
+    """(collapsed set, contact set, the points whose state differs from ``chi`` and ``act``) of the solution on the
+    sets moved by ``step`` along its rates: f + step ∂f/∂δ and P + step ∂P/∂δ (exact on the sets when only the
+    gap moves, ``g0`` the gap there; step = 0 for the solution itself), w = w_lin + H (f − P) on the grid of
+    ``m`` (the rfft-domain ``transfer`` of H), the collapsed set of w by the law's ``side`` and pre-deformation
+    ``u0`` (``chi`` without a unilateral foundation), the gap g = g0 − w + P/K_t and the contact set where the
+    point is in ``window``, g is finite and P/K_t − g > 0: the set update of the joint active set
+    (:func:`ringtire.engine.contact.lcp`) and of a load search's prediction, numpy's operations on the grid element
+    by element (the same roundings), in one call instead of a dozen on arrays of m points."""
+    n = f.size
+    d = np.empty(n)
+    for j in range(n):
+        d[j] = (f[j] + step * df[j]) - (p[j] + step * dp[j])
+    hd = apply(d, transfer, m)
+    w = np.empty(n)
+    for j in range(n):
+        w[j] = w_lin[j] + hd[j]
+    new_chi = np.empty(n, dtype=np.bool_)
+    if unilateral:
+        reduced_into(new_chi, side, w, u0)
+    else:
+        new_chi[:] = chi
+    new_act = np.empty(n, dtype=np.bool_)
+    switched = 0
+    for j in range(n):
+        tread = (p[j] + step * dp[j]) / k_t
+        gap = g0[j] - w[j] + tread
+        new_act[j] = window[j] and np.isfinite(gap) and tread - gap > 0
+        switched += (new_act[j] != act[j]) + (new_chi[j] != chi[j])
+    return new_chi, new_act, switched
 
 
 @njit(cache=True, inline="always")
