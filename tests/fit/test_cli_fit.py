@@ -82,6 +82,8 @@ BAD = [
     ("[fit]\n", '[fit]\nbounds = { "foundation.k_r" = ["1e6", "1e5"] }\n', "foundation.k_r", "lower must be < upper"),
     ('kind = "frequencies"', 'kind = "cleat"', "cleat", "needs speed"),
     ('kind = "frequencies"', 'kind = "modes"', "modes", "must be one of"),
+    ('kind = "frequencies"', 'kind = "frequencies"\nweight = -1', "weight = -1", "must be a number > 0"),
+    ('kind = "frequencies"', 'kind = "frequencies"\nweight = nan', "weight = nan", "must be a number > 0"),
 ]  # fmt: skip
 
 

@@ -154,6 +154,12 @@ def test_the_starts_of_a_multi_start_agree_on_a_well_posed_fit():
         (["foundation.k_r"], [{"kind": "cleat", "time": [0.0, 0.01], "force_x": [0, 1], "force_z": [1, 2]}], {},
          "needs its roll's speed"),
         (["foundation.k_r"], [{"kind": "plate"}], {}, "unknown"),
+        (["foundation.k_r"], [{"kind": "frequencies", "n": [1], "frequency": [50.0], "weight": 0.0}], {},
+         "weight = 0.0: must be a number > 0"),
+        (["foundation.k_r"], [{"kind": "frequencies", "n": [1], "frequency": [50.0], "weight": math.inf}], {},
+         "weight = inf: must be a number > 0"),
+        (["foundation.k_r"], [{"kind": "frequencies", "n": [1], "frequency": [50.0], "weight": True}], {},
+         "weight = True: must be a number > 0"),
         (["foundation.k_r"], None, {"starts": 0}, "starts = 0"),
     ],
 )  # fmt: skip

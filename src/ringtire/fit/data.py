@@ -273,8 +273,7 @@ def data_set(
     for name in ("deflection", "load"):
         if name in x and not np.all(x[name] > 0):
             raise ParameterError(f"{where}: column {name} has a value <= 0: deflections and loads must be > 0")
-    if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not weight > 0 or not math.isfinite(weight):
-        raise ParameterError(f"{where}: weight = {show_value(weight)}: must be a number > 0")
+    weight = check_weight(weight, where)
     if kind == "cleat":
         missing = [k for k in CLEAT_OPTIONS[:3] if k not in (options or {})]
         if missing:
@@ -284,5 +283,13 @@ def data_set(
     kinds = tuple(kinds)
     if kinds and len(kinds) != len(yv):
         raise ParameterError(f"{where}: column kind has {len(kinds)} values, {yname} {len(yv)}: must be equal")
-    return DataSet(kind=kind, x=x, y=yv, weight=float(weight), label=label or kind, kinds=kinds,
+    return DataSet(kind=kind, x=x, y=yv, weight=weight, label=label or kind, kinds=kinds,
                    options=dict(options or {}))  # fmt: skip
+
+
+def check_weight(weight: Any, where: str) -> float:
+    """A data set's ``weight`` as a float, or the error naming it: it must be a number (not a bool), > 0 and
+    finite."""
+    if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0 < weight < math.inf:
+        raise ParameterError(f"{where}: weight = {show_value(weight)}: must be a number > 0")
+    return float(weight)

@@ -36,7 +36,7 @@ from typing import Any
 from ..exceptions import ParameterError
 from ..io.case_reading import parse_case
 from ..io.units import show_key, show_value, to_si
-from .data import DATA_KINDS, DataSet, read_table
+from .data import DATA_KINDS, DataSet, check_weight, read_table
 from .model import make_parameter
 from .solve import DEFAULT_STARTS, MAX_EVALUATIONS
 
@@ -183,11 +183,9 @@ def _data_set(item: Mapping[str, Any], i: int, folder: Path, source: str) -> Dat
         raise ParameterError(f"{where}: file = {show_value(file)}: no such file ({folder / file})")
     options = _cleat_options(item, where) if kind == "cleat" else {}
     table = read_table(folder / file, kind, where=where, options=options)
-    weight = item.get("weight", 1.0)
-    if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0 < weight < float("inf"):
-        raise ParameterError(f"{where}: weight = {show_value(weight)}: must be a number > 0")
+    weight = check_weight(item.get("weight", 1.0), where)
     label = item.get("label", table.label)
-    return replace(table, weight=float(weight), label=str(label))
+    return replace(table, weight=weight, label=str(label))
 
 
 def _cleat_options(item: Mapping[str, Any], where: str) -> dict[str, Any]:
