@@ -228,3 +228,14 @@ def test_the_time_step_follows_the_road_s_shortest_feature():
     speed = 20.0
     assert default_time_step(tire, cleat, speed, 512) == pytest.approx(0.02 / (MIN_STEPS_ACROSS_FEATURE * speed))
     assert default_time_step(tire, Bare(), 0.1, 512) == DEFAULT_STEP_CAP
+
+
+def test_the_speed_check_and_the_campbell_sweep_refuse_a_ring_without_density():
+    from dataclasses import replace
+
+    from ringtire.rolling import campbell_sweep, check_speed
+
+    tire = rt.Tire(ring=replace(RING, density=None), foundation=rt.Foundation(k_r=1e5))
+    for run in (lambda: check_speed(tire, 10.0, radius=0.3), lambda: campbell_sweep(tire, [0.0, 10.0], radius=0.3)):
+        with pytest.raises(rt.ParameterError, match="a rotating ring needs its mass density"):
+            run()

@@ -176,6 +176,14 @@ def time_step_rules(tire: Tire, road: Any, speed: float, dt: float, grid_points:
     return notes
 
 
+def _require_density(tire: Tire) -> None:
+    """Refuse a ring without a mass density, which a rotating ring needs (its inertia and centrifugal terms)."""
+    if tire.ring.density is None:
+        raise ParameterError(
+            "Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)"
+        )
+
+
 def check_speed(tire: Tire, speed: float, *, radius: float, hoop_tension_choice: str = "consistent") -> Any:
     """The critical speed of ``tire`` (CriticalSpeed or None) after checking the road speed ``speed`` [m/s].
 
@@ -192,10 +200,7 @@ def check_speed(tire: Tire, speed: float, *, radius: float, hoop_tension_choice:
     """
     from .solvers.modal import critical_speed
 
-    if tire.ring.density is None:
-        raise ParameterError(
-            "Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)"
-        )
+    _require_density(tire)
     if hoop_tension_choice not in HOOP_TENSIONS:
         raise ParameterError(
             f"hoop_tension = {hoop_tension_choice!r}: must be one of {', '.join(map(repr, HOOP_TENSIONS))}"
@@ -528,10 +533,7 @@ def campbell_sweep(
     v = np.atleast_1d(np.asarray(speeds, dtype=float))
     if not (np.all(np.isfinite(v)) and np.all(v >= 0)):
         raise ParameterError(f"speeds = {v.tolist()!r} m/s: must be finite and >= 0 (rolling towards +x)")
-    if tire.ring.density is None:
-        raise ParameterError(
-            "Ring.density = None kg/m^3: a rotating ring needs its mass density (ρ, docs/model.md §12)"
-        )
+    _require_density(tire)
     om = ring_speed(v, radius)
     diagram = campbell(tire, om, harmonics=harmonics, hoop_tension=hoop_tension_choice)
     crit = critical_speed(tire, hoop_tension=hoop_tension_choice, radius=radius)  # the one cut-off rule
