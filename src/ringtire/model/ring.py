@@ -129,31 +129,42 @@ def operator_matrices(tire: Tire) -> tuple[NDArray[np.float64], NDArray[np.float
 
 
 def _operator_array(tire: Tire) -> NDArray[np.float64]:
-    """:func:`operator_matrices` as one (3, 3, 3) array."""
+    """:func:`operator_matrices` as one (3, 3, 3) array (a new one): the stack of one of :func:`_operator_arrays`."""
+    return _operator_arrays([tire])[0]
+
+
+def _operator_entries(tire: Tire) -> tuple[float, ...]:
+    """The distinct non-zero entries of (A0, A1, A2) (docs/model.md §3), as :data:`_OPERATOR_GATHER` places them."""
     ring, fnd = tire.ring, tire.foundation
     R, h = ring.radius, ring.thickness
     c = section_constants(ring)
     Dm, Dmb, Db, Ds = c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R
     Kr, Kt = fnd.k_r, fnd.k_theta
-    return np.array(  # (one array for the three: a new design builds them once a solve)
-        [
-            [
-                [Dm + Kr, 0.0, 0.0],
-                [0.0, Ds + Kt, -Ds * R - Kt * h / 2],
-                [0.0, -Ds * R - Kt * h / 2, Ds * R**2 + Kt * h**2 / 4],
-            ],
-            [
-                [0.0, Dm + Ds, Dmb - Ds * R],
-                [-(Dm + Ds), 0.0, 0.0],
-                [-(Dmb - Ds * R), 0.0, 0.0],
-            ],
-            [
-                [-Ds, -0.0, -0.0],
-                [-0.0, -Dm, -Dmb],
-                [-0.0, -Dmb, -Db],
-            ],
-        ]
-    )
+    a0_vb = -Ds * R - Kt * h / 2
+    a1_vw, a1_bw = Dm + Ds, Dmb - Ds * R
+    return (
+        Dm + Kr, Ds + Kt, a0_vb, Ds * R**2 + Kt * h**2 / 4,  # A0
+        a1_vw, a1_bw, -a1_vw, -a1_bw,  # A1
+        -Ds, -Dm, -Dmb, -Db,  # A2
+    )  # fmt: skip
+
+
+#: Where each of the 27 entries of (A0, A1, A2) comes from: an entry of :func:`_operator_entries`, 12 (0.0) or 13
+#: (−0.0, where A2's products with −1 give it, as the matrices always had).
+_OPERATOR_GATHER = np.array(
+    [
+        [[0, 12, 12], [12, 1, 2], [12, 2, 3]],
+        [[12, 4, 5], [6, 12, 12], [7, 12, 12]],
+        [[8, 13, 13], [13, 9, 10], [13, 10, 11]],
+    ]
+).reshape(27)
+
+
+def _operator_arrays(tires: Sequence[Tire]) -> NDArray[np.float64]:
+    """(A0, A1, A2) of every tire, (len(tires), 3, 3, 3), a new array: each design's entries
+    (:func:`_operator_entries`) gathered into their places at once."""
+    entries = np.array([(*_operator_entries(tire), 0.0, -0.0) for tire in tires], dtype=float).reshape(-1, 14)
+    return entries[:, _OPERATOR_GATHER].reshape(-1, 3, 3, 3)
 
 
 def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.complex128]:
@@ -474,7 +485,7 @@ def _rest_compliance(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128
     else:
         blocks = _read_only(np.concatenate(at)) if at else _NO_BLOCKS
         shifts = _read_only(np.concatenate(zz)) if zz else _NO_SHIFTS
-    operators = np.stack([_operator_array(tire) for tire in tires])
+    operators = _operator_arrays(tires)
     out, singular = rest_compliance(operators, _waves(per), blocks, shifts)
     return None if singular >= 0 else out
 
