@@ -177,3 +177,38 @@ def test_the_fast_bounds_test_accepts_exactly_the_floats_the_rules_accept():
                 assert bounds(value) == (_broken_rule(value, meta) is None), (cls.__name__, _name, value)
                 checked += 1
     assert checked > 100
+
+
+def test_the_whole_object_test_accepts_only_what_the_rules_accept():
+    """validate first tests all the fields of an object in one expression (paramspec._valid_floats_and_choices): for
+    every field of every parameter class, with the other fields valid, a float at, inside or outside its bounds, NaN,
+    inf, None, a choice and a choice of another type are accepted by it only when _broken_rule finds no rule broken,
+    and floats, None and choices exactly then (other types go to the field by field checks)."""
+    from types import SimpleNamespace
+
+    from ringtire import params
+    from ringtire.paramspec import _broken_rule, _spec_fields, _valid_floats_and_choices
+
+    classes = [c for c in vars(params).values() if isinstance(c, type) and dataclasses.is_dataclass(c)]
+    checked = 0
+    for cls in classes:
+        fields = _spec_fields(cls)
+        valid = {}
+        for name, meta, numeric, _ in fields:
+            candidates = [1.0, 0.5, 1e-3, 0.0, -1.0, 100.0] if numeric else list(meta["choices"])
+            valid[name] = next(v for v in candidates if _broken_rule(v, meta) is None)
+        test = _valid_floats_and_choices(cls)
+        assert test(SimpleNamespace(**valid)), cls.__name__
+        for name, meta, numeric, _ in fields:
+            edges = [b for b in (meta["gt"], meta["ge"], meta["le"], meta.get("lt")) if b is not None]
+            values = [0.0, 1.0, -1.0, 1e300, math.nan, math.inf, -math.inf, None, 1, True, "thin", 1 + 0j]
+            values += [float(x) for b in edges for x in (b, math.nextafter(b, math.inf), math.nextafter(b, -math.inf))]
+            values += list(meta["choices"] or ())
+            for value in values:
+                accepted, ok = test(SimpleNamespace(**{**valid, name: value})), _broken_rule(value, meta) is None
+                exact = (
+                    value is None or type(value) is float or (not numeric and type(value) is type(meta["choices"][0]))
+                )
+                assert accepted == ok if exact else not accepted or ok, (cls.__name__, name, value)
+                checked += 1
+    assert checked > 300

@@ -50,6 +50,8 @@ def validate(obj: Any) -> None:
     ParameterError
         Naming the class, the field, the value with its unit, and the rule.
     """
+    if _valid_floats_and_choices(type(obj))(obj):  # every field a float within its bounds, a choice or an allowed None
+        return
     for name, meta, numeric, bounds in _spec_fields(type(obj)):
         value = getattr(obj, name)
         if numeric and type(value) is float and bounds(value):  # the common case, decided without the rules' texts
@@ -90,14 +92,42 @@ def _spec_fields(cls: type) -> tuple[tuple[str, Any, bool, Any], ...]:
     )
 
 
-def _bounds_test(meta: Any) -> Any:
-    """A test that a float is finite and within the bounds of ``meta`` (False sends it to :func:`_broken_rule`,
-    which names the rule it breaks)."""
+@cache
+def _valid_floats_and_choices(cls: type) -> Any:
+    """A test that every field :func:`validate` checks of a ``cls`` object passes its rule in the common case, in one
+    expression (a study builds a part per design): a float within its bounds (:func:`_bounds`), a choice of its own
+    type, or None where optional. False sends the object to :func:`validate`'s field by field checks (another type,
+    a broken rule: they name it)."""
+    names: dict[str, Any] = {"_inf": math.inf}
+    terms = []
+    for k, (name, meta, numeric, _) in enumerate(_spec_fields(cls)):
+        v = f"o.{name}"
+        if numeric:
+            lo, hi, open_lo, open_hi = _bounds(meta)
+            names[f"_lo{k}"], names[f"_hi{k}"] = lo, hi
+            term = (
+                f"(type({v}) is float and -_inf < {v} < _inf and {v} {'>' if open_lo else '>='} _lo{k} "
+                f"and {v} {'<' if open_hi else '<='} _hi{k})"
+            )
+        else:
+            names[f"_type{k}"], names[f"_choices{k}"] = type(meta["choices"][0]), tuple(meta["choices"])
+            term = f"(type({v}) is _type{k} and {v} in _choices{k})"
+        terms.append(f"({v} is None or {term})" if meta["optional"] else term)
+    return eval(f"lambda o: {' and '.join(terms) or 'True'}", names)  # noqa: S307 (built from the fields' specs only)
+
+
+def _bounds(meta: Any) -> tuple[float, float, bool, bool]:
+    """(lowest, highest, whether the lowest is excluded, whether the highest is) of the bounds of ``meta``."""
     gt, ge, le, lt = meta["gt"], meta["ge"], meta["le"], meta.get("lt")
     lo = -math.inf if gt is None and ge is None else max(x for x in (gt, ge) if x is not None)
     hi = math.inf if le is None and lt is None else min(x for x in (le, lt) if x is not None)
-    open_lo = gt is not None and gt == lo
-    open_hi = lt is not None and lt == hi
+    return lo, hi, gt is not None and gt == lo, lt is not None and lt == hi
+
+
+def _bounds_test(meta: Any) -> Any:
+    """A test that a float is finite and within the bounds of ``meta`` (False sends it to :func:`_broken_rule`,
+    which names the rule it breaks)."""
+    lo, hi, open_lo, open_hi = _bounds(meta)
 
     def within(value: float) -> bool:
         if not math.isfinite(value):
