@@ -65,7 +65,7 @@ from ..solvers.results import collapsed_arcs
 from . import ccx
 from .ccx import CalculixError, NodeRow, fmt, lines
 
-__all__ = ["CalculixError", "FEStaticResult", "NodeRow", "solve_static_fe", "ELEMENTS", "run_record"]
+__all__ = ["CalculixError", "FEStaticResult", "NodeRow", "solve_static_fe", "ELEMENTS", "RunRecord", "run_record"]
 
 FloatArray = NDArray[np.float64]
 
@@ -77,9 +77,33 @@ TORQUE_TOLERANCE = 1e-9
 
 
 # --------------------------------------------------------------------------------------------- results
+@dataclass(frozen=True, eq=False, kw_only=True)
+class RunRecord:
+    """What an FE result records of its CalculiX run (filled by :func:`run_record`).
+
+    Attributes
+    ----------
+    iterations
+        Newton iterations CalculiX needed (0 for a linear step; over the whole step for a time response).
+    wall_time
+        CalculiX wall-clock time [s].
+    ccx_version
+        Version string CalculiX printed, e.g. ``"2.20"``.
+    workdir
+        Directory holding the CalculiX files (``ring.inp``, ``ring.dat``, ...), or None if it was a
+        temporary directory that has been removed.
+    """
+
+    iterations: int
+    wall_time: float
+    ccx_version: str
+    workdir: str | None
+
+
 @dataclass(frozen=True, eq=False)
-class FEStaticResult:
-    """Static FE solution of the ring on its foundation (see the module docstring for the model).
+class FEStaticResult(RunRecord):
+    """Static FE solution of the ring on its foundation (see the module docstring for the model), with the
+    :class:`RunRecord` of its CalculiX run.
 
     Attributes
     ----------
@@ -109,15 +133,6 @@ class FEStaticResult:
         Force (F_x, F_z) the foundation exerts on the hub = −Σ spring forces [N] (docs/model.md §7).
     load_resultant
         Resultant (F_x, F_z) of the nodal forces applied to the mesh [N].
-    iterations
-        Newton iterations CalculiX needed (0 for a linear step).
-    wall_time
-        CalculiX wall-clock time [s].
-    ccx_version
-        Version string CalculiX printed, e.g. ``"2.20"``.
-    workdir
-        Directory holding the CalculiX files (``ring.inp``, ``ring.dat``, ...), or None if it was a
-        temporary directory that has been removed.
     """
 
     tire: Tire
@@ -136,10 +151,6 @@ class FEStaticResult:
     collapsed: NDArray[np.bool_]
     hub_force: tuple[float, float]
     load_resultant: tuple[float, float]
-    iterations: int
-    wall_time: float
-    ccx_version: str
-    workdir: str | None
 
     @property
     def theta(self) -> FloatArray:
@@ -179,8 +190,8 @@ class FEStaticResult:
 
 
 def run_record(run: ccx.Run, iterations: int | None = None) -> dict[str, Any]:
-    """What an FE result records of its CalculiX run: ``iterations`` (default the Newton iterations CalculiX
-    printed), ``wall_time``, ``ccx_version`` and ``workdir`` (keyword arguments of the result)."""
+    """The :class:`RunRecord` fields of ``run`` as keyword arguments of a result: ``iterations`` (default the
+    Newton iterations CalculiX printed), ``wall_time``, ``ccx_version`` and ``workdir``."""
     return {
         "iterations": run.iterations if iterations is None else iterations,
         "wall_time": run.wall_time,

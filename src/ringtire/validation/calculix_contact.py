@@ -63,7 +63,15 @@ from numpy.typing import NDArray
 from ..exceptions import ParameterError
 from ..params import Tire
 from . import ccx
-from .calculix import force_mismatch, foundation_springs, hub_force, run_record, spring_states, support_nodes
+from .calculix import (
+    RunRecord,
+    force_mismatch,
+    foundation_springs,
+    hub_force,
+    run_record,
+    spring_states,
+    support_nodes,
+)
 from .ccx import CalculixError, NodeRow, fmt, lines
 
 __all__ = ["FEContactResult", "solve_contact_fe", "contact_agreement", "graded_angles", "CONTACT_KINDS", "TREAD_KINDS"]
@@ -86,8 +94,9 @@ GROWTH = 1.15
 
 # --------------------------------------------------------------------------------------------- results
 @dataclass(frozen=True, eq=False)
-class FEContactResult:
-    """FE solution of the laminated ring pressed onto a rigid flat road (module docstring for the model).
+class FEContactResult(RunRecord):
+    """FE solution of the laminated ring pressed onto a rigid flat road (module docstring for the model), with
+    the :class:`~ringtire.validation.calculix.RunRecord` of its CalculiX run.
 
     Attributes
     ----------
@@ -116,8 +125,6 @@ class FEContactResult:
         (F_x, F_z): the road's reaction on the tire, sum of the road-node reactions [N].
     hub_force
         (F_x, F_z) the foundation exerts on the hub = −Σ spring reactions [N].
-    iterations, wall_time, ccx_version, workdir
-        Newton iterations, CalculiX wall-clock time [s], its version string, the kept directory (or None).
     """
 
     tire: Tire
@@ -143,10 +150,6 @@ class FEContactResult:
     collapsed: NDArray[np.bool_]
     force: tuple[float, float]
     hub_force: tuple[float, float]
-    iterations: int
-    wall_time: float
-    ccx_version: str
-    workdir: str | None
 
     @property
     def equilibrium_error(self) -> float:

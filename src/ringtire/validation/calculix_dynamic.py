@@ -51,7 +51,7 @@ from ..excitations import Forcing, as_forcings
 from ..loads import Load
 from ..params import Tire
 from . import ccx
-from .calculix import ELEMENTS, run_record
+from .calculix import ELEMENTS, RunRecord, run_record
 from .calculix_modal import plane_model_with_mass, ring_density
 from .ccx import CalculixError, fmt, lines
 
@@ -90,8 +90,10 @@ def _forcing_loads(forcing: Forcing, mesh: ccx.BrickMesh, n_layers: int) -> dict
 
 # ------------------------------------------------------------------------------------------- results
 @dataclass(frozen=True, eq=False)
-class FEDynamicResult:
-    """FE time response (see the module docstring for the model).
+class FEDynamicResult(RunRecord):
+    """FE time response (see the module docstring for the model), with the
+    :class:`~ringtire.validation.calculix.RunRecord` of its CalculiX run (its Newton iterations over the
+    whole step, from CalculiX's .sta file).
 
     Attributes
     ----------
@@ -107,14 +109,6 @@ class FEDynamicResult:
         (steps+1, 2) force (F_x, F_z) of the foundation on the hub [N], docs/model.md §7.
     u_r_bottom
         (steps+1,) radial displacement of the centroid node at θ = 0 [m].
-    iterations
-        Newton iterations over the whole step (CalculiX's .sta file).
-    wall_time
-        CalculiX wall-clock time [s].
-    ccx_version
-        Version string CalculiX printed.
-    workdir
-        Directory with the CalculiX files, or None if it was a removed temporary one.
     """
 
     tire: Tire
@@ -126,10 +120,6 @@ class FEDynamicResult:
     t: FloatArray
     hub_force: FloatArray
     u_r_bottom: FloatArray
-    iterations: int
-    wall_time: float
-    ccx_version: str
-    workdir: str | None
 
 
 # -------------------------------------------------------------------------------------- time response
