@@ -155,17 +155,19 @@ def _solve(
     passes of :data:`COMPILED_CHUNK` designs (:func:`~ringtire.solvers.static.compiled_states`), the others and
     those that need its fallbacks by :func:`~ringtire.solvers.static.static_state`."""
     stacked = [i for i in forces if not constrained(tires[i].ring)]
-    comp = dict(zip(stacked, compliance_stack([tires[i] for i in stacked], opts.harmonics), strict=True))
+    c_stack = compliance_stack([tires[i] for i in stacked], opts.harmonics)
+    c_stack.flags.writeable = False  # (the compiled pass takes its chunks, C-ordered views, so)
+    comp = dict(zip(stacked, c_stack, strict=True))
     comp.update((i, compliance(tires[i], opts.harmonics)) for i in forces if i not in comp)  # a basis T of its own
     solved: dict[int, Any] = dict.fromkeys(sorted(forces))
     if opts.method == "active-set":
         for lo in range(0, len(stacked), COMPILED_CHUNK):
             chunk = stacked[lo : lo + COMPILED_CHUNK]
             rows, which = _load_rows([forces[i] for i in chunk])
-            c = _read_only_stack([comp[i] for i in chunk])
             states = compiled_states(
-                [tires[i] for i in chunk], c, rows, which, opts.grid_size, opts.rtol, opts.max_iter
-            )
+                [tires[i] for i in chunk], c_stack[lo : lo + COMPILED_CHUNK], rows, which, opts.grid_size, opts.rtol,
+                opts.max_iter,
+            )  # fmt: skip
             solved.update(zip(chunk, states, strict=True))
     for i, state in solved.items():
         if state is not None:

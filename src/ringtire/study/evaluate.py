@@ -118,11 +118,18 @@ def _per_design(study: Study, case: Any, values: dict[str, np.ndarray], i: int) 
         values["critical_speed"][i] = critical_road_speed(case)
 
 
-def _one_static(study: Study, case: Any) -> dict[str, float] | BaseException:
-    try:
-        return load_outputs(case, study.load, False, study.load_scale)
-    except FAILURES as err:
-        return err
+def _each_static(study: Study, cases: list[Any]) -> tuple[dict[str, np.ndarray], list[Exception | None]]:
+    """:func:`~ringtire.study.outputs.static_load_outputs` design by design (a numerical error of one design stopped
+    the stack): each design's error its own."""
+    got = {k: np.full(len(cases), math.nan) for k in LOAD_OUTPUTS}
+    errors: list[Exception | None] = [None] * len(cases)
+    for i, case in enumerate(cases):
+        try:
+            for k, v in load_outputs(case, study.load, False, study.load_scale).items():
+                got[k][i] = v
+        except FAILURES as err:
+            errors[i] = err
+    return got, errors
 
 
 def _static_outputs(
@@ -141,17 +148,16 @@ def _static_outputs(
     wanted = [k for k in study.outputs if k in LOAD_OUTPUTS]
     for members in groups.values():
         try:
-            outputs = static_load_outputs([cases[i] for i in members], study.load, study.load_scale)
+            got, errors = static_load_outputs([cases[i] for i in members], study.load, study.load_scale)
         except FAILURES:  # a numerical error of one design stops the stack: each design on its own, its error its own
-            outputs = [_one_static(study, cases[i]) for i in members]
-        for i, got in zip(members, outputs, strict=True):
-            if isinstance(got, BaseException):
-                status[i] = _message(got)
+            got, errors = _each_static(study, [cases[i] for i in members])
+        for k in wanted:
+            values[k][members] = got[k]
+        for i, err in zip(members, errors, strict=True):
+            if err is not None:
+                status[i] = _message(err)
                 for v in values.values():
                     v[i] = math.nan
-                continue
-            for k in wanted:
-                values[k][i] = got[k]
 
 
 def _frequencies(

@@ -225,14 +225,17 @@ def load_outputs(case: Any, load: float, contact: bool, load_scale: float) -> di
     return _static_values(load, -float(res.displacement([0.0])[0][0]), _arc(res.collapsed_arcs))
 
 
-def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) -> list[dict[str, float] | Exception]:
+def static_load_outputs(
+    cases: Sequence[Any], load: float, load_scale: float
+) -> tuple[dict[str, np.ndarray], list[Exception | None]]:
     """:func:`load_outputs` of static designs (no tread) that share their solver options, solved together by
     :func:`~ringtire.solvers.static_many.static_states_many` (the per-harmonic inverses stacked across the designs):
-    per design its outputs, or the library error that its loads or its solve raise. The hub deflections and the
-    collapsed arcs of all the solved designs are evaluated at once from their states."""
+    each load output as an array over the designs (NaN where a design failed), and per design None or the library
+    error that its loads or its solve raise. The hub deflections and the collapsed arcs of all the solved designs
+    are evaluated at once from their states."""
     from ..solvers.static_many import static_states_many
 
-    out: list[Any] = [None] * len(cases)
+    errors: list[Exception | None] = [None] * len(cases)
     members, loads, scaled = [], [], {}
     for i, case in enumerate(cases):
         try:
@@ -242,23 +245,22 @@ def static_load_outputs(cases: Sequence[Any], load: float, load_scale: float) ->
             loads.append(scaled[key][1])
             members.append(i)
         except ParameterError as err:
-            out[i] = err
-    if not members:
-        return out
-    tires = [cases[i].tire for i in members]
-    solved = static_states_many(tires, loads, **cases[members[0]].solver.kwargs())
-    good = [k for k, res in enumerate(solved) if not isinstance(res, Exception)]
-    for k, res in enumerate(solved):
-        if isinstance(res, Exception):
-            out[members[k]] = res
-    if not good:
-        return out
-    # −u_r at θ = 0 of every solved design, one evaluation of the stacked harmonics
-    bottom = -harmonics.evaluate(np.stack([solved[k].coeffs[:, UR] for k in good], axis=1), [0.0])[0]
-    arcs = _arc_lengths([tires[k] for k in good], [solved[k] for k in good])
-    for k, delta, arc in zip(good, bottom.tolist(), arcs.tolist(), strict=True):
-        out[members[k]] = _static_values(load, delta, arc)
-    return out
+            errors[i] = err
+    delta, arc = np.full(len(cases), math.nan), np.full(len(cases), math.nan)
+    if members:
+        tires = [cases[i].tire for i in members]
+        solved = static_states_many(tires, loads, **cases[members[0]].solver.kwargs())
+        good = []
+        for k, res in enumerate(solved):
+            if isinstance(res, Exception):
+                errors[members[k]] = res
+            else:
+                good.append(k)
+        if good:  # −u_r at θ = 0 of every solved design, one evaluation of the stacked harmonics
+            at = [members[k] for k in good]
+            delta[at] = -harmonics.evaluate(np.stack([solved[k].coeffs[:, UR] for k in good], axis=1), [0.0])[0]
+            arc[at] = _arc_lengths([tires[k] for k in good], [solved[k] for k in good])
+    return _static_values(load, delta, arc), errors
 
 
 def _arc_lengths(tires: Sequence[Tire], solved: Sequence[Any]) -> np.ndarray:
@@ -286,12 +288,16 @@ def _arc_lengths(tires: Sequence[Tire], solved: Sequence[Any]) -> np.ndarray:
     return total
 
 
-def _static_values(load: float, delta: float, arc: float) -> dict[str, float]:
-    """The static design's load outputs from its hub deflection −u_r(0) and its total collapsed arc."""
+def _static_values(load: float, delta: Any, arc: Any) -> dict[str, Any]:
+    """The static designs' load outputs from their hub deflections −u_r(0) and total collapsed arcs (numbers, or
+    arrays over the designs)."""
+    nan = np.full(np.shape(delta), math.nan) if np.ndim(delta) else math.nan
+    with np.errstate(divide="raise"):  # a zero deflection: an error, as a number's division raises it
+        stiffness = load / delta
     return {
-        "vertical_stiffness": load / delta,
-        "contact_length": math.nan,
-        "peak_pressure": math.nan,
+        "vertical_stiffness": stiffness,
+        "contact_length": nan,
+        "peak_pressure": nan,
         "collapsed_arc": arc,
         "hub_deflection": delta,
     }
