@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import quad
 
 from ringtire import DistributedLoad, GaussianLoad, ParameterError, PointLoad
-from ringtire.loads import Load, fourier_sum, resultant
+from ringtire.loads import Load, fourier_sum, resultant, shared_fourier_sum
 from ringtire.model import harmonics
 
 #: Adaptive quadrature of a smooth (or resolved-peak) integrand of size ~P/σ: requested epsabs 1e-12·P.
@@ -239,3 +239,25 @@ def test_distributed_nonfinite_callable():
     load = DistributedLoad(radial=lambda t: 1.0 / (t - t))
     with pytest.raises(ParameterError, match=r"non-finite values \(N/rad\)"), np.errstate(all="ignore"):
         load.fourier(4)
+
+
+def test_a_stack_shares_the_harmonics_of_its_loads_only_where_they_are_the_same():
+    """shared_fourier_sum (a design study's batch): every design gets fourier_sum's array bit for bit; designs of
+    other thicknesses share a radial load's array, a tangential one at an edge gets its own per lever, and loads
+    that fourier_sum does not cache (sampled arrays) are summed per design."""
+    radial = (GaussianLoad(radial=-1000.0, theta=0.0, sigma=0.1),)
+    turning = (PointLoad(radial=-300.0, tangential=40.0, theta=-1.1, edge="outer"),)
+    theta = np.linspace(-np.pi, np.pi, 64, endpoint=False)
+    sampled = (DistributedLoad(theta=theta, radial=-(np.cos(theta) ** 2)),)
+    levers = [{"outer": h / 2, "inner": -h / 2, "centroid": 0.0} for h in (0.01, 0.02, 0.01)]
+    shared = shared_fourier_sum()
+    for loads in (radial, turning, sampled):
+        got = [shared(loads, 20, lever) for lever in levers]
+        for q, lever in zip(got, levers, strict=True):
+            assert np.array_equal(q, fourier_sum(loads, 20, lever))
+        if loads is radial:
+            assert got[0] is got[1] is got[2]
+        elif loads is turning:
+            assert got[0] is got[2] and got[0] is not got[1] and not np.array_equal(got[0], got[1])
+        else:
+            assert got[0] is not got[2]

@@ -26,6 +26,7 @@ from .model import harmonics
 from .params import spec, validate
 
 __all__ = [
+    "shared_fourier_sum",
     "Load",
     "GaussianLoad",
     "PointLoad",
@@ -202,6 +203,43 @@ def fourier_sum(loads: Sequence[Load], n_max: int, lever: dict[str, float]) -> N
         return _fourier_sum(loads, int(n_max), _levers_used(loads, int(n_max), lever))
     except TypeError:  # an unhashable load (a DistributedLoad holding arrays)
         return _fourier_sum.__wrapped__(loads, int(n_max), tuple(sorted(lever.items())))
+
+
+def shared_fourier_sum() -> Callable[[tuple[Load, ...], int, dict[str, float]], NDArray[np.complex128]]:
+    """:func:`fourier_sum` for the designs of one stack (a design study's batch): designs given the same tuple of
+    hashable frozen loads and the same levers of the edges where those loads have a tangential part share one
+    call's array (the one its cache would give each), without hashing the loads again per design. Other loads go
+    to :func:`fourier_sum` per design."""
+    edges: dict[tuple[Any, ...], tuple[Any, tuple[str, ...] | None]] = {}
+    done: dict[tuple[Any, ...], NDArray[np.complex128]] = {}
+
+    def fourier_sum_of(loads: tuple[Load, ...], n_max: int, lever: dict[str, float]) -> NDArray[np.complex128]:
+        key = (id(loads), n_max, tuple(lever))
+        known = edges.get(key)
+        if known is None:  # (the tuple is kept with its edges: its id stays its own)
+            known = edges[key] = (loads, _tangential_edges(loads, n_max, lever))
+        names = known[1]
+        if names is None:
+            return fourier_sum(loads, n_max, lever)
+        at = (key, *(lever[e] for e in names))
+        q = done.get(at)
+        if q is None:
+            q = done[at] = fourier_sum(loads, n_max, lever)
+        return q
+
+    return fourier_sum_of
+
+
+def _tangential_edges(loads: Any, n_max: int, lever: dict[str, float]) -> tuple[str, ...] | None:
+    """The edges whose levers :func:`fourier_sum` of the tuple ``loads`` uses (:func:`_levers_used`); None where it
+    does not cache them (a load that is not frozen or does not hash, or not a tuple)."""
+    if not (type(loads) is tuple and all(_immutable(load) for load in loads)):
+        return None
+    try:
+        hash(loads)
+    except TypeError:
+        return None
+    return tuple(edge for edge, _ in _levers_used(loads, int(n_max), lever))
 
 
 def _levers_used(loads: tuple[Load, ...], n_max: int, lever: dict[str, float]) -> tuple[tuple[str, float], ...]:

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 
 from ..engine.threads import single_threaded
 from ..exceptions import ParameterError, RingtireError
-from ..loads import fourier_sum
+from ..loads import shared_fourier_sum
 from ..model.ring import compliance, compliance_stack, constrained
 from ..params import Tire
 from .options import StaticOptions, checked
@@ -129,13 +129,14 @@ def _load_harmonics(
 ) -> dict[int, NDArray[np.complex128]]:
     """The generalised forces of every design that passes the input checks; the others' errors go to ``out``."""
     forces = {}
+    fourier_sum = shared_fourier_sum()  # read-only arrays; a study's designs share theirs
     for i, tire in enumerate(tires):
         if not isinstance(tire, Tire):  # solve_static's error names it
             out[i] = _solve_one(tire, load_sets[i], options)
             continue
         try:
             check_resolvable(tire)  # (the loads are checked by each design's solve)
-            q = fourier_sum(load_sets[i], n_max, edge_lever(tire))  # read-only; a study's designs share it (cached)
+            q = fourier_sum(load_sets[i], n_max, edge_lever(tire))
         except RingtireError:
             out[i] = _solve_one(tire, load_sets[i], options)
             continue
