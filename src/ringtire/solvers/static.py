@@ -295,16 +295,19 @@ def compiled_states(
         DIRECT_SOLVE_CONTRACTION, COMPLEMENTARITY_TOL, *fourier.grid_trig(m), _budgets(n_max + 1, m), SUPPORT_TOL,
     )  # fmt: skip
     states: list[StaticState | None] = [None] * len(tires)
-    for d, (tire, done) in enumerate(zip(tires, (status == OK).tolist(), strict=True)):
+    loads, held = list(q), supported.tolist()  # (per design: views and numbers, not numpy's scalars)
+    for d, (tire, done, row, largest, count) in enumerate(
+        zip(tires, (status == OK).tolist(), which.tolist(), size.tolist(), iterations.tolist(), strict=True)
+    ):
         if not done:
             continue
         try:
-            check_loads(tire, q[which[d]], float(size[d]))
-            if unilateral[d] and not supported[d]:
+            check_loads(tire, loads[row], largest)
+            if unilateral[d] and not held[d]:
                 check_support(tire.foundation, reduced[d])
         except RingtireError:
             continue
-        steps = history[d, : iterations[d]].tolist()
+        steps = history[d, :count].tolist()
         if rotation is not None:  # the rolling ring's dampers add to the foundation's forces and to the hub's
             states[d] = StaticState(x[d], reduced[d], steps, grid[d], None, None)
         else:
