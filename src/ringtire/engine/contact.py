@@ -201,7 +201,7 @@ def _hessian_solve(
     op = pb.op
     law_c = pb.beta[cidx] if np.ndim(pb.beta) else np.full(cidx.size, float(pb.beta))
     f, p, df, dp = fourier_sets_solve(
-        c, op.spectral_root(), op.fourier_columns(), cidx, act, float(op.alpha), float(pb.k_t),
+        c, op.spectral_root(), *op.columns(), cidx, act, float(op.alpha), float(pb.k_t),
         np.ascontiguousarray(law_c, dtype=float), np.ascontiguousarray(pb.w_lin, dtype=float),
         np.ascontiguousarray(rhs_i, dtype=float), _NO_RATE if rate is None else np.ascontiguousarray(rate, dtype=float),
     )  # fmt: skip

@@ -16,44 +16,42 @@ __all__ = ["fourier_sets_solve", "next_sets"]
 
 
 @njit(cache=True)
-def fourier_sets_solve(c, root, basis, cidx, act, alpha, k_t, law_c, w_lin, rhs_i, rate):
+def fourier_sets_solve(c, root, harm, is_sin, norm, cidx, act, alpha, k_t, law_c, w_lin, rhs_i, rate):
     """(f, P, ∂f/∂δ, ∂P/∂δ) on the grid of the sets' equations (I − L Fᵀ D F L) z = L Fᵀ v from the Cholesky factor
     ``c`` (lower, Fortran order, of :meth:`~ringtire.engine.operator.GridOperator.set_factor`), L = ``root``,
-    F = ``basis`` (m, k): v = β + α w_lin on the collapsed points ``cidx`` (``law_c`` = β there) and −K_t (w_lin −
-    g0) on the contact points ``act`` (``rhs_i`` = w_lin − g0 there), added on a point of both; then w − w_lin =
-    F L z on the sets' points and the laws f = α w + β on C, P = K_t (w − g0) on I. With a ``rate`` (∂g0/∂δ on
-    ``act``; size 0 without) also the solution for v = K_t ``rate`` on I alone (w_lin = 0, β = 0), else two empty
-    arrays. Each product with F visits the rows of the sets' points only, both right-hand sides in one pass."""
-    m, k = basis.shape
+    F the orthonormal Fourier columns on the grid of m = ``w_lin.size`` points (column q: ``norm[q]`` times the
+    cosine, or the sine where ``is_sin[q]``, of harmonic ``harm[q]``): v = β + α w_lin on the collapsed points
+    ``cidx`` (``law_c`` = β there) and −K_t (w_lin − g0) on the contact points ``act`` (``rhs_i`` = w_lin − g0
+    there), added on a point of both; then w − w_lin = F L z and the laws f = α w + β on C, P = K_t (w − g0) on I.
+    With a ``rate`` (∂g0/∂δ on ``act``; size 0 without) also the solution for v = K_t ``rate`` on I alone
+    (w_lin = 0, β = 0), else two empty arrays. The products with F and Fᵀ are a real transform each: no table of F
+    (m × k, half a megabyte at N = 64) is read."""
+    m = w_lin.size
+    k = harm.size
     nr = 2 if rate.size else 1
     v = np.zeros((nr, m))
-    mark = np.zeros(m, dtype=np.bool_)
     for a in range(cidx.size):
         j = cidx[a]
         v[0, j] = law_c[a] + alpha * w_lin[j]
-        mark[j] = True
     for a in range(act.size):
         j = act[a]
         v[0, j] -= k_t * rhs_i[a]
         if nr == 2:
             v[1, j] = k_t * rate[a]
-        mark[j] = True
-    runs = _runs(mark)
-    y = np.zeros((nr, k))
+    w = np.zeros((nr, m))  # w − w_lin
+    y = np.zeros(k)
     for r in range(nr):
-        for run in range(runs.shape[0]):  # Fᵀ v on the runs of the sets' rows (v is 0 elsewhere)
-            s, e = runs[run, 0], runs[run, 1]
-            y[r] += np.dot(v[r, s:e], basis[s:e])
+        spec = np.fft.rfft(v[r])  # Σ v_j e^{−2πi n j/m}: Fᵀ v = norm (Re, −Im)
         for q in range(k):
-            y[r, q] *= root[q]
-        _cholesky_solve(c.T, y[r])
+            value = -spec[harm[q]].imag if is_sin[q] else spec[harm[q]].real
+            y[q] = value * norm[q] * root[q]
+        _cholesky_solve(c.T, y)
+        out = np.zeros(m // 2 + 1, dtype=np.complex128)  # F u by the inverse transform: (m/2) (a_n − i b_n), m a_0
         for q in range(k):
-            y[r, q] *= root[q]
-    w = np.zeros((nr, m))  # w − w_lin on the sets' rows
-    for r in range(nr):
-        for run in range(runs.shape[0]):
-            s, e = runs[run, 0], runs[run, 1]
-            w[r, s:e] = np.dot(basis[s:e], y[r])
+            n = harm[q]
+            scale = (m if n == 0 else 0.5 * m) * norm[q] * root[q] * y[q]
+            out[n] += -1j * scale if is_sin[q] else scale
+        w[r] = np.fft.irfft(out, m)
     f = np.zeros(m)
     p = np.zeros(m)
     df = np.zeros(m if nr == 2 else 0)
@@ -102,24 +100,6 @@ def next_sets(f, df, p, dp, step, w_lin, transfer, m, side, u0, unilateral, chi,
         new_act[j] = window[j] and np.isfinite(gap) and tread - gap > 0
         switched += (new_act[j] != act[j]) + (new_chi[j] != chi[j])
     return new_chi, new_act, switched
-
-
-@njit(cache=True, inline="always")
-def _runs(mark):
-    """The runs of True in ``mark``: (start, end) per row."""
-    m = mark.size
-    count = 0
-    for j in range(m):
-        count += mark[j] and (j == 0 or not mark[j - 1])
-    runs = np.empty((count, 2), dtype=np.int64)
-    r = 0
-    for j in range(m):
-        if mark[j] and (j == 0 or not mark[j - 1]):
-            runs[r, 0] = j
-        if mark[j] and (j == m - 1 or not mark[j + 1]):
-            runs[r, 1] = j + 1
-            r += 1
-    return runs
 
 
 @njit(cache=True, inline="always")
