@@ -68,3 +68,36 @@ def test_stacked_compliance_is_each_design_s_own():
 def test_one_load_set_per_tire_is_asked():
     with pytest.raises(ParameterError, match="one per tire"):
         solve_static_many(_designs()[:2], [LOAD])
+
+
+def test_the_states_of_the_lean_path_are_those_the_results_hold():
+    """static_states_many (a study's path): per design the state its solve_static_many result holds (the same
+    harmonics, set and grid u_r, bit for bit), a result of a design solved alone, or the same error; the collapsed
+    arcs of all the states at once are each result's collapsed_arcs."""
+    from ringtire.model.harmonics import grid
+    from ringtire.solvers.result_common import collapsed_arcs_stack
+    from ringtire.solvers.static import StaticState
+    from ringtire.solvers.static_many import static_states_many
+
+    tires = _designs()
+    loads = [(LOAD, PULL) if i % 5 else LOAD for i in range(len(tires))]
+    states = static_states_many(tires, loads, harmonics=40)
+    results = solve_static_many(tires, loads, harmonics=40)
+    stacked = []
+    for tire, state, res in zip(tires, states, results, strict=True):
+        if isinstance(res, RingtireError):
+            assert type(state) is type(res) and str(state) == str(res)
+            continue
+        if not isinstance(state, StaticState):  # solved alone: its result
+            assert np.array_equal(state.coeffs, res.coeffs)
+            continue
+        assert np.array_equal(state.coeffs, res.coeffs) and np.array_equal(state.reduced, res.collapsed)
+        assert np.array_equal(state.grid[:, 0], res.u_r)
+        if tire.foundation.unilateral:
+            stacked.append((state, tire.foundation.pre_deformation, res.collapsed_arcs))
+    assert len(stacked) > 5
+    masks = np.stack([s.reduced for s, _, _ in stacked])
+    d = np.stack([s.grid[:, 0] + u0 for s, u0, _ in stacked])
+    rows, starts, ends = collapsed_arcs_stack(masks, d, grid(masks.shape[1]))
+    for r, (_, _, arcs) in enumerate(stacked):
+        assert [[a, b] for a, b in zip(starts[rows == r].tolist(), ends[rows == r].tolist(), strict=True)] == arcs

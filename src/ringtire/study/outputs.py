@@ -274,16 +274,17 @@ def _arc_lengths(tires: Sequence[Tire], solved: Sequence[Any]) -> np.ndarray:
     at = [k for k, tire in enumerate(tires) if tire.foundation.unilateral]
     if not at:
         return total
-    masks, d = [], []
+    masks, w = [], []
     for k in at:
-        res, u0 = solved[k], tires[k].foundation.pre_deformation
+        res = solved[k]
         if hasattr(res, "grid"):  # a state: its grid's u_r, the result's u_r to the bit
             masks.append(res.reduced)
-            d.append(res.grid[:, UR] + u0)
+            w.append(res.grid[:, UR])
         else:
             masks.append(res.collapsed)
-            d.append(res.u_r + u0)
-    rows, starts, ends = collapsed_arcs_stack(np.stack(masks), np.stack(d), harmonics.grid(len(masks[0])))
+            w.append(res.u_r)
+    d = np.stack(w) + np.array([tires[k].foundation.pre_deformation for k in at])[:, None]  # w + u0
+    rows, starts, ends = collapsed_arcs_stack(np.stack(masks), d, harmonics.grid(len(masks[0])))
     total[at] = np.bincount(rows, weights=ends - starts, minlength=len(at))  # in each row's order, as _arc's sum
     return total
 
