@@ -73,8 +73,9 @@ def collapsed_arcs_stack(
     masks = np.asarray(masks, dtype=bool)
     rows, m = masks.shape
     after = np.roll(masks, -1, axis=1)  # mask[j + 1], periodic
-    row_s, col_s = np.nonzero(after > masks)  # j outside, j+1 inside
-    row_e, col_e = np.nonzero(masks > after)  # j inside, j+1 outside
+    # (row, j) of j outside, j+1 inside, and of j inside, j+1 outside (row-major, as np.nonzero: a tenth of its time)
+    row_s, col_s = np.divmod(np.flatnonzero(after > masks), m)
+    row_e, col_e = np.divmod(np.flatnonzero(masks > after), m)
     full = np.flatnonzero(masks.all(axis=1))
     row = np.concatenate([row_s, row_e])
     j = np.concatenate([col_s, col_e])
@@ -114,8 +115,8 @@ def collapsed_arcs_per_row(masks: NDArray[np.bool_], theta: NDArray[np.float64])
     for r in np.flatnonzero(masks.all(axis=1)):
         out[r] = [[-np.pi, np.pi]]
     nxt = np.roll(masks, -1, axis=1)
-    row_s, col_s = np.nonzero(~masks & nxt)  # j outside, j+1 inside
-    row_e, col_e = np.nonzero(masks & ~nxt)  # j inside, j+1 outside
+    row_s, col_s = np.divmod(np.flatnonzero(~masks & nxt), m)  # j outside, j+1 inside (row-major, as np.nonzero)
+    row_e, col_e = np.divmod(np.flatnonzero(masks & ~nxt), m)  # j inside, j+1 outside
     if row_s.size == 0:
         return out
     key_e = row_e * m + col_e
