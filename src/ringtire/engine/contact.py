@@ -85,12 +85,10 @@ def solve_sets(
         entry = pb.op.schur.put(key, _set_factors(pb, chi, cidx, act))
     if entry[0] == "hessian":  # the sets in the Fourier coordinates of a symmetric operator (:func:`_hessian_sets`)
         return _hessian_solve(pb, entry[1], cidx, act, rhs_i, rate)
-    f, p = _schur_solve(pb, entry, cidx, act, rhs_i)
+    f, p = _schur_solve(pb, entry, cidx, act, rhs_i, pb.w_lin, pb.beta)
     if rate is None:
         return f, p
-    g0 = np.zeros(pb.m)
-    g0[act] = rate
-    return f, p, *_schur_solve(dataclasses.replace(pb, w_lin=np.zeros(pb.m), g0=g0, beta=0.0), entry, cidx, act, -rate)
+    return f, p, *_schur_solve(pb, entry, cidx, act, -rate, np.zeros(pb.m), 0.0)  # w_lin = 0, β = 0, g0 = rate on I
 
 
 def _schur_solve(
@@ -99,9 +97,12 @@ def _schur_solve(
     cidx: NDArray[np.intp],
     act: NDArray[np.intp],
     rhs_i: NDArray[np.float64],
+    w_lin: NDArray[np.float64],
+    beta: Any,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """f and P of :func:`solve_sets` by the Schur complement of the sets' cached ``entry`` (``rhs_i`` = w_lin − g0 on
-    I)."""
+    I), for the displacement ``w_lin`` and constant ``beta`` of the compensation force given (``pb``'s, or 0 for the
+    gap's rate)."""
     from scipy.linalg.lapack import dgetrs
 
     m = pb.m
@@ -110,9 +111,9 @@ def _schur_solve(
     p = np.zeros(m)
     fac, y, h_ic, a_fac = entry
     if cidx.size:
-        beta_c = pb.beta[cidx] if np.ndim(pb.beta) else pb.beta
+        beta_c = beta[cidx] if np.ndim(beta) else beta
         # (α + γ∂θ) w_lin + β on C; without other loads w_lin = 0 and its transform pair is saved.
-        r_c = (op.slope(pb.w_lin)[cidx] if pb.w_lin.any() else np.zeros(cidx.size)) + beta_c
+        r_c = (op.slope(w_lin)[cidx] if w_lin.any() else np.zeros(cidx.size)) + beta_c
         if fac[0] == "fourier-lu":  # in the Fourier coordinates of the factorisation (:func:`_fourier_sets`)
             lu, piv, _, fourier = fac[1]
             f[cidx] = r_c

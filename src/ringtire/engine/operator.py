@@ -348,8 +348,11 @@ class GridOperator:
 
     def columns(self) -> tuple[NDArray[np.int64], NDArray[np.bool_], NDArray[np.float64]]:
         """The k columns of :meth:`basis`: each one's harmonic n, whether it is the sine (else the cosine) and
-        its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns."""
-        return _fourier_layout(self.m, self._carried())
+        its norm (1/√M for n = 0, √(2/M) else); their number k is the energy descent's unknowns. Kept (a set solve
+        asks for them each time; the shared layout's cache hashes the carried harmonics)."""
+        if "_columns" not in self.__dict__:
+            self._columns = _fourier_layout(self.m, self._carried())
+        return self._columns
 
     @staticmethod
     def solve(fac: tuple[str, Any], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
