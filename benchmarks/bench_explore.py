@@ -56,8 +56,9 @@ TIMER = (Path(__file__).resolve().parents[1] / "tests" / "explore" / "redraw_tim
 
 
 #: In the page, from its first script on: the time (ms since the epoch) of the first frame painted with the vertical
-#: stiffness as a number (``window.__rtShown.number``) and of the first with a slider (``.whole``: the rest of the page
-#: is there), the elements found through Bokeh's shadow roots. requestAnimationFrame runs just before a frame is
+#: stiffness as a number (``window.__rtShown.number``), of the first with a slider (``.whole``: the inputs are there,
+#: the page can be used) and of the first with the figures (``.figures``: the four plots' canvases, two each), the elements found
+#: through Bokeh's shadow roots. requestAnimationFrame runs just before a frame is
 #: painted; Playwright's own look for the number waits for the page's scripts, which build the rest of the page
 #: once the first version is drawn (0.5-1 s of the browser's on a loaded machine).
 SHOWN = """() => {
@@ -70,11 +71,20 @@ SHOWN = """() => {
   };
   const number = (el) => el.id === 'rt-num-vertical_stiffness' && el.textContent.trim() !== '' && !isNaN(Number(el.textContent));
   const slider = (el) => el.classList.contains('noUi-handle');
+  const plots = (root) => {
+    let n = 0;
+    for (const el of root.querySelectorAll('*')) {
+      if (el.tagName === 'CANVAS' && el.classList.contains('bk-layer') && !el.classList.contains('bk-glyph')) n += 1;
+      if (el.shadowRoot) n += plots(el.shadowRoot);
+    }
+    return n;
+  };
   const tick = () => {
     const now = Date.now();  // the system's clock, as Python's time.time()
     if (shown.number === undefined && deep(document, number)) shown.number = now;
     if (shown.whole === undefined && deep(document, slider)) shown.whole = now;
-    if (shown.whole === undefined) requestAnimationFrame(tick);
+    if (shown.figures === undefined && plots(document) >= 8) shown.figures = now;
+    if (shown.whole === undefined || shown.figures === undefined) requestAnimationFrame(tick);
   };
   requestAnimationFrame(tick);
 }"""
@@ -161,11 +171,12 @@ def first_page(p, port: int, cache_home: str, src: Path = SRC) -> tuple[dict[str
     seen = time.perf_counter() - t_cmd
     page.wait_for_selector(".rt-foundation-k-r-slider .noUi-handle", timeout=WAIT_MS)
     seen_whole = time.perf_counter() - t_cmd
-    page.wait_for_function("() => window.__rtShown.whole !== undefined", timeout=WAIT_MS)
+    page.wait_for_function("() => window.__rtShown.whole !== undefined && window.__rtShown.figures !== undefined",
+                           timeout=WAIT_MS)  # fmt: skip
     shown = page.evaluate("() => window.__rtShown")
     ctx.close()
     found = {"listen": t_listen - t_cmd, "first": shown["number"] / 1e3 - t_epoch, "whole": shown["whole"] / 1e3 - t_epoch,
-             "seen": seen, "seen_whole": seen_whole}  # fmt: skip
+             "figures": shown["figures"] / 1e3 - t_epoch, "seen": seen, "seen_whole": seen_whole}  # fmt: skip
     return found, server, browser
 
 
@@ -183,7 +194,7 @@ def spread(values: list[float], unit: str = "s", digits: int = 2) -> str:
 
 
 #: The figures of a start (:func:`first_page`'s), cold and again.
-FIGURES = ("listen", "first", "whole", "seen", "seen_whole")
+FIGURES = ("listen", "first", "whole", "figures", "seen", "seen_whole")
 
 
 def start_pair(p, port: int, found: dict[str, list[float]], src: Path = SRC) -> tuple[Any, Any, str]:
@@ -239,8 +250,9 @@ def print_starts(found: dict[str, list[float]], label: str = "") -> None:
         print(f"{label}{what}: server listening {spread(found[f'{kind}_listen'])} after the command, first page "
               f"painted {spread(first)} after it   (target {READY_TARGET_S:g} s here) "
               f"{verdict(statistics.median(first) < READY_TARGET_S)}")  # fmt: skip
-        print(f"{label}  seen by Playwright {spread(found[f'{kind}_seen'])}; the whole page painted "
-              f"{spread(found[f'{kind}_whole'])}, seen {spread(found[f'{kind}_seen_whole'])}")  # fmt: skip
+        print(f"{label}  seen by Playwright {spread(found[f'{kind}_seen'])}; the whole page (inputs, sliders) painted "
+              f"{spread(found[f'{kind}_whole'])}, seen {spread(found[f'{kind}_seen_whole'])}; the figures painted "
+              f"{spread(found[f'{kind}_figures'])}")  # fmt: skip
     worst = max(found["cold_first"] + found["again_first"])
     print(f"{label}the slowest start's first page: painted {worst:.2f} s {verdict(worst < READY_TARGET_S)}")
 

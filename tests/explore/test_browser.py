@@ -95,6 +95,7 @@ def page(browser, server):
     pg.goto(url)
     pg.wait_for_selector("#rt-num-vertical_stiffness", timeout=WAIT_MS)
     pg.wait_for_selector(".rt-foundation-k-r-slider .noUi-handle", timeout=WAIT_MS)
+    pg.wait_for_selector(".bk-Canvas", timeout=WAIT_MS)  # the figures, sent once the inputs are painted
     pg.wait_for_load_state("networkidle")
     yield pg
     ctx.close()

@@ -36,6 +36,27 @@ def test_the_first_page_holds_the_numbers_and_completing_it_adds_the_inputs_and_
         page.session.close()
 
 
+def test_the_browser_painting_each_part_brings_the_next_the_inputs_before_the_figures():
+    page = Page(Session())
+    doc = Document()
+    doc.add_root(page.attach(doc))
+    whole: list[bool] = []
+    page.when_whole = lambda: whole.append(True)
+    try:
+        assert doc.callbacks.js_event_callbacks["document_ready"]  # the browser says when the first version is drawn
+        plots = lambda: [m for m in doc.models if isinstance(m, Plot)]  # noqa: E731
+        page._drawn(1)  # the first version painted: the inputs and buttons
+        models = set(doc.models)
+        assert page.sliders and all(slider in models for slider in page.sliders.values())
+        assert page.numbers.model in models and page.upload_box.input in models and not plots() and not whole
+        page._drawn(2)  # the inputs painted: the figures
+        assert page.figures.curve in plots() and page.figures.campbell in plots() and whole == [True]
+        page._drawn(3)  # the figures painted: nothing more
+        assert whole == [True]
+    finally:
+        page.session.close()
+
+
 def test_a_change_draws_the_curve_from_half_its_points_then_from_all():
     page = Page(Session())
     Document().add_root(page.attach(None))  # no server session: the next tick's drawing runs at once

@@ -16,6 +16,7 @@ import html
 import math
 import threading
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -28,7 +29,7 @@ from .design import Input
 from .figures import COLORS, GREY, Figures
 from .session import Session
 from .views import NUMBERS, ContactView, RollingView
-from .widgets import TextBox, Texts, UploadBox, download_button
+from .widgets import Stages, TextBox, Texts, UploadBox, download_button
 
 __all__ = ["Page", "css_class", "TITLE"]
 
@@ -86,9 +87,13 @@ class Page:
     """The widgets, figures and sources of one browser session, bound to its :class:`Session`: built without a
     document (ahead of its request, see :class:`Spares`), then :meth:`attach` ed to the session's.
 
-    Built in two parts: the first version of the page (:meth:`layout`: the title and the key numbers, with every
-    text box of the page), then the rest (:meth:`build_rest`: the inputs, the figures, the buttons, ~0.25 s of
-    the server's, which the first version's request need not wait for), put in by :meth:`complete`."""
+    Built and sent in three parts, each once the browser has painted the last (:class:`Stages`, a part sent
+    sooner is built before the last is painted): the first version of the page (:meth:`layout`: the title and the
+    key numbers, with every text box of the page), the inputs and the buttons (:meth:`show_inputs`), the figures
+    (:meth:`show_figures`, then ``when_whole()``: the slow views, the server's warm-up). The browser builds the
+    figures' views in 0.5-0.8 s, the inputs' in 0.2-0.3 s: the inputs come that much sooner than with the figures.
+    The parts but the first are built ahead (:meth:`build_rest`, in the thread that built the page, while its first
+    version is on its way to the browser), else when they are first needed; :meth:`complete` puts in both."""
 
     def __init__(self, session: Session) -> None:
         self.session = session
@@ -107,37 +112,82 @@ class Page:
         self.numbers = self.texts.box("", "rt-numbers-pane", width=460, height=420)
         self.upload_box = UploadBox(self.texts, self.upload, self._on_doc)  # (its text box with the others)
         self._mark_busy()
-        self._whole: list[Any] | None = None
-        self._rest_lock = threading.Lock()
+        self._figures: Figures | None = None
+        self._body: BkRow | None = None
+        self._inputs_lock, self._figures_lock = threading.Lock(), threading.RLock()
+        #: Run once the figures are sent (documents: the slow views, the warm-up, the next spare page).
+        self.when_whole: Callable[[], None] = lambda: None
+        self.stages = Stages(self._drawn)
         self.root = self.layout()
 
     def build_rest(self) -> None:
-        """The rest of the page (see the class docstring), once: in the thread that built the page, while its first
-        version is on its way to the browser (it touches no model of that version: every text box is in it
-        already), or by :meth:`complete`."""
-        with self._rest_lock:
-            if self._whole is not None:
-                return
-            self.figures = Figures()
-            self.critical = self.figures.critical
-            # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each on
-            # every new page), scrolled within the page's height.
-            self.controls = BkColumn(children=self._inputs(), width=300, height=900, styles={"overflow-y": "auto"})
-            self._contact_lines()
-            self._curve_lines()
-            self._whole = self._rest_layout()
+        """The inputs and the figures (see the class docstring), each once: in the thread that built the page, while
+        its first version is on its way to the browser (they touch no model of that version: every text box is in
+        it already), else when first needed."""
+        self.build_inputs()
+        self.figures  # noqa: B018 (built)
+
+    def build_inputs(self) -> BkRow:
+        """The buttons' bar and the inputs (once), in the page's body with the key numbers (the figures' place)."""
+        with self._inputs_lock:
+            if self._body is None:
+                # One Bokeh column of Bokeh widgets (Panel would wrap each model in a pane of its own: ~7 ms each
+                # on every new page), scrolled within the page's height.
+                self.controls = BkColumn(children=self._inputs(), width=300, height=900, styles={"overflow-y": "auto"})
+                self.bar = self._bar()
+                body = BkRow(children=[self.controls, self.key_numbers])
+                self.stages.watch(body)
+                self._body = body
+            return self._body
+
+    @property
+    def figures(self) -> Figures:
+        """The figures, built with the present design's lines at the first call (and the grid of them with the key
+        numbers, ``.views``)."""
+        with self._figures_lock:  # (reentrant: the lines drawn here ask for the figures)
+            if self._figures is None:
+                self._figures = Figures()
+                self._contact_lines()
+                self._curve_lines()
+                self.views = self._figures.grid(self.key_numbers)
+            return self._figures
 
     def attach(self, doc: Any) -> BkColumn:
         """Bind the page to ``doc``, the document of its server session (None: none); its root, to add to it (its
-        first version: see :meth:`layout`)."""
+        first version: see :meth:`layout`); the browser says when that is drawn (:meth:`_drawn`)."""
         self.doc = doc
+        if doc is not None:
+            self.stages.watch_document(doc)
         return self.root
 
+    def show_inputs(self) -> None:
+        """The buttons and the inputs in place of the first version (:meth:`layout`), the key numbers beside them."""
+        body = self.build_inputs()
+        whole = [self.title, self.notice.model, self.bar, body]
+        if self.root.children != whole:
+            self.root.children = whole
+
+    def show_figures(self) -> None:
+        """The figures (with the key numbers) beside the inputs."""
+        self.show_inputs()
+        body = self.build_inputs()
+        children = [self.controls, self.figures and self.views]
+        if body.children != children:
+            body.children = children
+
     def complete(self) -> None:
-        """The whole page in place of its first version (:meth:`layout`): once that is drawn in the browser."""
-        self.build_rest()
-        if self.root.children != self._whole:
-            self.root.children = self._whole
+        """The whole page in place of its first version, at once (a page without a browser; a browser's page gets
+        its parts as it paints them, see :meth:`_drawn`)."""
+        self.show_figures()
+
+    def _drawn(self, parts: int) -> None:
+        """The browser has painted ``parts`` parts of the page: the next (the inputs after the first version, the
+        figures after the inputs)."""
+        if parts == 1:
+            self.show_inputs()
+        elif parts == 2:
+            self.show_figures()
+            self.when_whole()
 
     # ---------------------------------------------------------------- inputs
     def _inputs(self) -> list[Any]:
@@ -399,8 +449,8 @@ class Page:
             add(view.speeds, view.backward, "dashed")
         self.figures.campbell_lines.data = lines
         v = math.inf if view is None else view.numbers.get("critical_speed", math.inf)
-        self.critical.location = 3.6 * v if math.isfinite(v) else 0.0
-        self.critical.visible = view is not None and math.isfinite(v) and v <= view.speeds[-1]
+        self.figures.critical.location = 3.6 * v if math.isfinite(v) else 0.0
+        self.figures.critical.visible = view is not None and math.isfinite(v) and v <= view.speeds[-1]
         self._set_busy(False)  # and the numbers
 
     # ---------------------------------------------------------------- compare, files
@@ -441,11 +491,14 @@ class Page:
         self.key_numbers = BkColumn(children=[head, self.numbers.model])
         source = html.escape(self.session.design.source)
         self.title = Div(text=f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>", disable_math=True)
-        return BkColumn(children=[self.title, self.notice.model, self.key_numbers], tags=[self.texts.carrier])
+        root = BkColumn(children=[self.title, self.notice.model, self.key_numbers],
+                        tags=[self.texts.carrier, self.stages.carrier])  # fmt: skip
+        self.stages.watch(root)
+        return root
 
-    def _rest_layout(self) -> list[Any]:
-        """The whole page's rows, as Bokeh's own layouts and widgets (Panel's are a second object per model, built
-        anew on every page, with stylesheets of their own)."""
+    def _bar(self) -> BkRow:
+        """The buttons' bar, of Bokeh's own layouts and widgets (Panel's are a second object per model, built anew on
+        every page, with stylesheets of their own)."""
         pin = Button(label="pin as reference", button_type="primary", css_classes=["rt-pin"])
         pin.on_click(self.pin)
         unpin = Button(label="clear reference", css_classes=["rt-unpin"])
@@ -453,6 +506,4 @@ class Page:
         case = download_button("download case file", "design.toml", self.session.case_file, "rt-download-case")
         results = download_button("download results (JSON)", "results.json", self.session.results_json,
                                   "rt-download-results")  # fmt: skip
-        bar = BkRow(children=[pin, unpin, case, results, self.upload_box.model])
-        views = self.figures.grid(self.key_numbers)
-        return [self.title, self.notice.model, bar, BkRow(children=[self.controls, views])]
+        return BkRow(children=[pin, unpin, case, results, self.upload_box.model])

@@ -7,8 +7,8 @@ loads and evaluates BokehJS (~1.6 MB, 0.3-0.6 s), it asks for its session (:clas
 server waits for the page built ahead in a thread, puts it into the session's document and serialises that in
 a thread (:class:`FirstPull`); the browser then connects, pulls the document over the websocket and builds it
 into views: its first version, the title and the key numbers (0.1-0.2 s; the whole page took 0.6-1.1 s). Once
-that is drawn, the rest of the page follows (:meth:`~ringtire.explore.app.Page.complete`), then its slow views
-start, and the next spare page later.
+that is painted, the inputs follow, once those are, the figures (the browser says when, see
+:class:`~ringtire.explore.widgets.Stages`), then the page's slow views start, and the next spare page later.
 """
 
 from __future__ import annotations
@@ -23,7 +23,6 @@ from typing import Any
 from bokeh.application import Application
 from bokeh.application.handlers import FunctionHandler
 from bokeh.document import Document
-from bokeh.events import DocumentReady
 from bokeh.server.server import BaseServer
 from bokeh.server.tornado import BokehTornado
 from bokeh.server.views.session_handler import SessionHandler
@@ -38,9 +37,9 @@ from .startup import warm_up
 
 __all__ = ["Spares", "FirstPull", "Tornado", "SessionTokenHandler", "bokeh_server"]
 
-#: Delay between a page's first drawing in the browser and the building of the next spare page [s] (it shares
-#: Python's lock with the server for 0.3-0.5 s: not while the page's slow views and first changes come; a
-#: change typed 1-2 s after the drawing waited 0.5 s for it), and the longest wait for that drawing.
+#: Delay between a page's figures sent to the browser (its inputs drawn) and the building of the next spare page
+#: [s] (it shares Python's lock with the server for 0.3-0.5 s: not while the page's slow views and first changes
+#: come; a change typed 1-2 s after the drawing waited 0.5 s for it), and the longest wait for that drawing.
 REFILL_DELAY_S = 5.0
 REFILL_LATEST_S = 10.0
 
@@ -139,15 +138,14 @@ class Spares:
         loop = IOLoop.current()
         FirstPull(doc)
 
-        def drawn(_event: Any) -> None:  # the page's key numbers are in the browser: the rest of it, its slow views
-            page.complete()
+        def whole() -> None:  # the page's figures are sent (its inputs are in the browser): its slow views
             page.start_rolling()
             # Once per server, the kernels and the unit parser for the first change: not while the browser builds
-            # the page (~1 s of both cores: the two would share them).
+            # the page's first parts (~1 s of both cores: the two would share them).
             warm_up(page.session.design)
             loop.call_later(REFILL_DELAY_S, self.refill)
 
-        doc.on_event(DocumentReady, drawn)
+        page.when_whole = whole
         loop.call_later(REFILL_LATEST_S, self.refill)  # a page that never loads
 
 

@@ -5,6 +5,7 @@ about a second on the server and in the browser).
   the page.
 * :func:`download_button`: a button whose file is made on the server when it is clicked.
 * :class:`UploadBox`: a case file chosen in the browser, handed over whole.
+* :class:`Stages`: the browser telling the server that a part of the page is painted.
 """
 
 from __future__ import annotations
@@ -13,12 +14,12 @@ import base64
 from collections.abc import Callable
 from typing import Any
 
-from bokeh.core.properties import List, String
+from bokeh.core.properties import Int, List, String
 from bokeh.model import DataModel
 from bokeh.models import Button, CustomJS, Div, FileInput
 from bokeh.models import Column as BkColumn
 
-__all__ = ["Texts", "TextBox", "download_button", "UploadBox"]
+__all__ = ["Texts", "TextBox", "download_button", "UploadBox", "Stages"]
 
 #: In the page: a button's ``tags`` became [file name, text, click count]: save the text under the name.
 _SAVE_JS = """
@@ -47,6 +48,39 @@ cb_obj.texts.forEach((text, i) => {
   shown[i] = text;
 });
 """
+
+
+#: In the page: a part of the page came (the document drawn, a layout's children changed): once the next frame is
+#: painted (requestAnimationFrame runs just before it, the timeout after it), count it in the carrier's ``drawn``.
+_DRAWN_JS = """
+requestAnimationFrame(() => setTimeout(() => { stages.drawn = stages.drawn + 1; }, 0));
+"""
+
+
+class StageCarrier(DataModel):
+    """The number of parts of the page painted in the browser (a model without a view)."""
+
+    drawn = Int(0)
+
+
+class Stages:
+    """The page sent in parts, each once the browser has painted the last (a part sent sooner would be built before
+    that one is painted, holding it up): ``.carrier`` (to place in the document, e.g. in a layout's tags) counts the
+    parts painted; :meth:`watch` a layout whose children a part changes, :meth:`watch_document` the first drawing;
+    ``on_drawn(n)`` runs on the server when the ``n``-th is painted (1: the document's first version)."""
+
+    def __init__(self, on_drawn: Callable[[int], None]) -> None:
+        self.carrier = StageCarrier()
+        self.carrier.on_change("drawn", lambda _attr, _old, new: on_drawn(new))
+
+    def callback(self) -> CustomJS:
+        return CustomJS(args={"stages": self.carrier}, code=_DRAWN_JS)
+
+    def watch(self, layout: Any) -> None:
+        layout.js_on_change("children", self.callback())
+
+    def watch_document(self, doc: Any) -> None:
+        doc.js_on_event("document_ready", self.callback())
 
 
 class TextCarrier(DataModel):
