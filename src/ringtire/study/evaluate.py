@@ -86,9 +86,8 @@ def evaluate_batch(study: Study, designs: dict[str, np.ndarray], index: np.ndarr
         good = [i for i in good if not status[i].startswith("error")]
     if "frequencies" in study.outputs and good:
         _frequencies(study, cases, good, values, status)
-    if "mass" in study.outputs:
-        for i in good:
-            values["mass"][i] = ring_mass(cases[i].tire)
+    if "mass" in study.outputs and good:
+        values["mass"][good] = [ring_mass(cases[i].tire) for i in good]
     return Batch(index=np.asarray(index), values=values, status=tuple(status))
 
 

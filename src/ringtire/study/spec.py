@@ -202,11 +202,12 @@ class Study:
         integers = {a.key for a in self.axes if a.integer}
         plain = [[_plain(v) for v in np.asarray(designs[k]).tolist()] for k in keys]
         given = [[int(v) for v in col] if k in integers else col for k, col in zip(keys, plain, strict=True)]
+        rows = list(zip(*given, strict=True))  # each design's values, in the order of keys
         build = KeyedCases(self.base_case, keys)
 
         def make(i: int) -> Any:
             try:
-                return build([col[i] for col in given])
+                return build(rows[i] if given else ())
             except ParameterError as err:
                 label = self.label({k: col[i] for k, col in zip(keys, plain, strict=True)})
                 raise ParameterError(f"{self.base} ({label}): {err}") from None
