@@ -110,16 +110,18 @@ def _iterate(
     everywhere = np.ones(m, dtype=bool)  # the contact set's window: the whole grid (where the gap is finite)
     if chi is None or chi.size != m or act is None or act.size != m:
         chi, act = (pb.op.reduced(w_lin) if unilateral else np.zeros(m, bool)), pb.g0 < 0
+    cos, weight = fourier.grid_trig(m)[1], 2 * np.pi / m
+    side, u0, k_t, unilateral = float(op.law.side), float(op.u0), float(k_t), bool(unilateral)
     for _ in range(PREDICTION_UPDATES):
         idx = act.nonzero()[0]
         if not idx.size:
             return None
         f, p, df, dp = solve_sets(pb, chi, idx, gap_rate(road, theta[idx], r_t - delta, rho[idx]))
-        cos_idx = fourier.grid_trig(m)[1][idx]  # (one gather for both forces, as _vertical_force reads them)
-        slope = float(2 * np.pi / m * (dp[idx] @ cos_idx))
+        cos_idx = cos[idx]  # (one gather for both forces, as _vertical_force reads them)
+        slope = float(weight * (dp[idx] @ cos_idx))
         if not slope > 0:
             return None
-        step = (load - float(2 * np.pi / m * (p[idx] @ cos_idx))) / slope
+        step = (load - float(weight * (p[idx] @ cos_idx))) / slope
         delta += step
         if not (touch < delta < limit):
             return None
@@ -127,9 +129,8 @@ def _iterate(
         g0 = np.ascontiguousarray(rho - r_t, dtype=float)
         # The sets of f + step ∂f/∂δ, P + step ∂P/∂δ (exact on the sets at the new δ): their w and gap, compiled.
         new_chi, new_act, switched = next_sets(
-            f, df, p, dp, float(step), w_lin, op.transfer, m, float(op.law.side), float(op.u0), bool(unilateral),
-            chi, act, g0, everywhere, float(k_t),
-        )  # fmt: skip
+            f, df, p, dp, step, w_lin, op.transfer, m, side, u0, unilateral, chi, act, g0, everywhere, k_t
+        )
         held = switched == 0
         # The rotation follows δ once δ settles: while it moves by more, the sets are far from the load's. A
         # rotation that does not follow δ (none, or a contact's own) leaves the operator as it is.
@@ -142,6 +143,7 @@ def _iterate(
         if turn:
             radius, rotation = r_t - delta, turned
             op = static_operator(tire, harmonics, m, rotation)
+            side, u0 = float(op.law.side), float(op.u0)
         pb = ContactProblem(op=op, k_t=k_t, w_lin=w_lin, g0=g0, beta=op.alpha * op.u0, unilateral=unilateral)
     return None
 
