@@ -370,7 +370,7 @@ def _solve_in_window(
     chi, act = _start_sets(pb, warm, delta)
     history: list[float] = []
     for _growth in range(MAX_WINDOW_GROWTH):
-        window = np.flatnonzero(window_mask)
+        window = window_mask.nonzero()[0]
         act = act & window_mask
         if method == "lcp":
             f, p, chi, act, hist = lcp(pb, window, chi, act, max_iter or 100)

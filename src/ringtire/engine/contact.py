@@ -75,7 +75,7 @@ def solve_sets(
     With ``rate`` (∂g0/∂δ on ``act``) also (∂f/∂δ, ∂P/∂δ): the same sets' solution for w_lin = 0, β = 0 and the gap
     ``rate`` (:func:`ringtire.contact.carry.sets_rate`), from the same factorisation, in one solve of two
     right-hand sides where the sets are solved in Fourier coordinates (:func:`_hessian_sets`)."""
-    cidx = np.flatnonzero(chi) if pb.unilateral else np.zeros(0, dtype=np.intp)
+    cidx = chi.nonzero()[0] if pb.unilateral else np.zeros(0, dtype=np.intp)
     rhs_i = pb.w_lin[act] - pb.g0[act]
     # Everything that depends on the sets only is cached on the operator: a rolling run (or a stiffness
     # curve) revisits the same sets for many steps.
@@ -201,10 +201,11 @@ def _hessian_solve(
 
     op = pb.op
     law_c = pb.beta[cidx] if np.ndim(pb.beta) else np.full(cidx.size, float(pb.beta))
+    # (law_c and rhs_i are new arrays of a gather: contiguous floats already)
     f, p, df, dp = fourier_sets_solve(
-        c, op.spectral_root(), *op.columns(), cidx, act, float(op.alpha), float(pb.k_t),
-        np.ascontiguousarray(law_c, dtype=float), np.ascontiguousarray(pb.w_lin, dtype=float),
-        np.ascontiguousarray(rhs_i, dtype=float), _NO_RATE if rate is None else np.ascontiguousarray(rate, dtype=float),
+        c, op.spectral_root(), *op.columns(), cidx, act, float(op.alpha), float(pb.k_t), law_c,
+        np.ascontiguousarray(pb.w_lin, dtype=float), rhs_i,
+        _NO_RATE if rate is None else np.ascontiguousarray(rate, dtype=float),
     )  # fmt: skip
     return (f, p) if rate is None else (f, p, df, dp)
 
@@ -321,7 +322,7 @@ def lcp(
             except ConvergenceError:  # (EquilibriumError included: the set updates have the last word)
                 pass
         try:
-            f, p = solve_sets(pb, chi, np.flatnonzero(act))
+            f, p = solve_sets(pb, chi, act.nonzero()[0])
         except EquilibriumError:
             if not descent:
                 raise
