@@ -98,7 +98,7 @@ def next_sets(f, df, p, dp, step, w_lin, transfer, m, side, u0, unilateral, chi,
         tread = (p[j] + step * dp[j]) / k_t
         gap = g0[j] - w[j] + tread
         new_act[j] = window[j] and np.isfinite(gap) and tread - gap > 0
-        switched += (new_act[j] != act[j]) + (new_chi[j] != chi[j])
+        switched += int(new_act[j] != act[j]) + int(new_chi[j] != chi[j])
     return new_chi, new_act, switched
 
 
