@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from functools import lru_cache
 from operator import attrgetter
 from typing import Any
 
@@ -439,38 +439,42 @@ class Foundation:
 
     def __post_init__(self) -> None:
         validate(self)
-        own = LAWS[self.kind].stiffness_key
+        law = LAWS[self.kind]
+        own = law.stiffness_key
         for key, kind in LAW_STIFFNESS_KEYS.items():
             value = getattr(self, key)
             if key != own and value is not None:
                 raise ParameterError(
                     f"Foundation.{key} = {value!r} N/m/rad: only for kind = {kind!r}, not kind = {self.kind!r}"
                 )
-        if own is None:
-            return
-        value = getattr(self, own)
-        if value is None:
-            raise ParameterError(
-                f"Foundation.{own}: is required for kind = {self.kind!r} (N/m/rad, docs/model.md §6.6)"
-            )
-        if not (value <= self.k_r):
-            raise ParameterError(
-                f"Foundation.{own} = {value!r} N/m/rad: must be <= k_r = {self.k_r!r} N/m/rad (the {self.kind} law "
-                "keeps a fraction of K_r where compressed; docs/model.md §6.6)"
-            )
+        if own is not None:
+            value = getattr(self, own)
+            if value is None:
+                raise ParameterError(
+                    f"Foundation.{own}: is required for kind = {self.kind!r} (N/m/rad, docs/model.md §6.6)"
+                )
+            if not (value <= self.k_r):
+                raise ParameterError(
+                    f"Foundation.{own} = {value!r} N/m/rad: must be <= k_r = {self.k_r!r} N/m/rad (the {self.kind} "
+                    "law keeps a fraction of K_r where compressed; docs/model.md §6.6)"
+                )
+            law = law.of(self.k_r, value)
+        # Kept with the foundation as it is built (it is immutable; every solve and its checks read them): a
+        # functools.cached_property takes a lock at its first read, as long again as this.
+        d = self.__dict__
+        d["_law"], d["_unilateral"] = law, law.unilateral and (self.k_r > 0 or self.c_r > 0)
 
-    @cached_property
+    @property
     def law(self) -> FoundationLaw:
-        """The radial spring law of :attr:`kind` for this foundation (:mod:`ringtire.engine.laws`); built once
-        (the foundation is immutable; every solve and its checks ask for it several times)."""
-        law = LAWS[self.kind]
-        return law if law.stiffness_key is None else law.of(self.k_r, getattr(self, law.stiffness_key))
+        """The radial spring law of :attr:`kind` for this foundation (:mod:`ringtire.engine.laws`), with
+        ``k_r_compression / k_r`` retained for a law that has a stiffness key."""
+        return self._law  # type: ignore[attr-defined, no-any-return]
 
-    @cached_property
+    @property
     def unilateral(self) -> bool:
         """True when the radial springs are reduced on one side of the threshold (collapsible, tensionless,
-        bilinear with K_rc < K_r); kept (the foundation is immutable; every solve asks several times)."""
-        return self.law.unilateral and (self.k_r > 0 or self.c_r > 0)
+        bilinear with K_rc < K_r)."""
+        return self._unilateral  # type: ignore[attr-defined, no-any-return]
 
 
 #: Tread thickness over ring radius above which the independent-radial-spring layer is a poor model.

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -20,9 +21,9 @@ EXACT_RTOL = 1e-8
 def undamped_data() -> dict:
     """The pulse example as a mapping, with its dampers removed."""
     case = read_case(PULSE)
-    data = {
-        "ring": {k: v for k, v in vars(case.tire.ring).items() if v is not None},
-        "foundation": {k: v for k, v in vars(case.tire.foundation).items() if v is not None},
+    data = {  # (the dataclass fields: an object also keeps what it derives, e.g. the foundation's law)
+        part: {f.name: getattr(obj, f.name) for f in fields(obj) if getattr(obj, f.name) is not None}
+        for part, obj in (("ring", case.tire.ring), ("foundation", case.tire.foundation))
     }
     data["ring"].update(damping_r=0.0, damping_theta=0.0)
     data["foundation"].update(c_r=0.0, c_theta=0.0)
