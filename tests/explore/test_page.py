@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import asyncio
 import gzip
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -139,3 +143,27 @@ def test_the_pages_scripts_come_from_memory_gzipped_for_a_browser_that_takes_it(
         assert len(packed.body) < len(script) / 2
         assert "Content-Encoding" not in plain.headers and plain.body == script
         assert packed.headers["Content-Type"].startswith("text/javascript")
+
+
+#: In a new interpreter: Bokeh's models imported as the server imports them; the number of parameters of a model's
+#: ``__init__`` signature, of its ``parameters()`` and of ``figure.line``'s, then whether a model is made as usual.
+_LEAN_IMPORT = """
+import inspect
+from bokeh.model import Model
+from ringtire.explore.serving import import_bokeh_models
+own = Model.__dict__["parameters"]
+import_bokeh_models()
+from bokeh.models import Slider
+import bokeh.plotting
+print(Model.__dict__["parameters"] is own, len(Slider.__init__.__signature__.parameters), len(Slider.parameters()),
+      len(inspect.signature(bokeh.plotting.figure.line).parameters), Slider(start=0, end=1, value=0.5).value)
+"""
+
+
+def test_the_server_imports_bokehs_models_without_their_signatures_then_bokeh_is_its_own_again():
+    src = str(Path(__file__).resolve().parents[2] / "src")
+    out = subprocess.run([sys.executable, "-c", _LEAN_IMPORT], capture_output=True, text=True, check=True,
+                         env=dict(os.environ, PYTHONPATH=src)).stdout.split()  # fmt: skip
+    restored, signature, parameters, line, value = out
+    assert restored == "True" and signature == "0" and float(value) == 0.5
+    assert int(parameters) > 0 and int(line) > 0  # Bokeh's own parameters() after the import (the glyph methods')

@@ -12,6 +12,7 @@ document. Only Tornado is imported here (it is light, and Bokeh's server runs on
 from __future__ import annotations
 
 import asyncio
+import sys
 import threading
 import webbrowser
 import zlib
@@ -33,7 +34,7 @@ from .startup import pause_gc, resume_gc
 if find_spec("bokeh") is None:  # the extra ``app``; the command line says how to install it
     raise ImportError("No module named 'bokeh'")
 
-__all__ = ["serve", "read_scripts", "PAGE_HTML", "SESSION_PATH", "SCRIPTS"]
+__all__ = ["serve", "read_scripts", "import_bokeh_models", "PAGE_HTML", "SESSION_PATH", "SCRIPTS"]
 
 #: The page's request for its session (see :class:`~ringtire.explore.documents.SessionTokenHandler`).
 SESSION_PATH = "/rt-session"
@@ -93,6 +94,25 @@ def read_scripts() -> dict[str, Future]:
 
     threading.Thread(target=read, name="ringtire-scripts", daemon=True).start()
     return scripts
+
+
+def import_bokeh_models() -> None:
+    """Import Bokeh's models (``bokeh.models``, once) without the signature Bokeh gives the ``__init__`` of each of
+    its model classes as the class is defined (from ``Model.parameters()``: every property's default and the type
+    link of its documentation, ~0.15 s of the ~0.9 s of CPU the server spends importing Bokeh and the page's modules
+    before it can answer the first page). Only ``help()`` and ``inspect.signature`` of a model class tell the
+    difference, in this process; ``Model.parameters`` is Bokeh's own again after the import."""
+    from bokeh.model import Model
+
+    own = Model.__dict__.get("parameters")
+    lean = "bokeh.models" not in sys.modules and isinstance(own, classmethod)  # (else: imported already; another Bokeh)
+    if lean:
+        Model.parameters = classmethod(lambda cls: [])  # type: ignore[assignment,method-assign]
+    try:
+        import bokeh.models  # noqa: F401
+    finally:
+        if lean:
+            Model.parameters = own  # type: ignore[method-assign]
 
 
 class ScriptHandler(RequestHandler):
@@ -184,6 +204,7 @@ def serve(
 
     def start() -> None:  # in a thread: the loop answers the browser meanwhile
         try:
+            import_bokeh_models()
             from . import documents
         except BaseException as err:
             loop.add_callback(fail, err)
