@@ -28,9 +28,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
+from .jit import njit
 from .params import spec, validate
 
 __all__ = ["TwoCam", "CAM_SAMPLES", "cam_maximum"]

@@ -33,10 +33,10 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from .exceptions import ParameterError
+from .jit import njit
 from .params import spec, validate
 
 __all__ = ["RigidRing", "RigidRingHistory", "newmark_steps", "residual_scalar"]

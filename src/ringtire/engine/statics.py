@@ -16,8 +16,8 @@ expression a result read from an earlier version's file was saved with.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ..jit import njit
 from .kernels import OK, active_set, reduced_into, spectra, unsupported
 from .steps import from_grid, to_grid
 

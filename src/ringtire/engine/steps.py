@@ -21,9 +21,9 @@ from __future__ import annotations
 from collections import namedtuple
 
 import numpy as np
-from numba import njit
 
 from ..exceptions import ConvergenceError
+from ..jit import njit
 from . import kernels
 from .foundation import CYCLE_TOL, threshold_system
 
