@@ -138,3 +138,38 @@ def test_rest_compliance_is_the_stacked_lapack_free_path_to_the_bit():
         assert np.array_equal(compliance_stack([tire], 16)[0], expected)
     stacked = compliance_stack(tires, 16)
     assert all(np.array_equal(stacked[d], compliance.__wrapped__(t, 16)) for d, t in enumerate(tires))
+
+
+#: Bounds for an order-n Cholesky of condition κ (Higham, Thms 10.3-10.4), largest entries: the factor's forward error
+#: n ε κ against LAPACK's (measured <= 0.003 n ε κ here) and the solve's backward error ‖a x − b‖ / (‖a‖ ‖x‖) n ε
+#: (measured <= 0.14 n ε).
+EPS = 2.2e-16
+
+
+@pytest.mark.parametrize("n", [1, 2, 5, 37, 64])
+@pytest.mark.parametrize("condition", [1.0, 1e4, 1e8])
+def test_cholesky_factor_is_lapacks_and_its_solve_is_backward_stable(n, condition):
+    """The compiled factor and solve of the set solvers (statics' dense sets, the contact's Fourier sets) against
+    LAPACK's factor, and the solve's backward error."""
+    from ringtire.model.blocks import cholesky_factor, cholesky_solve
+
+    rng = np.random.default_rng(n)
+    q, _ = np.linalg.qr(rng.standard_normal((n, n)))
+    a = (q * np.geomspace(1.0, 1.0 / condition, n)) @ q.T
+    a = 0.5 * (a + a.T)
+    u = np.zeros((n, n))
+    assert cholesky_factor(a, u)
+    lapack = np.linalg.cholesky(a).T
+    assert np.abs(u - lapack).max() <= n * EPS * condition * np.abs(lapack).max()
+    b = rng.standard_normal(n)
+    x = b.copy()
+    cholesky_solve(u, x)
+    assert np.abs(a @ x - b).max() <= n * EPS * np.abs(a).max() * np.abs(x).max()
+
+
+def test_cholesky_factor_refuses_a_matrix_that_is_not_positive_definite():
+    from ringtire.model.blocks import cholesky_factor
+
+    a = np.diag([1.0, 2.0, -1e-12, 3.0])
+    assert not cholesky_factor(a, np.zeros((4, 4)))
+    assert not cholesky_factor(np.array([[1.0, 2.0], [2.0, 1.0]]), np.zeros((2, 2)))

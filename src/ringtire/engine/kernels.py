@@ -16,9 +16,9 @@ Statuses: :data:`OK`; :data:`CYCLE` (a set repeats: the safeguard's business); :
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
-from ..model.blocks import lu_factor, lu_solve
+from ..jit import njit
+from ..model.blocks import cholesky_factor, cholesky_solve, lu_factor, lu_solve
 from .laws import THRESHOLD_RTOL
 
 try:  # rocket-fft registers numpy.fft for numba when imported (it is also found by numba's entry points)
@@ -233,33 +233,13 @@ def _set_matrix(idx, slope_kernel, m):
 
 @njit(cache=True, inline="always")
 def _cholesky_solve(a, b):
-    """Solve a x = b for a symmetric a by Cholesky; (False, b) when a is not positive definite."""
-    n = b.size
-    low = np.zeros((n, n))
-    for j in range(n):
-        s = a[j, j]
-        for k in range(j):
-            s -= low[j, k] * low[j, k]
-        if not s > 0:
-            return False, b
-        low[j, j] = np.sqrt(s)
-        for i in range(j + 1, n):
-            t = a[i, j]
-            for k in range(j):
-                t -= low[i, k] * low[j, k]
-            low[i, j] = t / low[j, j]
-    y = np.empty(n)
-    for i in range(n):
-        t = b[i]
-        for k in range(i):
-            t -= low[i, k] * y[k]
-        y[i] = t / low[i, i]
-    x = np.empty(n)
-    for i in range(n - 1, -1, -1):
-        t = y[i]
-        for k in range(i + 1, n):
-            t -= low[k, i] * x[k]
-        x[i] = t / low[i, i]
+    """Solve a x = b for a symmetric a by Cholesky (:func:`ringtire.model.blocks.cholesky_factor`); (False, b) when a
+    is not positive definite."""
+    u = np.zeros(a.shape)
+    if not cholesky_factor(a, u):
+        return False, b
+    x = b.copy()
+    cholesky_solve(u, x)
     return True, x
 
 

@@ -8,8 +8,9 @@ Numba functions, imported where they are called (numba is kept out of ``import r
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ..jit import njit
+from ..model.blocks import cholesky_solve
 from .kernels import apply, reduced_into
 
 __all__ = ["fourier_sets_solve", "next_sets"]
@@ -45,7 +46,7 @@ def fourier_sets_solve(c, root, harm, is_sin, norm, cidx, act, alpha, k_t, law_c
         for q in range(k):
             value = -spec[harm[q]].imag if is_sin[q] else spec[harm[q]].real
             y[q] = value * norm[q] * root[q]
-        _cholesky_solve(c.T, y)
+        cholesky_solve(c.T, y)
         out = np.zeros(m // 2 + 1, dtype=np.complex128)  # F u by the inverse transform: (m/2) (a_n − i b_n), m a_0
         for q in range(k):
             n = harm[q]
@@ -100,28 +101,3 @@ def next_sets(f, df, p, dp, step, w_lin, transfer, m, side, u0, unilateral, chi,
         new_act[j] = window[j] and np.isfinite(gap) and tread - gap > 0
         switched += int(new_act[j] != act[j]) + int(new_chi[j] != chi[j])
     return new_chi, new_act, switched
-
-
-@njit(cache=True, inline="always")
-def _cholesky_solve(u, x):
-    """x ← (uᵀ u)⁻¹ x in place, ``u`` upper triangular in C order (the transpose of a lower Fortran-order factor):
-    uᵀ y = x by columns of uᵀ (rows of u), then u z = y by rows of u, both contiguous."""
-    k = x.size
-    for q in range(k):
-        x[q] /= u[q, q]
-        t = x[q]
-        for i in range(q + 1, k):
-            x[i] -= t * u[q, i]
-    for q in range(k - 1, -1, -1):  # (four partial sums: one running sum waits on each addition)
-        s0 = s1 = s2 = s3 = 0.0
-        i = q + 1
-        while i + 4 <= k:
-            s0 += u[q, i] * x[i]
-            s1 += u[q, i + 1] * x[i + 1]
-            s2 += u[q, i + 2] * x[i + 2]
-            s3 += u[q, i + 3] * x[i + 3]
-            i += 4
-        while i < k:
-            s0 += u[q, i] * x[i]
-            i += 1
-        x[q] = (x[q] - ((s0 + s1) + (s2 + s3))) / u[q, q]

@@ -15,7 +15,8 @@ arithmetic (a rigid mode left in a rolling ring's damped operator) can keep a pi
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..jit import njit
 
 __all__ = [
     "harmonic_blocks",
@@ -24,6 +25,8 @@ __all__ = [
     "unshift_modes",
     "lu_factor",
     "lu_solve",
+    "cholesky_factor",
+    "cholesky_solve",
     "rest_compliance",
 ]
 
@@ -89,6 +92,51 @@ def lu_solve(lu, perm, b, x):
         for j in range(i + 1, k):
             t = t - lu[i, j] * x[j]
         x[i] = t / lu[i, i]
+
+
+@njit(cache=True, inline="always")
+def cholesky_factor(a, u):
+    """The upper triangular u (C order) of a = uᵀ u into ``u`` for a symmetric a (its lower triangle read); False
+    (u partly written) where a is not positive definite."""
+    n = a.shape[0]
+    for j in range(n):
+        s = a[j, j]
+        for k in range(j):
+            s -= u[k, j] * u[k, j]
+        if not s > 0:
+            return False
+        u[j, j] = np.sqrt(s)
+        for i in range(j + 1, n):
+            t = a[i, j]
+            for k in range(j):
+                t -= u[k, i] * u[k, j]
+            u[j, i] = t / u[j, j]
+    return True
+
+
+@njit(cache=True, inline="always")
+def cholesky_solve(u, x):
+    """x ← (uᵀ u)⁻¹ x in place from the upper triangular factor ``u`` (C order; the transpose of a lower Fortran-order
+    factor such as LAPACK's): uᵀ y = x by the rows of u, then u z = y by the rows of u, both contiguous."""
+    k = x.size
+    for q in range(k):
+        x[q] /= u[q, q]
+        t = x[q]
+        for i in range(q + 1, k):
+            x[i] -= t * u[q, i]
+    for q in range(k - 1, -1, -1):  # (four partial sums: one running sum waits on each addition)
+        s0 = s1 = s2 = s3 = 0.0
+        i = q + 1
+        while i + 4 <= k:
+            s0 += u[q, i] * x[i]
+            s1 += u[q, i + 1] * x[i + 1]
+            s2 += u[q, i + 2] * x[i + 2]
+            s3 += u[q, i + 3] * x[i + 3]
+            i += 4
+        while i < k:
+            s0 += u[q, i] * x[i]
+            i += 1
+        x[q] = (x[q] - ((s0 + s1) + (s2 + s3))) / u[q, q]
 
 
 @njit(cache=True)
