@@ -49,6 +49,7 @@ __all__ = [
     "compliance_stack",
     "compliance",
     "rigid_modes",
+    "free_modes",
     "mass_matrix",
     "damping_matrix",
     "constraint_basis",
@@ -287,17 +288,26 @@ def rigid_modes(tire: Tire) -> dict[int, NDArray[np.complex128]]:
     return dict(_rigid_modes(*_mode_key(tire)))
 
 
+def free_modes(k_r: Any, k_theta: Any) -> tuple[Any, Any]:
+    """(whether the rigid rotation is free, whether the rigid translation is) of a foundation of stiffnesses K_r,
+    K_θ [N/m/rad], numbers or arrays (elementwise): the rotation when K_θ = 0, the translation when also K_r = 0."""
+    rotation = k_theta == 0
+    return rotation, rotation & (k_r == 0)
+
+
 def _mode_key(tire: Tire) -> tuple[float, bool, bool]:
-    """(R, whether K_r = 0, whether K_θ = 0): what decides a tire's rigid modes (:func:`rigid_modes`)."""
-    return tire.ring.radius, tire.foundation.k_r == 0, tire.foundation.k_theta == 0
+    """(R, whether the translation is free, whether the rotation is): what decides a tire's rigid modes
+    (:func:`rigid_modes`, :func:`free_modes`)."""
+    rotation, translation = free_modes(tire.foundation.k_r, tire.foundation.k_theta)
+    return tire.ring.radius, translation, rotation
 
 
 @lru_cache(maxsize=256)
-def _rigid_modes(radius: float, free_r: bool, free_theta: bool) -> tuple[tuple[int, NDArray[np.complex128]], ...]:
+def _rigid_modes(radius: float, translation: bool, rotation: bool) -> tuple[tuple[int, NDArray[np.complex128]], ...]:
     out = []
-    if free_theta:
+    if rotation:
         out.append((0, np.array([0.0, radius, 1.0], dtype=complex) / np.hypot(radius, 1.0)))
-        if free_r:
+        if translation:
             out.append((1, np.array([1.0, 1j, 0.0]) / np.sqrt(2)))
     for _, v in out:
         v.flags.writeable = False
@@ -407,11 +417,11 @@ def _shifted_inverse(
 
 @lru_cache(maxsize=256)
 def _rest_projectors(
-    radius: float, free_r: bool, free_theta: bool
+    radius: float, translation: bool, rotation: bool
 ) -> tuple[NDArray[np.intp], NDArray[np.complex128]] | None:
-    """The :func:`_projectors` of the rigid modes of :func:`_rigid_modes` (radius, free_r, free_theta), None without
-    one: a ring at rest's, per design without the modes' bytes."""
-    modes = _rigid_modes(radius, free_r, free_theta)
+    """The :func:`_projectors` of the rigid modes of :func:`_rigid_modes` (radius, translation, rotation), None
+    without one: a ring at rest's, per design without the modes' bytes."""
+    modes = _rigid_modes(radius, translation, rotation)
     return _projectors(tuple((i, u.tobytes()) for i, u in modes)) if modes else None
 
 

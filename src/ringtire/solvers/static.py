@@ -26,7 +26,6 @@ References: [Wang2015]_, listed in :mod:`ringtire`.
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -50,10 +49,18 @@ from ..engine.threads import single_threaded
 from ..exceptions import ConvergenceError, EquilibriumError, ParameterError, RingtireError
 from ..loads import fourier_sum
 from ..model import harmonics as fourier
-from ..model.ring import UR, compliance, rigid_modes
+from ..model.ring import UR, compliance
 from ..params import Tire
 from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
+from .static_checks import (
+    COMPLEMENTARITY_TOL,
+    check_loads,
+    check_resolvable,
+    design_error,
+    design_errors,
+    load_errors,
+)
 
 __all__ = [
     "solve_static",
@@ -69,55 +76,11 @@ __all__ = [
     "static_result",
     "check_solution",
     "check_resolvable",
+    "load_errors",
+    "design_errors",
     "harmonics_grid_size",
     "METHODS",
 ]
-
-
-#: Relative size of a load's projection onto a free rigid mode above which it is a net force/torque.
-RIGID_LOAD_TOL = 1e-9
-#: Largest |hub force − load resultant| of a returned state, relative to the total force of the foundation
-#: and the loads Σ(|f| + |q|) Δθ (the exact set solves balance to ~1e-13; the compensation's rtol enters linearly, 1e3 rtol).
-EQUILIBRIUM_TOL = 1e-8
-#: Largest |w + u0| of a spring whose state disagrees with the sign of w + u0, relative to max|w| (points held
-#: at the threshold by the safeguard sit at d = 0 to the round-off of its dense solve, CYCLE_TOL at most).
-COMPLEMENTARITY_TOL = 1e-6
-#: max|u| / R beyond which a solved state is refused: the linear algebra is exact for any load (superposition),
-#: but a displacement of 1e4 ring radii is no ring's, only the road to overflow (a 1e300 N load).
-DISPLACEMENT_LIMIT = 1e4
-#: Least K_r + K_θ (and K_θ when > 0) relative to E_θ A / R: the 3×3 solve of a rigid mode (n = 0, 1) keeps
-#: ~6 digits down to a restraint 1e-10 of the membrane stiffness (double precision: 16).
-FOUNDATION_RATIO_MIN = 1e-10
-#: Largest K_r R³ / (E_θ I): 1 − K_r T_2 ~ 9 E_θ I / (K_r R³) must stay ~1e4 above round-off.
-BENDING_RATIO_MAX = 1e12
-#: Range of G / E_θ: K(n) holds G A and E_θ I / R² side by side; 1e-8 to 1e8 keeps both above round-off.
-SHEAR_RATIO = (1e-8, 1e8)
-
-
-def _check_rigid_loads(tire: Tire, q: NDArray[np.complex128], size: float) -> None:
-    """Reject loads that drive a rigid mode the foundation leaves free (docs/model.md §4); ``size`` = max|Q_r, Q_θ|."""
-    modes = rigid_modes(tire)
-    if not modes:
-        return
-    scale = size * max(1.0, tire.ring.radius) + 1e-300
-    if 0 in modes:
-        # Projection onto the rigid rotation (v0, β0) ∝ (R, 1): F_θ,0 (R + lever), i.e. torque / 2π.
-        # (Python's complex arithmetic: numpy's, operation for operation, without its scalars' overhead)
-        torque = 2 * np.pi * (complex(q[0, 1]) * tire.ring.radius + complex(q[0, 2])).real
-        if abs(torque) > RIGID_LOAD_TOL * 2 * np.pi * scale:
-            raise ParameterError(
-                f"net torque M_y = {torque:.6g} N m with Foundation.k_theta = 0 N/m/rad: the rigid rotation is "
-                "unrestrained and there is no equilibrium; balance the tangential loads or give k_theta > 0"
-            )
-    if 1 in modes:
-        proj = abs(np.vdot(modes[1], q[1]))
-        if proj > RIGID_LOAD_TOL * scale:
-            fx = np.pi * (-q[1, 0].imag + q[1, 1].real)
-            fz = np.pi * (-q[1, 0].real - q[1, 1].imag)
-            raise ParameterError(
-                f"net force (F_x, F_z) = ({fx:.6g}, {fz:.6g}) N on a free ring (Foundation.k_r = k_theta = 0 "
-                "N/m/rad): no equilibrium; the loads must be self-equilibrated"
-            )
 
 
 @single_threaded
@@ -295,14 +258,11 @@ def compiled_states(
         DIRECT_SOLVE_CONTRACTION, COMPLEMENTARITY_TOL, *fourier.grid_trig(m), _budgets(n_max + 1, m), SUPPORT_TOL,
     )  # fmt: skip
     states: list[StaticState | None] = [None] * len(tires)
-    loads, held = list(q), supported.tolist()  # (per design: views and numbers, not numpy's scalars)
-    for d, (tire, done, row, largest, count) in enumerate(
-        zip(tires, (status == OK).tolist(), which.tolist(), size.tolist(), iterations.tolist(), strict=True)
-    ):
-        if not done:
+    refused, held = load_errors(tires, q, which, size.tolist()), supported.tolist()  # (per design: numbers)
+    for d, (tire, done, count) in enumerate(zip(tires, (status == OK).tolist(), iterations.tolist(), strict=True)):
+        if not done or refused[d] is not None:
             continue
         try:
-            check_loads(tire, loads[row], largest)
             if unilateral[d] and not held[d]:
                 check_support(tire.foundation, reduced[d])
         except RingtireError:
@@ -358,17 +318,6 @@ def _law_side(foundation: Any) -> float:
     return float(foundation.law.side) if foundation.unilateral else 0.0
 
 
-def check_loads(tire: Tire, q: NDArray[np.complex128], size: float | None = None) -> None:
-    """Refuse generalised forces ``q`` (N+1, 3) that are not finite, or that drive a rigid mode the tire's
-    foundation leaves free (a net torque or force without equilibrium); ``size``: their max|Q_r, Q_θ| [N/rad]
-    when it is at hand (inf: not finite; :func:`ringtire.engine.statics.linear_state`)."""
-    if size is None:
-        size = float(np.abs(q[:, :2]).max()) if np.isfinite(q).all() else np.inf
-    if not math.isfinite(size):
-        raise ParameterError("loads: their Fourier coefficients are not finite (a load beyond double precision)")
-    _check_rigid_loads(tire, q, size)
-
-
 def foundation_force(
     tire: Tire,
     op: Any,
@@ -405,44 +354,6 @@ def foundation_force(
             raise exc from None
     check_support(tire.foundation, collapsed)
     return f_cp, collapsed, history
-
-
-def check_resolvable(tire: Tire) -> None:
-    """Refuse designs whose stiffness ratios double precision cannot resolve, naming the rule.
-
-    The per-harmonic 3×3 solve carries the foundation's restraint of the rigid translation (n = 1) beside the
-    ring's membrane stiffness E_θ A/R; below FOUNDATION_RATIO_MIN of it the translation is lost in round-off.
-    The set solves resolve 1 − K_r T_n, the ring's share of the n = 2 stiffness 9 E_θ I/R³ against K_r; above
-    BENDING_RATIO_MAX that share is below round-off.
-    """
-    ring, fnd = tire.ring, tire.foundation
-    membrane = ring.E_theta * ring.area / ring.radius
-    bending = ring.E_theta * ring.second_moment / ring.radius**3
-    if not (math.isfinite(membrane) and math.isfinite(bending) and bending > 0):
-        raise ParameterError(
-            f"Ring: E_θ b h / R = {membrane:.3g} N/m, E_θ I / R³ = {bending:.3g} N/m overflow double precision "
-            f"(Ring.width = {ring.width:g} m, thickness = {ring.thickness:g} m, E_theta = {ring.E_theta:g} Pa)"
-        )
-    ratio = ring.G / ring.E_theta
-    if not (SHEAR_RATIO[0] <= ratio <= SHEAR_RATIO[1]):
-        raise ParameterError(
-            f"Ring.G = {ring.G:g} Pa: G / E_θ = {ratio:.3g} must lie in [{SHEAR_RATIO[0]:.0e}, {SHEAR_RATIO[1]:.0e}]: "
-            "beyond, the shear and bending stiffnesses of K(n) differ by more than double precision resolves "
-            "(for a shear-rigid ring use beam = 'euler-bernoulli'; Eq. (2.3))"
-        )
-    for name, k in (("k_r + k_theta", fnd.k_r + fnd.k_theta), ("k_theta", fnd.k_theta)):
-        if k > 0 and not (k >= FOUNDATION_RATIO_MIN * membrane):
-            raise ParameterError(
-                f"Foundation.{name} = {k:.4g} N/m/rad: must be 0 or >= {FOUNDATION_RATIO_MIN:.0e} × E_θ b h / R = "
-                f"{FOUNDATION_RATIO_MIN * membrane:.4g} N/m/rad, the least restraint of a rigid mode that double "
-                "precision resolves beside the ring's membrane stiffness (Eq. (2.5))"
-            )
-    if not (fnd.k_r <= BENDING_RATIO_MAX * bending):
-        raise ParameterError(
-            f"Foundation.k_r = {fnd.k_r:.4g} N/m/rad: k_r R³ / (E_θ I) = {fnd.k_r / bending:.3g} must be <= "
-            f"{BENDING_RATIO_MAX:.0e}: beyond it the ring's bending is below the round-off of the foundation's "
-            "stiffness and the solvers cannot resolve the ring (Eq. (2.5))"
-        )
 
 
 def check_solution(
@@ -505,50 +416,7 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
     if st.springs is None and any(t.foundation.unilateral or r for t, r in zip(st.tires, st.rotating, strict=True)):
         raise ValueError("state_errors: a unilateral or rolling state needs its spring forces to check its balance")
     numbers = _state_numbers(st, np.array([t.foundation.pre_deformation for t in st.tires]))
-    return [
-        design_error(tire, st.load_coeffs[i], numbers[i], st.histories[i], st.methods[i], st.rotating[i], rtol)
-        for i, tire in enumerate(st.tires)
-    ]
-
-
-def design_error(
-    tire: Tire,
-    load_coeffs: NDArray[np.complex128],
-    numbers: NDArray[np.float64],
-    history: Sequence[float],
-    method: str,
-    rotating: bool,
-    rtol: float,
-) -> RingtireError | None:
-    """The error that refuses one solved state (None: it stands), from its check numbers
-    (:func:`ringtire.engine.statics.state_numbers`, with the loads' resultant) and its loads' harmonics (N+1, 3).
-
-    Not finite, or max|u| beyond DISPLACEMENT_LIMIT radii (ParameterError); with a unilateral foundation or
-    rolling, the hub force off the load resultant by more than EQUILIBRIUM_TOL of the gross forces, or springs
-    off their law by more than COMPLEMENTARITY_TOL (ConvergenceError; :func:`_balance_error`). A linear solve at
-    rest is not balanced: its hub force and load resultant come from the same exact harmonics.
-    """
-    from ..engine.statics import FINITE, HUB_X, HUB_Z, LARGEST_R, LOAD_X, LOAD_Z, WORST  # compiled (numba is lazy)
-
-    numbers = numbers.tolist()  # (floats: the checks' arithmetic without numpy's scalars)
-    worst = numbers[WORST]
-    if not numbers[FINITE]:
-        return ParameterError(
-            "the solved displacement is not finite: the loads or the parameters are beyond double precision "
-            f"(largest load harmonic {np.abs(load_coeffs).max():.3g} N/rad)"
-        )
-    if not (worst <= DISPLACEMENT_LIMIT * tire.ring.radius):
-        return ParameterError(
-            f"loads: the solved displacement max|u| = {worst:.4g} m exceeds {DISPLACEMENT_LIMIT:.0e} × "
-            f"Ring.radius = {DISPLACEMENT_LIMIT * tire.ring.radius:.4g} m: no ring deforms by orders of its "
-            "radius; the loads are outside any physical range"
-        )
-    if not (tire.foundation.unilateral or rotating):
-        return None
-    qx, qz = numbers[LOAD_X], numbers[LOAD_Z]  # (:func:`ringtire.loads.resultant` of load_coeffs)
-    unbalance = max(abs(numbers[HUB_X] - qx), abs(numbers[HUB_Z] - qz))
-    size = max(numbers[LARGEST_R], abs(tire.foundation.pre_deformation))
-    return _balance_error(history, method, numbers, unbalance, size, rtol)
+    return design_errors(st.tires, st.load_coeffs, numbers, st.histories, st.methods, st.rotating, rtol)
 
 
 def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -563,34 +431,3 @@ def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.floa
         *map(read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
         *map(read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
     )  # fmt: skip
-
-
-def _balance_error(
-    history: Sequence[float], method: str, numbers: list[float], error: float, size: float, rtol: float
-) -> ConvergenceError | None:
-    """One design's equilibrium and complementarity (:func:`design_error`) from its check numbers
-    (:func:`ringtire.engine.statics.state_numbers`), its unbalance [N] and the solution's scale max(|w|, |u0|) [m]."""
-    from ..engine.statics import GROSS, OFF_LAW, OFF_LAW_WORST
-
-    # The gross forces whose round-off the balance carries: the springs', the loads', and the force the law
-    # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
-    # spring force, but its compensation cancels K_r u0 at every point).
-    scale = numbers[GROSS]
-    tol = max(EQUILIBRIUM_TOL, 1e3 * rtol if method == "compensation" else 0.0)
-    # Points the threshold safeguard held at d = 0 (a negative history entry) carry a partial force that the
-    # result's spring law does not know: its hub force then balances only up to those points' forces.
-    held = any(h < 0 for h in history)
-    if error > tol * max(scale, 1e-300) and not held:
-        return ConvergenceError(
-            f"static: the solution is out of equilibrium: |hub force − load resultant| = {error:.3e} N > {tol:.0e} × "
-            f"{scale:.3e} N (EQUILIBRIUM_TOL of the total force of the foundation and the loads)",
-            list(history) or [error / max(scale, 1e-300)],
-        )
-    off = int(numbers[OFF_LAW])
-    if off:
-        return ConvergenceError(
-            f"static: {off} springs are off their law (state against the sign of w + u0 by up to "
-            f"{numbers[OFF_LAW_WORST] / max(size, 1e-300):.1e} × max|w|, COMPLEMENTARITY_TOL {COMPLEMENTARITY_TOL:.0e})",
-            list(history) or [float(off)],
-        )
-    return None

@@ -7,7 +7,7 @@ compliance (for the unconstrained rings one stacked LAPACK inverse of every desi
 own sets: the active sets of a chunk of designs in one compiled pass, :func:`~ringtire.solvers.static.compiled_states`,
 as a single solve runs its own; the designs it hands back and the compensation method by
 :func:`~ringtire.solvers.static.static_state`), and the checks of every solved state from its solver's check
-numbers (:func:`~ringtire.solvers.static.design_error`).
+numbers (:func:`~ringtire.solvers.static_checks.design_errors`, over the stack).
 A design that any step refuses is solved again alone, so that its error is exactly the one it meets
 alone.
 """
@@ -28,15 +28,8 @@ from ..model.ring import compliance, compliance_stack, constrained
 from ..params import Tire
 from .options import StaticOptions, checked
 from .results import StaticResult, _as_tuple, edge_lever
-from .static import (
-    StaticState,
-    check_resolvable,
-    compiled_states,
-    design_error,
-    solve_static,
-    static_result,
-    static_state,
-)
+from .static import StaticState, compiled_states, solve_static, static_result, static_state
+from .static_checks import design_errors, resolvable_errors
 
 __all__ = ["solve_static_many", "static_states_many", "COMPILED_CHUNK"]
 
@@ -130,12 +123,13 @@ def _load_harmonics(
     """The generalised forces of every design that passes the input checks; the others' errors go to ``out``."""
     forces = {}
     fourier_sum = shared_fourier_sum()  # read-only arrays; a study's designs share theirs
+    designs = [i for i, tire in enumerate(tires) if isinstance(tire, Tire)]  # (solve_static's error names another)
+    refused = dict(zip(designs, resolvable_errors([tires[i] for i in designs]), strict=True))
     for i, tire in enumerate(tires):
-        if not isinstance(tire, Tire):  # solve_static's error names it
+        if refused.get(i, True) is not None:  # (the loads are checked by each design's solve)
             out[i] = _solve_one(tire, load_sets[i], options)
             continue
         try:
-            check_resolvable(tire)  # (the loads are checked by each design's solve)
             q = fourier_sum(load_sets[i], n_max, edge_lever(tire))
         except RingtireError:
             out[i] = _solve_one(tire, load_sets[i], options)
@@ -212,9 +206,16 @@ def _check(
     out: list[Any],
     options: dict[str, Any],
 ) -> None:
-    """The solved designs' checks (:func:`~ringtire.solvers.static.design_error` of each from its solver's check
-    numbers); each its state, or its result or error alone."""
-    for i, state in solved.items():
-        method = opts.method if tires[i].foundation.unilateral else "linear"
-        error = design_error(tires[i], forces[i], state.numbers, state.history, method, False, opts.rtol)
-        out[i] = state if error is None else _solve_one(tires[i], load_sets[i], options)
+    """The solved designs' checks (:func:`~ringtire.solvers.static_checks.design_errors` of the stack, from their
+    solver's check numbers); each its state, or its result or error alone."""
+    index = list(solved)
+    if not index:
+        return
+    checked_tires = [tires[i] for i in index]
+    errors = design_errors(
+        checked_tires, [forces[i] for i in index], np.array([solved[i].numbers for i in index]),
+        [solved[i].history for i in index], [opts.method if t.foundation.unilateral else "linear" for t in checked_tires],
+        [False] * len(index), opts.rtol,
+    )  # fmt: skip
+    for i, error in zip(index, errors, strict=True):
+        out[i] = solved[i] if error is None else _solve_one(tires[i], load_sets[i], options)
