@@ -173,3 +173,24 @@ def test_cholesky_factor_refuses_a_matrix_that_is_not_positive_definite():
     a = np.diag([1.0, 2.0, -1e-12, 3.0])
     assert not cholesky_factor(a, np.zeros((4, 4)))
     assert not cholesky_factor(np.array([[1.0, 2.0], [2.0, 1.0]]), np.zeros((2, 2)))
+
+
+def test_stacked_thin_sections_are_each_ring_s_own_to_the_bit():
+    """compliance_stack takes the thin homogeneous sections' integrals over the stack's arrays (the laminated and
+    exact ones per ring): each design's compliance is its own, also for radii and thicknesses whose square numpy's
+    x·x and Python's pow round apart (picked here, so that the stack's squares are tested to be pow's)."""
+    import ringtire as rt
+    from ringtire.model.ring import compliance, compliance_stack
+    from ringtire.params import Material, Ply
+
+    candidates = np.random.default_rng(3).uniform(0.2, 0.4, 20000).tolist()
+    apart = [x for x in candidates if x * x != x**2][:4]
+    assert len(apart) == 4  # (~0.1 % of numbers)
+    rings = [rt.Ring(radius=R, thickness=R / 20, width=0.1, E_theta=2e9 * (1 + i), G=7e8) for i, R in enumerate(apart)]
+    rings += [rt.Ring(radius=0.3, thickness=t / 50, width=0.12, E_theta=3e9, G=1e9) for t in apart]
+    rings.append(rt.Ring(radius=0.3, thickness=0.02, width=0.1, E_theta=2e9, G=7e8, section="exact"))
+    rings.append(rt.Ring.from_plies(plies=[Ply(material=Material(E=2e9, nu=0.3), thickness=0.01)] * 2,
+                                    radius=0.3, width=0.1))  # fmt: skip
+    tires = [rt.Tire(ring=r, foundation=rt.Foundation(k_r=1e5, k_theta=2e4 * (1 + i))) for i, r in enumerate(rings)]
+    stacked = compliance_stack(tires, 12)
+    assert all(np.array_equal(stacked[d], compliance.__wrapped__(t, 12)) for d, t in enumerate(tires))

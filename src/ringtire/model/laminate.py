@@ -226,6 +226,7 @@ def section_integrals(
     ``b ∫ ρ r (1, s, s²) ds``; ``"thin"``: R/r → 1 and r → R (Eq. (2.11)). docs/model.md §2, §20. Each
     ply's integral is taken about its mid-radius r_m (s = s_m + u, |u| ≤ t/2), so that no digits are lost
     to cancellation: ∫ du/r = 2 atanh(τ), ∫ u du/r = −t φ(τ), ∫ u² du/r = r_m t φ(τ), τ = t/(2 r_m).
+    ``"thin"`` is arithmetic only: its numbers may be arrays over rings (the same operations elementwise).
     """
     R, b = radius, width
     dm = dmb = db = ds = m0 = m1 = m2 = 0.0

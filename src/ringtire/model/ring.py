@@ -137,14 +137,24 @@ def _operator_array(tire: Tire) -> NDArray[np.float64]:
 def _operator_entries(tire: Tire) -> tuple[float, ...]:
     """The distinct non-zero entries of (A0, A1, A2) (docs/model.md §3), as :data:`_OPERATOR_GATHER` places them."""
     ring, fnd = tire.ring, tire.foundation
-    R, h = ring.radius, ring.thickness
     c = section_constants(ring)
-    Dm, Dmb, Db, Ds = c.D_m / R, c.D_mb / R, c.D_b / R, c.D_s / R
-    Kr, Kt = fnd.k_r, fnd.k_theta
+    return _entries(ring.radius, ring.thickness, (c.D_m, c.D_mb, c.D_b, c.D_s), fnd.k_r, fnd.k_theta)
+
+
+def _square(x: Any) -> Any:
+    """x**2 as Python computes it (libm's pow), also for an array: numpy's ``x ** 2`` is x·x, which differs from
+    pow in the last bit for ~0.1 % of numbers; its power of an array of exponents calls pow."""
+    return np.power(x, np.full(x.shape, 2.0)) if isinstance(x, np.ndarray) else x**2
+
+
+def _entries(R: Any, h: Any, constants: tuple[Any, ...], Kr: Any, Kt: Any) -> tuple[Any, ...]:
+    """:func:`_operator_entries` from the radius, thickness, section stiffnesses (D_m, D_mb, D_b, D_s) and the
+    foundation's K_r, K_θ: numbers, or arrays over designs (elementwise, the same operations)."""
+    Dm, Dmb, Db, Ds = (d / R for d in constants)
     a0_vb = -Ds * R - Kt * h / 2
     a1_vw, a1_bw = Dm + Ds, Dmb - Ds * R
     return (
-        Dm + Kr, Ds + Kt, a0_vb, Ds * R**2 + Kt * h**2 / 4,  # A0
+        Dm + Kr, Ds + Kt, a0_vb, Ds * _square(R) + Kt * _square(h) / 4,  # A0
         a1_vw, a1_bw, -a1_vw, -a1_bw,  # A1
         -Ds, -Dm, -Dmb, -Db,  # A2
     )  # fmt: skip
@@ -164,7 +174,22 @@ _OPERATOR_GATHER = np.array(
 def _operator_arrays(tires: Sequence[Tire]) -> NDArray[np.float64]:
     """(A0, A1, A2) of every tire, (len(tires), 3, 3, 3), a new array: each design's entries
     (:func:`_operator_entries`) gathered into their places at once."""
-    entries = np.array([(*_operator_entries(tire), 0.0, -0.0) for tire in tires], dtype=float).reshape(-1, 14)
+    entries = np.empty((len(tires), 14))
+    entries[:, 12:] = 0.0, -0.0
+    thin = [i for i, t in enumerate(tires) if t.ring.laminate is None and t.ring.section == "thin"]
+    if len(thin) < 2:
+        thin = []
+    else:  # the homogeneous thin sections' integrals (arithmetic only) over the stack of their rings
+        rows = [(r.radius, r.thickness, r.width, r.E_theta, r.G, r.shear_factor, t.foundation.k_r, t.foundation.k_theta)
+                for t in (tires[i] for i in thin) for r in (t.ring,)]  # fmt: skip
+        R, h, b, E, G, kappa, Kr, Kt = np.array(rows, dtype=float).T
+        constants = section_integrals((-h / 2, h / 2), (E,), (G,), None, radius=R, width=b, section="thin",
+                                      shear_factor=kappa)[:4]  # fmt: skip
+        entries[thin, :12] = np.column_stack(_entries(R, h, constants, Kr, Kt))
+    stacked = set(thin)
+    for i, tire in enumerate(tires):
+        if i not in stacked:
+            entries[i, :12] = _operator_entries(tire)
     return entries[:, _OPERATOR_GATHER].reshape(-1, 3, 3, 3)
 
 
