@@ -9,9 +9,10 @@ as the browser tests do (``pip install -e ".[app,test]"``; no browser download).
   stiffness there as a number, timed in the page; the server's start and the browser's, started together,
   included), twice: a cold start (an empty cache of first views: they are computed) and a start of the same design
   again (they are read from the cache the first start wrote, see ``ringtire.explore.startup``); with the time
-  Playwright saw the number (its look waits for the page's scripts) and the whole page's (the inputs and figures
-  too); and from a new page's request to its numbers: target 5 s from the command, here < 2.5 s (the figure must
-  hold on a machine up to 2x slower);
+  Playwright saw the number (its look waits for the page's scripts), the whole page's (the inputs with their
+  sliders: the page can be used) and the figures' (sent once the inputs are painted); and from a new page's
+  request to its numbers: target 5 s from the command, here < 2.5 s (the figure must hold on a machine up to 2x
+  slower);
 * the redraw after ``--moves`` releases of the K_r slider, 2.5 s apart (the background views of the last
   change done): timers in the page, from the mouse release to the new vertical stiffness on the page and to
   the redrawn force-deflection line (the last fast view the server sends), each followed by one painted
@@ -161,8 +162,8 @@ def slider_move(page, step_px: int) -> tuple[float, float]:
 
 def first_page(p, port: int, cache_home: str, src: Path = SRC) -> tuple[dict[str, float], Any, Any]:
     """Start the server and the browser together: the seconds from the command to the server listening, to the first
-    page's numbers and to the whole page (the inputs and figures too), painted (:data:`SHOWN`) and as Playwright saw
-    them; the server and the browser."""
+    page's numbers, to the whole page (the inputs with their sliders) and to the figures, painted (:data:`SHOWN`), and
+    as Playwright saw the first two; the server and the browser."""
     t_cmd, t_epoch = time.perf_counter(), time.time()
     server = start_server(port, cache_home, src)
     browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
@@ -244,7 +245,7 @@ def print_load(before: float) -> None:
 
 def print_starts(found: dict[str, list[float]], label: str = "") -> None:
     """The figures of :func:`starts`: the first page painted against the target; as Playwright saw it (after the
-    page's scripts) and the whole page too."""
+    page's scripts), the whole page and the figures too."""
     for kind, what in (("cold", "cold start (first views computed)"), ("again", "start again (first views cached)")):
         first = found[f"{kind}_first"]
         print(f"{label}{what}: server listening {spread(found[f'{kind}_listen'])} after the command, first page "
