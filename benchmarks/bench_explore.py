@@ -84,7 +84,8 @@ SHOWN = """() => {
     const now = Date.now();  // the system's clock, as Python's time.time()
     if (shown.number === undefined && deep(document, number)) shown.number = now;
     if (shown.whole === undefined && deep(document, slider)) shown.whole = now;
-    if (shown.figures === undefined && plots(document) >= 8) shown.figures = now;
+    // (the figures looked for once the sliders are there: each look costs the page a few ms a frame)
+    if (shown.whole !== undefined && shown.figures === undefined && plots(document) >= 8) shown.figures = now;
     if (shown.whole === undefined || shown.figures === undefined) requestAnimationFrame(tick);
   };
   requestAnimationFrame(tick);
