@@ -17,6 +17,7 @@ from __future__ import annotations
 import contextlib
 import math
 from collections.abc import Sequence
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -82,7 +83,10 @@ def _stacked(column: Any) -> bool:
 def _quiet(stacked: bool) -> Any:
     """numpy's floating-point warnings off for array columns (an overflow is what some rules test; Python's
     numbers overflow to inf silently)."""
-    return np.errstate(all="ignore") if stacked else contextlib.nullcontext()
+    return np.errstate(all="ignore") if stacked else _AS_IS
+
+
+_AS_IS = contextlib.nullcontext()  # (reusable: it does nothing)
 
 
 def _py_max(a: Any, b: Any) -> Any:
@@ -229,6 +233,15 @@ def check_loads(tire: Tire, q: NDArray[np.complex128], size: float | None = None
     _first(load_errors([tire], q[None], [0], [size]))  # type: ignore[arg-type]
 
 
+@cache
+def _number_places() -> tuple[int, ...]:
+    """Where :func:`ringtire.engine.statics.state_numbers` puts each check number: FINITE, GROSS, HUB_X, HUB_Z,
+    LARGEST_R, LOAD_X, LOAD_Z, OFF_LAW, WORST, then OFF_LAW_WORST (imported at the first check: numba is lazy)."""
+    from ..engine import statics as s
+
+    return (s.FINITE, s.GROSS, s.HUB_X, s.HUB_Z, s.LARGEST_R, s.LOAD_X, s.LOAD_Z, s.OFF_LAW, s.WORST, s.OFF_LAW_WORST)
+
+
 def design_errors(
     tires: Sequence[Tire],
     load_coeffs: Sequence[NDArray[np.complex128]],
@@ -247,18 +260,7 @@ def design_errors(
     COMPLEMENTARITY_TOL (ConvergenceError). A linear solve at rest is not balanced: its hub force and load
     resultant come from the same exact harmonics.
     """
-    from ..engine.statics import (  # (numba is lazy)
-        FINITE,
-        GROSS,
-        HUB_X,
-        HUB_Z,
-        LARGEST_R,
-        LOAD_X,
-        LOAD_Z,
-        OFF_LAW,
-        WORST,
-    )
-
+    FINITE, GROSS, HUB_X, HUB_Z, LARGEST_R, LOAD_X, LOAD_Z, OFF_LAW, WORST, _ = _number_places()
     R, unilateral, compensation = _columns([(t.ring.radius, t.foundation.unilateral, m == "compensation")
                                             for t, m in zip(tires, methods, strict=True)], 3)  # fmt: skip
     stacked = _stacked(R)
@@ -267,7 +269,7 @@ def design_errors(
         rolling = np.asarray(rotating, dtype=bool)
         unilateral, relaxed = unilateral != 0, np.where(compensation != 0, 1e3 * rtol, 0.0)
     else:  # (one design: its numbers as floats, the checks' arithmetic without numpy's scalars)
-        nums, rolling = np.asarray(numbers).reshape(-1).tolist(), rotating[0]
+        nums, rolling = numbers.reshape(-1).tolist(), rotating[0]
         relaxed = 1e3 * rtol if compensation else 0.0
     with _quiet(stacked):
         finite = nums[FINITE] != 0
@@ -317,7 +319,7 @@ def _balance_error(
     """One design's equilibrium and complementarity (:func:`design_errors`) from its check numbers
     (:func:`ringtire.engine.statics.state_numbers`), its unbalance [N] beyond ``tol`` of the gross forces or not
     (``unbalanced``) and the solution's scale max(|w|, |u0|) [m]."""
-    from ..engine.statics import GROSS, OFF_LAW, OFF_LAW_WORST
+    _, GROSS, _, _, _, _, _, OFF_LAW, _, OFF_LAW_WORST = _number_places()
 
     # The gross forces whose round-off the balance carries: the springs', the loads', and the force the law
     # removes from the linear springs (K_r |w + u0|: a pre-compressed foundation collapsed everywhere has no net
