@@ -1,4 +1,4 @@
-"""Build hook: an editable install compiles the numba kernels into the source tree's cache.
+"""Build hook: an editable install compiles the sources' bytecode and the numba kernels into the source tree's cache.
 
 ``pip install -e .`` builds an editable wheel that points at ``src/``; numba caches compiled kernels next to
 their source (``__pycache__``) and loads them while the source is unchanged. Compiling here, once, moves the
@@ -10,10 +10,16 @@ Nothing here can fail the install: where numba in the build environment differs 
 installed for the user (numba would reject the cache) or the compilation fails, the hook says so and the
 first run compiles as before. ``RINGTIRE_NO_PRECOMPILE=1`` skips it; a regular (non-editable) wheel never
 compiles, since its installed sources are new files that the cache would not match.
+
+The bytecode (``__pycache__/*.pyc``) is what pip writes for a regular install: an editable one points at the
+sources, and where Python does not write bytecode itself (``PYTHONDONTWRITEBYTECODE``, a read-only checkout)
+every process would compile them again as it imports them (~0.14 s of CPU for the solvers, in each command, each
+worker of a study and each of the explorer's two processes). ``compileall`` writes it whatever that setting.
 """
 
 from __future__ import annotations
 
+import compileall
 import os
 import subprocess
 import sys
@@ -57,7 +63,10 @@ class CompileKernels(BuildHookInterface):
     PLUGIN_NAME = "custom"
 
     def initialize(self, version: str, build_data: dict) -> None:
-        if version != "editable" or os.environ.get("RINGTIRE_NO_PRECOMPILE") == "1":
+        if version != "editable":
+            return
+        compileall.compile_dir(str(Path(self.root) / "src" / "ringtire"), quiet=1)  # (it reports, never raises)
+        if os.environ.get("RINGTIRE_NO_PRECOMPILE") == "1":
             return
         reason = _mismatch()
         if reason is not None:

@@ -114,6 +114,22 @@ def test_the_build_hook_compiles_for_an_editable_install_only(tmp_path, monkeypa
     assert len(calls) == 1
 
 
+def test_the_editable_build_writes_the_sources_bytecode_whatever_python_writes_itself(tmp_path, monkeypatch):
+    """As pip does for a regular install: each process then loads the bytecode instead of compiling the sources."""
+    package = tmp_path / "src" / "ringtire"
+    (package / "engine").mkdir(parents=True)
+    (package / "__init__.py").write_text("")
+    (package / "engine" / "kernels.py").write_text("x = 1\n")
+    hatch_build, hook, _ = _hook(tmp_path, monkeypatch, [])
+    monkeypatch.setenv("RINGTIRE_NO_PRECOMPILE", "1")  # the bytecode does not wait for the kernels
+    monkeypatch.setattr(sys, "dont_write_bytecode", True)
+    hook.initialize("standard", {})
+    assert not list(package.rglob("*.pyc"))
+    hook.initialize("editable", {})
+    tag = sys.implementation.cache_tag
+    assert {p.name for p in package.rglob("*.pyc")} == {f"__init__.{tag}.pyc", f"kernels.{tag}.pyc"}
+
+
 def test_the_build_hook_skips_where_the_installed_numba_differs(tmp_path, monkeypatch):
     """numba rejects a cache written by another version: the hook says why it does not compile."""
     calls = []
