@@ -180,6 +180,7 @@ def test_stacked_thin_sections_are_each_ring_s_own_to_the_bit():
     exact ones per ring): each design's compliance is its own, also for radii and thicknesses whose square numpy's
     x·x and Python's pow round apart (picked here, so that the stack's squares are tested to be pow's)."""
     import ringtire as rt
+    from ringtire.model import ring as ring_model
     from ringtire.model.ring import compliance, compliance_stack
     from ringtire.params import Material, Ply
 
@@ -194,3 +195,7 @@ def test_stacked_thin_sections_are_each_ring_s_own_to_the_bit():
     tires = [rt.Tire(ring=r, foundation=rt.Foundation(k_r=1e5, k_theta=2e4 * (1 + i))) for i, r in enumerate(rings)]
     stacked = compliance_stack(tires, 12)
     assert all(np.array_equal(stacked[d], compliance.__wrapped__(t, 12)) for d, t in enumerate(tires))
+    free = [rt.Tire(ring=r, foundation=rt.Foundation(k_r=1e5)) for r in rings[4:9]]  # R = 0.3, K_θ = 0: the same modes
+    stacked = ring_model._rest_compliance(free, 12)  # (the compiled path itself: LAPACK's would hide wrong shifts)
+    assert stacked is not None
+    assert all(np.array_equal(stacked[d], compliance.__wrapped__(t, 12)) for d, t in enumerate(free))

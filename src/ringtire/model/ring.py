@@ -509,17 +509,17 @@ def _rest_compliance(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128
     from .blocks import rest_compliance  # compiled; importing numba is kept out of `import ringtire`
 
     per = n_max + 1
-    at, zz = [], []
-    for d, tire in enumerate(tires):
-        projectors = _rest_projectors(*_mode_key(tire))
-        if projectors is not None:
-            at.append(projectors[0] if len(tires) == 1 else projectors[0] + d * per)
-            zz.append(projectors[1])
-    if len(at) == 1 and len(tires) == 1:  # (the kernel takes them read-only, as _projectors has them: one type)
-        blocks, shifts = at[0], zz[0]
+    keyed = [(d, p) for d, tire in enumerate(tires) if (p := _rest_projectors(*_mode_key(tire))) is not None]
+    if len(keyed) == 1 and len(tires) == 1:  # (the kernel takes them read-only, as _projectors has them: one type)
+        blocks, shifts = keyed[0][1]
+    elif keyed and all(p is keyed[0][1] for _, p in keyed):  # (a study's designs: all the same modes)
+        at, zz = keyed[0][1]
+        first = np.array([d for d, _ in keyed], dtype=np.intp) * per
+        blocks = _read_only((first[:, None] + at).reshape(-1))  # each design's blocks, offset to its place in the stack
+        shifts = _read_only(np.tile(zz, (len(keyed), 1, 1)))
     else:
-        blocks = _read_only(np.concatenate(at)) if at else _NO_BLOCKS
-        shifts = _read_only(np.concatenate(zz)) if zz else _NO_SHIFTS
+        blocks = _read_only(np.concatenate([p[0] + d * per for d, p in keyed])) if keyed else _NO_BLOCKS
+        shifts = _read_only(np.concatenate([p[1] for _, p in keyed])) if keyed else _NO_SHIFTS
     operators = _operator_arrays(tires)
     out, singular = rest_compliance(operators, _waves(per), blocks, shifts)
     return None if singular >= 0 else out
