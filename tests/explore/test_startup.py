@@ -99,3 +99,39 @@ def test_the_install_keeps_the_demo_tires_first_views_for_the_first_start(cache,
     session._FIRST_VIEWS.clear()
     startup.views_ahead(None)()  # the start reads them
     assert _kept()[0].numbers["vertical_stiffness"] > 0 and session._DEMO_DESIGN
+
+
+LEAN_CHILD = """
+import pickle, sys
+import numpy
+listed, shown = list(numpy.__all__), sorted(dir(numpy))
+from ringtire.explore import startup
+startup.lean_imports()
+left_out = [name for name in ("numpy.f2py", "numpy.testing", "scipy.fft", "scipy.special") if name in sys.modules]
+assert not left_out, left_out
+assert "scipy.linalg" in sys.modules and "rocket_fft" in sys.modules
+assert numpy.__all__ == listed and sorted(dir(numpy)) == shown, "NumPy's own list again after the import"
+payload = startup._first_payload(None)
+assert "numpy.f2py" not in sys.modules and "scipy.fft" not in sys.modules, "the views do not need them"
+import scipy.fft  # still importable afterwards
+assert scipy.fft.next_fast_len(7, real=True) == 8
+open(sys.argv[1], "wb").write(payload)
+"""
+
+
+def test_the_second_process_solves_without_numpys_f2py_and_testing_or_scipy_fft(cache, tmp_path):
+    """Its lean imports (a fresh interpreter: here scipy is imported already) leave those out, and its views are the
+    ones this process computes with everything imported."""
+    import pickle
+    import subprocess
+    import sys
+
+    from ringtire.explore.views import contact_view
+
+    out = tmp_path / "payload.pickle"
+    subprocess.run([sys.executable, "-c", LEAN_CHILD, str(out)], check=True, cwd=tmp_path)
+    _, (view, warned), _ = pickle.loads(out.read_bytes())
+    here = contact_view(Design().case)
+    assert view.numbers == here.numbers
+    assert all(a.tobytes() == b.tobytes() for a, b in zip(view.curve, here.curve, strict=True))
+    assert warned == session.first_views(Design())[1]

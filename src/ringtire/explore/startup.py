@@ -33,7 +33,17 @@ from ..version import __version__
 if TYPE_CHECKING:
     from .design import Design
 
-__all__ = ["views_ahead", "warm_up", "keep_demo_views", "cache_dir", "pause_gc", "resume_gc", "CACHE_KEPT"]
+__all__ = [
+    "views_ahead",
+    "warm_up",
+    "keep_demo_views",
+    "cache_dir",
+    "pause_gc",
+    "resume_gc",
+    "lean_imports",
+    "CACHE_KEPT",
+    "NUMPY_LEFT_OUT",
+]
 
 _warmed = threading.Event()
 _gc_paused = threading.Event()
@@ -97,6 +107,45 @@ def _keep(path: Path, payload: bytes) -> None:
         pass
 
 
+#: NumPy's submodules that the second process leaves out of scipy's array-API layer (see :func:`lean_imports`).
+NUMPY_LEFT_OUT = frozenset({"f2py", "testing"})
+
+
+def lean_imports() -> None:
+    """Import what the first views' solves need without the parts that none uses, as the second process does
+    (~0.15 s of its ~0.85 s of CPU; it exits once the views are sent):
+
+    * ``scipy.linalg`` (LAPACK) without NumPy's ``f2py`` and ``testing``: scipy's array-API layer copies every name
+      NumPy lists (``from numpy import *`` and ``dir(numpy)``) and NumPy imports a listed submodule at its first use:
+      f2py's Fortran reader and charset detection, testing's unittest (~0.1 s). The layer then lacks ``xp.f2py``
+      and ``xp.testing``; NumPy's list is its own again after the import. Nothing left out if the layer is imported.
+    * rocket-fft (``numpy.fft`` for the compiled kernels, :mod:`ringtire.engine.kernels`) without its overloads of
+      ``scipy.fft``, which it registers only if it can import ``scipy.fft`` (and ``scipy.special``, ~0.07 s): no
+      kernel calls ``scipy.fft``; ``scipy.fft`` itself can still be imported afterwards. Nothing left out if either
+      is imported already."""
+    import numpy
+
+    if "scipy._lib._array_api" not in sys.modules:
+        listed, own_dir = numpy.__all__, numpy.__dict__.get("__dir__")
+        numpy.__all__ = [name for name in listed if name not in NUMPY_LEFT_OUT]
+        if own_dir is not None:
+            numpy.__dir__ = lambda: [name for name in own_dir() if name not in NUMPY_LEFT_OUT]
+        try:
+            import scipy.linalg  # noqa: F401
+        finally:
+            numpy.__all__ = listed
+            if own_dir is not None:
+                numpy.__dir__ = own_dir
+    if "rocket_fft" not in sys.modules and "scipy.fft" not in sys.modules:
+        sys.modules["scipy.fft"] = None  # type: ignore[assignment]  (its import raises ImportError meanwhile)
+        try:
+            import rocket_fft  # noqa: F401
+        except ImportError:  # pragma: no cover - a dependency (the kernels' module says what it then lacks)
+            pass
+        finally:
+            del sys.modules["scipy.fft"]
+
+
 def _first_payload(case_path: str | Path | None) -> bytes:
     from .design import Design
     from .session import first_views
@@ -154,6 +203,7 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         gc.disable()  # its imports' ~150,000 objects, scanned again and again: ~0.1 s of its ~0.9 s
         try:
             os.close(read)
+            lean_imports()
             with os.fdopen(write, "wb") as sink:
                 sink.write(_first_payload(case_path))
             code = 0
