@@ -135,3 +135,34 @@ def test_the_second_process_solves_without_numpys_f2py_and_testing_or_scipy_fft(
     assert view.numbers == here.numbers
     assert all(a.tobytes() == b.tobytes() for a, b in zip(view.curve, here.curve, strict=True))
     assert warned == session.first_views(Design())[1]
+
+
+LAZY_IO = """
+import sys
+import ringtire.io.case
+assert "ringtire.io.results" not in sys.modules, "a submodule without the results' modules"
+import ringtire.io
+from ringtire.io import config, results
+for name in ringtire.io.__all__:
+    home = config if name in config.__all__ else results
+    assert getattr(ringtire.io, name) is getattr(home, name), name
+    assert name in dir(ringtire.io), name
+namespace = {}
+exec("from ringtire.io import *", namespace)
+assert set(ringtire.io.__all__) <= set(namespace)
+try:
+    ringtire.io.no_such_name
+except AttributeError:
+    pass
+else:
+    raise AssertionError("an unknown name")
+"""
+
+
+def test_ringtire_io_imports_its_names_at_their_first_use():
+    """The start reads its case through ``ringtire.io``'s submodules: the package does not import the results' modules
+    for them; its names are those of their modules, as when it imported them all (a fresh interpreter: this one has)."""
+    import subprocess
+    import sys
+
+    subprocess.run([sys.executable, "-c", LAZY_IO], check=True)
