@@ -5,14 +5,13 @@ Run:  python benchmarks/bench_explore.py [--moves 8] [--starts 3] [--port 5199] 
 Starts ``ringtire explore --no-browser`` and drives Debian's Chromium (``/usr/bin/chromium``) with Playwright,
 as the browser tests do (``pip install -e ".[app,test]"``; no browser download). It prints
 
-* the time from the command to the first page showing its numbers (the first frame painted with the vertical
-  stiffness there as a number, timed in the page; the server's start and the browser's, started together,
-  included), twice: a cold start (an empty cache of first views: they are computed) and a start of the same design
-  again (they are read from the cache the first start wrote, see ``ringtire.explore.startup``); with the time
-  Playwright saw the number (its look waits for the page's scripts), the whole page's (the inputs with their
-  sliders: the page can be used) and the figures' (sent once the inputs are painted); and from a new page's
-  request to its numbers: target 5 s from the command, here < 2.5 s (the figure must hold on a machine up to 2x
-  slower);
+* the time from the command to the page ready: the whole page, the inputs with their sliders painted (the page
+  can be used), timed in the page (the server's start and the browser's, started together, included): target 5 s
+  from the command, here < 2.5 s (the figure must hold on a machine up to 2x slower); twice: a cold start (an empty
+  cache of first views: they are computed) and a start of the same design again (they are read from the cache the
+  first start wrote, see ``ringtire.explore.startup``); with the first page's (the key numbers: the first frame
+  painted with the vertical stiffness there as a number), the times Playwright saw them (its look waits for the
+  page's scripts) and the figures' (sent once the inputs are painted); and from a new page's request to its numbers;
 * the redraw after ``--moves`` releases of the K_r slider, 2.5 s apart (the background views of the last
   change done): timers in the page, from the mouse release to the new vertical stiffness on the page and to
   the redrawn force-deflection line (the last fast view the server sends), each followed by one painted
@@ -245,18 +244,19 @@ def print_load(before: float) -> None:
 
 
 def print_starts(found: dict[str, list[float]], label: str = "") -> None:
-    """The figures of :func:`starts`: the first page painted against the target; as Playwright saw it (after the
-    page's scripts), the whole page and the figures too."""
+    """The figures of :func:`starts`: the page ready (the whole page: the inputs with their sliders painted, the page
+    can be used) against the target; the first page (the key numbers), as Playwright saw them (after the page's
+    scripts), and the figures too."""
     for kind, what in (("cold", "cold start (first views computed)"), ("again", "start again (first views cached)")):
-        first = found[f"{kind}_first"]
-        print(f"{label}{what}: server listening {spread(found[f'{kind}_listen'])} after the command, first page "
-              f"painted {spread(first)} after it   (target {READY_TARGET_S:g} s here) "
-              f"{verdict(statistics.median(first) < READY_TARGET_S)}")  # fmt: skip
-        print(f"{label}  seen by Playwright {spread(found[f'{kind}_seen'])}; the whole page (inputs, sliders) painted "
-              f"{spread(found[f'{kind}_whole'])}, seen {spread(found[f'{kind}_seen_whole'])}; the figures painted "
-              f"{spread(found[f'{kind}_figures'])}")  # fmt: skip
-    worst = max(found["cold_first"] + found["again_first"])
-    print(f"{label}the slowest start's first page: painted {worst:.2f} s {verdict(worst < READY_TARGET_S)}")
+        whole = found[f"{kind}_whole"]
+        print(f"{label}{what}: server listening {spread(found[f'{kind}_listen'])} after the command, the page ready "
+              f"(inputs, sliders) painted {spread(whole)} after it   (target {READY_TARGET_S:g} s here) "
+              f"{verdict(statistics.median(whole) < READY_TARGET_S)}")  # fmt: skip
+        print(f"{label}  first page (key numbers) painted {spread(found[f'{kind}_first'])}, seen by Playwright "
+              f"{spread(found[f'{kind}_seen'])}; the whole page seen {spread(found[f'{kind}_seen_whole'])}; the "
+              f"figures painted {spread(found[f'{kind}_figures'])}")  # fmt: skip
+    worst = max(found["cold_whole"] + found["again_whole"])
+    print(f"{label}the slowest start's page ready: painted {worst:.2f} s {verdict(worst < READY_TARGET_S)}")
 
 
 def paired(p, port: int, moves: int, against: Path) -> None:
