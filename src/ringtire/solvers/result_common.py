@@ -72,11 +72,7 @@ def collapsed_arcs_stack(
     """
     masks = np.asarray(masks, dtype=bool)
     rows, m = masks.shape
-    after = np.roll(masks, -1, axis=1)  # mask[j + 1], periodic
-    # (row, j) of j outside, j+1 inside, and of j inside, j+1 outside (row-major, as np.nonzero: a tenth of its time)
-    row_s, col_s = np.divmod(np.flatnonzero(after > masks), m)
-    row_e, col_e = np.divmod(np.flatnonzero(masks > after), m)
-    full = np.flatnonzero(masks.all(axis=1))
+    row_s, col_s, row_e, col_e, full = _transitions(masks)
     row = np.concatenate([row_s, row_e])
     j = np.concatenate([col_s, col_e])
     d0, d1 = d[row, j], d[row, (j + 1) % m]
@@ -102,6 +98,17 @@ def collapsed_arcs_stack(
     return row_all[order], start_all[order], end_all[order]
 
 
+def _transitions(masks: NDArray[np.bool_]) -> tuple[NDArray[np.intp], ...]:
+    """The arcs' transitions in the rows of ``masks`` (rows, M), periodic: (row, j) of every start (j outside, j + 1
+    inside) and of every end (j inside, j + 1 outside), row-major as np.nonzero orders them (a tenth of its time),
+    and the rows inside everywhere."""
+    m = masks.shape[1]
+    after = np.roll(masks, -1, axis=1)  # mask[j + 1]
+    row_s, col_s = np.divmod(np.flatnonzero(after > masks), m)
+    row_e, col_e = np.divmod(np.flatnonzero(masks > after), m)
+    return row_s, col_s, row_e, col_e, np.flatnonzero(masks.all(axis=1))
+
+
 def collapsed_arcs_per_row(masks: NDArray[np.bool_], theta: NDArray[np.float64]) -> list[list[list[float]]]:
     """:func:`collapsed_arcs` of every row of ``masks`` (steps, M) with edges on grid midpoints, vectorised.
 
@@ -112,11 +119,9 @@ def collapsed_arcs_per_row(masks: NDArray[np.bool_], theta: NDArray[np.float64])
     masks = np.asarray(masks, dtype=bool)
     rows, m = masks.shape
     out: list[list[list[float]]] = [[] for _ in range(rows)]
-    for r in np.flatnonzero(masks.all(axis=1)):
+    row_s, col_s, row_e, col_e, full = _transitions(masks)
+    for r in full:
         out[r] = [[-np.pi, np.pi]]
-    nxt = np.roll(masks, -1, axis=1)
-    row_s, col_s = np.divmod(np.flatnonzero(~masks & nxt), m)  # j outside, j+1 inside (row-major, as np.nonzero)
-    row_e, col_e = np.divmod(np.flatnonzero(masks & ~nxt), m)  # j inside, j+1 outside
     if row_s.size == 0:
         return out
     key_e = row_e * m + col_e
