@@ -192,8 +192,9 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         return load
     if not hasattr(os, "fork"):
         return lambda: None
-    from . import design, session  # noqa: F401 (imported once, before the fork: the child does not import them again)
-
+    # Forked before the library is imported: the child imports what its solves need (~0.2 s) beside the server's
+    # import of Bokeh, rather than after it in the server's process, where it held up the child's start (the views
+    # are what a cold start waits for; the server imports the same modules later, on the other core).
     sys.stdout.flush()
     sys.stderr.flush()
     read, write = os.pipe()
