@@ -27,6 +27,7 @@ __all__ = [
     "finish",
     "solve_designs",
     "DESIGN_CONSTANTS",
+    "RECORD",
     "spring_rows",
     "spring_stack",
     "trapezoid",
@@ -134,6 +135,11 @@ def _finish_into(harmonics, grid, springs, numbers, x, c, f, q, reduced, syn, de
 SIDE, U0, ALPHA, GAMMA, K_R, K_THETA, THICKNESS, RETAINED, BUDGET = range(9)
 DESIGN_CONSTANTS = 9
 BY_UNKNOWNS = -1.0
+#: Columns of a design's record from :func:`solve_designs`: the active set's status (:data:`~ringtire.engine.kernels.OK`
+#: ...) and iterations, the loads' size max|Q_r, Q_θ| [N/rad] (inf: not finite), whether the reduced set supports the
+#: ring (1.0) or not (0.0); the active set's history follows from column :data:`RECORD` on.
+STATUS, ITERATIONS, SIZE, SUPPORTED = range(4)
+RECORD = 4
 
 
 @njit(cache=True)
@@ -147,48 +153,49 @@ def solve_designs(c, q, which, constants, unilateral, syn, dec, m, wave, rtol, l
     design's row of them, ``constants`` (D, :data:`DESIGN_CONSTANTS`) and ``unilateral`` (D,) the foundations; the grid
     of m points (``syn``, ``dec``: :func:`ringtire.model.harmonics.spectral_scales`, ``wave`` the operator's wave
     numbers, sin θ and cos θ ``s``, ``cos``); ``budgets`` the active set's budgets by unknowns k (0..2(N+1)).
-    Returns per design (status, iterations, history (limit + 1,), harmonics, grid, springs, numbers, reduced set, the
-    loads' size, supported) as :func:`finish` and the active set give them; a design whose active set ends with another
-    status than OK has only its status, history and set (its caller's fallbacks take it from there,
-    :func:`ringtire.engine.foundation.solve_foundation`). ``supported`` is the verdict of the support check on the
-    reduced set (:func:`~ringtire.engine.kernels.unsupported`, the rule :func:`ringtire.engine.foundation.check_support`
-    applies): the caller raises its error where it is False.
+    Returns per design its record (:data:`RECORD` + limit + 1,: the active set's status and iterations, the loads'
+    size, whether the set supports the ring, then the active set's history; one array for the caller to read as
+    numbers at once), harmonics, grid, springs and numbers as :func:`finish` gives them, and the reduced set; a design
+    whose active set ends with another status than OK has only its record and set (its caller's fallbacks take it
+    from there, :func:`ringtire.engine.foundation.solve_foundation`). ``supported`` is the verdict of the support check
+    on the reduced set (:func:`~ringtire.engine.kernels.unsupported`, the rule
+    :func:`ringtire.engine.foundation.check_support` applies): the caller raises its error where it is 0.
     """
     designs, per = c.shape[0], c.shape[1]
-    status = np.zeros(designs, dtype=np.int64)
-    iterations = np.zeros(designs, dtype=np.int64)
-    history = np.zeros((designs, limit + 1))
+    record = np.zeros((designs, RECORD + limit + 1))
     harmonics = np.empty((designs, per, 3), dtype=np.complex128)  # (rows of designs that end with OK)
     grid = np.empty((designs, m, 5))
     springs = np.empty((designs, m, 2))
     numbers = np.empty((designs, NUMBERS))
     reduced = np.empty((designs, m), dtype=np.bool_)
-    size = np.empty(designs)
-    supported = np.ones(designs, dtype=np.bool_)
     transfer = np.zeros(m // 2 + 1, dtype=np.complex128)
     for d in range(designs):
         k = constants[d]
         side = k[SIDE] if unilateral[d] else 0.0
         loads = q[which[d]]
-        x, w_lin, chi, size[d] = linear_state(c[d], loads, syn, m, side, k[U0])
+        x, w_lin, chi, record[d, SIZE] = linear_state(c[d], loads, syn, m, side, k[U0])
+        record[d, SUPPORTED] = 1.0
         f = np.zeros(0)
+        status = OK
         if unilateral[d]:
             transfer[:per] = c[d, :, 0, 0]
             slope_spectrum, _, slope_kernel, gain, contraction, symmetric = spectra(transfer, k[ALPHA], k[GAMMA], wave)
             budget = k[BUDGET] if k[BUDGET] != BY_UNKNOWNS else budgets[_unknowns(transfer, per)]
             beta = np.full(m, k[ALPHA] * k[U0])
-            status[d], f, chi, _, iterations[d] = active_set(
+            status, f, chi, _, iterations = active_set(
                 w_lin, beta, chi, np.zeros(m), transfer, slope_spectrum, slope_kernel, m, k[ALPHA], k[GAMMA], k[U0],
                 side, rtol, limit, contraction, gain, contraction > direct_above, symmetric,
-                budget if symmetric else np.inf, history[d],
+                budget if symmetric else np.inf, record[d, RECORD:],
             )  # fmt: skip
-            supported[d] = not unsupported(chi, k[K_R], k[K_THETA], k[RETAINED], s, cos, support_tol)
+            record[d, STATUS], record[d, ITERATIONS] = status, iterations
+            if unsupported(chi, k[K_R], k[K_THETA], k[RETAINED], s, cos, support_tol):
+                record[d, SUPPORTED] = 0.0
         reduced[d] = chi
-        if status[d] != OK:
+        if status != OK:
             continue
         _finish_into(harmonics[d], grid[d], springs[d], numbers[d], x, c[d], f, loads, chi, syn, dec, m, k[K_R],
                      k[K_THETA], k[U0], k[THICKNESS], k[RETAINED], unilateral[d], side, tolerance, s, cos)  # fmt: skip
-    return status, iterations, history, harmonics, grid, springs, numbers, reduced, size, supported
+    return record, harmonics, grid, springs, numbers, reduced
 
 
 @njit(cache=True, inline="always")

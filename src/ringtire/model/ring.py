@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache, lru_cache
 from typing import Any
 
 import numpy as np
@@ -172,8 +172,10 @@ _OPERATOR_GATHER = np.array(
 
 
 def _operator_arrays(tires: Sequence[Tire]) -> NDArray[np.float64]:
-    """(A0, A1, A2) of every tire, (len(tires), 3, 3, 3), a new array: each design's entries
-    (:func:`_operator_entries`) gathered into their places at once."""
+    """(A0, A1, A2) of every tire, (len(tires), 3, 3, 3), a new array: each design's entries (:func:`_operator_entries`)
+    gathered into their places at once (one design's as one array, without the stack's bookkeeping)."""
+    if len(tires) == 1:
+        return np.array((*_operator_entries(tires[0]), 0.0, -0.0))[_OPERATOR_GATHER].reshape(1, 3, 3, 3)
     entries = np.empty((len(tires), 14))
     entries[:, 12:] = 0.0, -0.0
     thin = [i for i, t in enumerate(tires) if t.ring.laminate is None and t.ring.section == "thin"]
@@ -200,10 +202,8 @@ def stiffness(tire: Tire, n: ArrayLike, *, tension: float = 0.0) -> NDArray[np.c
     geometric stiffness of U_G = (N0/2R)∫(w' − v)² dθ, and with inflation the follower-pressure term of
     U_p = −(N_p/2R)∫(w² + v² − 2vw') dθ (docs/model.md §3, §13).
     """
-    from .blocks import harmonic_blocks  # compiled; importing numba is kept out of `import ringtire`
-
     nn = np.ascontiguousarray(n, dtype=float).reshape(-1)
-    k = _tensioned(harmonic_blocks(_operator_array(tire), nn), tire, nn[:, None, None], tension)
+    k = _tensioned(_blocks().harmonic_blocks(_operator_array(tire), nn), tire, nn[:, None, None], tension)
     layers = layerwise_correction(tire.ring, nn)
     return k if layers is None else k + layers
 
@@ -427,16 +427,14 @@ def _shifted_inverse(
 ) -> NDArray[np.complex128]:
     """The inverse of the C-ordered blocks ``red`` (overwritten), each block with a rigid mode (the blocks and the
     projectors of :func:`_projectors`, or None: none) inverted on the mode's complement (:func:`reduced_inverse`)."""
-    from .blocks import block_inverse, shift_modes, unshift_modes  # compiled; numba is kept out of `import ringtire`
-
     if projectors is not None:
         at, zz = projectors
-        scale = shift_modes(red, at, zz)
-    inv, singular = block_inverse(red)
+        scale = _blocks().shift_modes(red, at, zz)
+    inv, singular = _blocks().block_inverse(red)
     if singular >= 0:  # an exact zero pivot: LAPACK's elimination (raises LinAlgError if it meets one too)
         inv = np.linalg.inv(red)
     if projectors is not None:
-        unshift_modes(inv, at, zz, scale)
+        _blocks().unshift_modes(inv, at, zz, scale)
     return inv
 
 
@@ -501,13 +499,11 @@ def _at_rest_plain(tire: Tire) -> bool:
 
 
 def _rest_compliance(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128] | None:
-    """The compliances (len(tires), n_max+1, 3, 3) of unconstrained rings at rest without tension
-    (:func:`_at_rest_plain`) by :func:`ringtire.model.blocks.rest_compliance`: K(n) from their operators (A0, A1, A2), the
-    n = 0 block real, the free rigid modes shifted, inverted: what :func:`compliance` and :func:`compliance_stack`
-    compute with :func:`stiffness` and :func:`reduced_inverse`, operation for operation. None where a block meets an
-    exact zero pivot (the caller's LAPACK path then inverts the stack)."""
-    from .blocks import rest_compliance  # compiled; importing numba is kept out of `import ringtire`
-
+    """The compliances (len(tires), n_max+1, 3, 3) of unconstrained rings at rest without tension (:func:`_at_rest_plain`)
+    by :func:`ringtire.model.blocks.rest_compliance`: K(n) from their operators (A0, A1, A2), the n = 0 block real, the
+    free rigid modes shifted, inverted: what :func:`compliance` and :func:`compliance_stack` compute with :func:`stiffness`
+    and :func:`reduced_inverse`, operation for operation. None where a block meets an exact zero pivot (the caller's
+    LAPACK path then inverts the stack)."""
     per = n_max + 1
     keyed = [(d, p) for d, tire in enumerate(tires) if (p := _rest_projectors(*_mode_key(tire))) is not None]
     if len(keyed) == 1 and len(tires) == 1:  # (the kernel takes them read-only, as _projectors has them: one type)
@@ -520,9 +516,16 @@ def _rest_compliance(tires: Sequence[Tire], n_max: int) -> NDArray[np.complex128
     else:
         blocks = _read_only(np.concatenate([p[0] + d * per for d, p in keyed])) if keyed else _NO_BLOCKS
         shifts = _read_only(np.concatenate([p[1] for _, p in keyed])) if keyed else _NO_SHIFTS
-    operators = _operator_arrays(tires)
-    out, singular = rest_compliance(operators, _waves(per), blocks, shifts)
+    out, singular = _blocks().rest_compliance(_operator_arrays(tires), _waves(per), blocks, shifts)
     return None if singular >= 0 else out
+
+
+@cache
+def _blocks() -> Any:
+    """:mod:`ringtire.model.blocks`, imported at its first use (numba is kept out of `import ringtire`) and once."""
+    from . import blocks
+
+    return blocks
 
 
 @lru_cache(maxsize=64)

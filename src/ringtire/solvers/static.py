@@ -29,7 +29,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache, lru_cache
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -199,20 +199,19 @@ def static_state(
     it) and of the preloaded initial state of dynamic runs. The linear response and the grid step after the set
     solve are compiled (:mod:`ringtire.engine.statics`).
     """
-    from ..engine.statics import linear_state, read_only  # compiled; importing numba is kept out of `import ringtire`
-
+    statics = _statics()
     given = c is not None
     if c is None:
         check_resolvable(tire)
         c = compliance(tire, n_max, rotation)
-    c, q = read_only(c), read_only(q)
+    c, q = statics.read_only(c), statics.read_only(q)
     fnd = tire.foundation
     if method == "active-set" and fnd.unilateral:  # (a linear foundation's state: the two compiled steps below)
-        state = compiled_states([tire], c[None], q[None], np.zeros(1, dtype=np.int64), m, rtol, max_iter, rotation)[0]
+        state = compiled_states([tire], c[None], q[None], _FIRST_ROW, m, rtol, max_iter, rotation)[0]
         if state is not None:
             return state
     syn = fourier.spectral_scales(n_max, m)[0]
-    x, w_lin, reduced, size = linear_state(c, q, syn, m, _law_side(fnd), fnd.pre_deformation)
+    x, w_lin, reduced, size = statics.linear_state(c, q, syn, m, _law_side(fnd), fnd.pre_deformation)
     check_loads(tire, q, size)
     f, history = None, []
     if fnd.unilateral:
@@ -220,6 +219,20 @@ def static_state(
         op = foundation_operator(fnd, c[:, UR, UR], m) if given else static_operator(tire, n_max, m, rotation)
         f, reduced, history = foundation_force(tire, op, w_lin, reduced, method=method, rtol=rtol, max_iter=max_iter)
     return solved_state(tire, c, x, f, q, reduced, history, rotation)
+
+
+@cache
+def _statics() -> Any:
+    """:mod:`ringtire.engine.statics`, imported at the first solve (importing numba is kept out of `import ringtire`;
+    an import statement in a function costs microseconds at every call)."""
+    from ..engine import statics
+
+    return statics
+
+
+#: The one design's row of its loads (``which`` of :func:`compiled_states`), never written: writable as a study's
+#: rows are (one type for the kernel to compile).
+_FIRST_ROW = np.zeros(1, dtype=np.int64)
 
 
 def compiled_states(
@@ -237,11 +250,9 @@ def compiled_states(
     design's row of ``q``. None for a design whose active set needs :func:`static_state`'s fallbacks (a cycle, a
     trial set that does not hold the ring, the iteration limit or budget) or whose loads or support a check refuses:
     its caller solves it by :func:`static_state`'s steps, which meet the same state and raise the design's error."""
-    from ..engine.kernels import OK
-    from ..engine.statics import BY_UNKNOWNS, DESIGN_CONSTANTS, solve_designs
-
+    statics = _statics()
     limit = int(max_iter or DEFAULT_LIMITS["active-set"])
-    budget = BY_UNKNOWNS if max_iter is None else np.inf  # (a linear foundation's is not used)
+    budget = statics.BY_UNKNOWNS if max_iter is None else np.inf  # (a linear foundation's is not used)
     rows, unilateral = [], []
     for tire in tires:
         fnd = tire.foundation
@@ -250,29 +261,43 @@ def compiled_states(
         alpha, gamma = static_slopes(fnd, rotation)
         rows.append((float(law.side), fnd.pre_deformation, alpha, gamma, fnd.k_r, fnd.k_theta, tire.ring.thickness,
                      law.retained, budget if fnd.unilateral else np.inf))  # fmt: skip
-    constants = np.array(rows, dtype=float).reshape(len(tires), DESIGN_CONSTANTS)
-    n_max = c.shape[1] - 1
-    syn, dec = fourier.spectral_scales(n_max, m)
-    status, iterations, history, x, grid, springs, numbers, reduced, size, supported = solve_designs(
-        c, q, which, constants, np.array(unilateral, dtype=bool), syn, dec, m, wave_numbers(m // 2 + 1), rtol, limit,
-        DIRECT_SOLVE_CONTRACTION, COMPLEMENTARITY_TOL, *fourier.grid_trig(m), _budgets(n_max + 1, m), SUPPORT_TOL,
+    constants = np.array(rows, dtype=float).reshape(len(tires), statics.DESIGN_CONSTANTS)
+    record, x, grid, springs, numbers, reduced = statics.solve_designs(
+        c, q, which, constants, np.array(unilateral, dtype=bool), *_grid_constants(c.shape[1] - 1, m), rtol, limit,
+        *_set_constants(c.shape[1], m),
     )  # fmt: skip
+    records = record.tolist()  # (per design: its numbers at once)
     states: list[StaticState | None] = [None] * len(tires)
-    refused, held = load_errors(tires, q, which, size.tolist()), supported.tolist()  # (per design: numbers)
-    for d, (tire, done, count) in enumerate(zip(tires, (status == OK).tolist(), iterations.tolist(), strict=True)):
-        if not done or refused[d] is not None:
+    refused = load_errors(tires, q, which, [r[statics.SIZE] for r in records])
+    for d, (tire, r) in enumerate(zip(tires, records, strict=True)):
+        if r[statics.STATUS] != statics.OK or refused[d] is not None:
             continue
-        try:
-            if unilateral[d] and not held[d]:
+        if unilateral[d] and not r[statics.SUPPORTED]:
+            try:
                 check_support(tire.foundation, reduced[d])
-        except RingtireError:
-            continue
-        steps = history[d, :count].tolist()
+            except RingtireError:
+                continue
+        steps = r[statics.RECORD : statics.RECORD + int(r[statics.ITERATIONS])]
         if rotation is not None:  # the rolling ring's dampers add to the foundation's forces and to the hub's
             states[d] = StaticState(x[d], reduced[d], steps, grid[d], None, None)
         else:
             states[d] = StaticState(x[d], reduced[d], steps, grid[d], springs[d], numbers[d])
     return states
+
+
+@lru_cache(maxsize=64)
+def _grid_constants(n_max: int, m: int) -> tuple[Any, ...]:
+    """The arguments of :func:`ringtire.engine.statics.solve_designs` from ``syn`` to ``m`` on m grid points for harmonics
+    n <= n_max: the synthesis and decomposition scales, m and the operator's wave numbers (all read-only, cached)."""
+    return (*fourier.spectral_scales(n_max, m), m, wave_numbers(m // 2 + 1))
+
+
+@lru_cache(maxsize=64)
+def _set_constants(per: int, m: int) -> tuple[Any, ...]:
+    """The arguments of :func:`ringtire.engine.statics.solve_designs` after ``limit`` on m grid points for an operator
+    carrying harmonics n < per: the direct solves' contraction, the checks' tolerance, sin θ and cos θ, the budgets
+    (:func:`_budgets`) and the support tolerance (all read-only, cached)."""
+    return (DIRECT_SOLVE_CONTRACTION, COMPLEMENTARITY_TOL, *fourier.grid_trig(m), _budgets(per, m), SUPPORT_TOL)
 
 
 @lru_cache(maxsize=64)
@@ -298,11 +323,9 @@ def solved_state(
     the compliance ``c`` (read-only) under the loads ``q`` (N+1, 3, read-only) with the reduced set (M,): the grid
     step of :func:`static_state`, also the contact's (f the compensation force less the contact pressure, q the
     loads with the pressure)."""
-    from ..engine.statics import finish
-
     fnd, m = tire.foundation, reduced.size
     syn, dec = fourier.spectral_scales(x.shape[0] - 1, m)
-    x, grid, springs, numbers = finish(
+    x, grid, springs, numbers = _statics().finish(
         x, c, np.zeros(0) if f is None else f, q, reduced, syn, dec, m, fnd.k_r, fnd.k_theta, fnd.pre_deformation,
         tire.ring.thickness, fnd.law.retained, f is not None, _law_side(fnd),
         COMPLEMENTARITY_TOL, *fourier.grid_trig(m),
@@ -421,13 +444,12 @@ def state_errors(st: SolvedStates, rtol: float = StaticOptions.rtol) -> list[Rin
 
 def _state_numbers(st: SolvedStates, u0: NDArray[np.float64]) -> NDArray[np.float64]:
     """:func:`ringtire.engine.statics.state_numbers` of the stacked states."""
-    from ..engine.statics import read_only, state_numbers
-
+    statics = _statics()
     springs = st.springs if st.springs is not None else np.zeros(st.loads.shape)
     hub = st.hub_springs if st.hub_springs is not None else springs
     fnd = [t.foundation for t in st.tires]
     per_design = np.array([[f.k_r, _law_side(f)] for f in fnd]).T
-    return state_numbers(
-        *map(read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
-        *map(read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
+    return statics.state_numbers(
+        *map(statics.read_only, (st.coeffs, st.load_coeffs, st.fields, st.loads, springs, hub, st.reduced, u0)),
+        *map(statics.read_only, per_design), COMPLEMENTARITY_TOL, *fourier.grid_trig(st.fields.shape[1]),
     )  # fmt: skip
