@@ -20,7 +20,15 @@ from ..exceptions import ParameterError
 from ..model import harmonics as fourier
 from ..params import check_one_of, spec, validate
 
-__all__ = ["StaticOptions", "ContactOptions", "CONTACT_METHODS", "harmonics_grid_size", "is_integer", "checked"]
+__all__ = [
+    "StaticOptions",
+    "ContactOptions",
+    "CONTACT_METHODS",
+    "harmonics_grid_size",
+    "is_integer",
+    "checked",
+    "static_options",
+]
 
 #: Largest cut-off harmonic: 8 (N + 1) grid points and the per-harmonic matrices stay within memory, and no
 #: contact patch or load needs more (a 1 mm feature on a 0.3 m ring needs ~2000).
@@ -53,7 +61,8 @@ def _integer(rule: str = "", **kw: Any) -> dict[str, Any]:
 
 
 def _check(options: Any) -> None:
-    """Integer fields, the tolerance, then every field's spec, then the Nyquist rule."""
+    """Integer fields, the tolerance, then every field's spec, then the Nyquist rule (the grid size it finds is kept
+    on the options: :attr:`StaticOptions.grid_size`)."""
     cls = type(options).__name__
     for f in fields(options):
         value = getattr(options, f.name)
@@ -65,7 +74,7 @@ def _check(options: Any) -> None:
     if isinstance(rtol, (int, float)) and not isinstance(rtol, bool) and not (0 < rtol < 1):
         raise ParameterError(f"{cls}.rtol = {rtol!r}: must be in (0, 1)")
     validate(options)
-    harmonics_grid_size(options.harmonics, options.grid_points)
+    object.__setattr__(options, "_grid_size", harmonics_grid_size(options.harmonics, options.grid_points))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -99,8 +108,8 @@ class StaticOptions:
 
     @property
     def grid_size(self) -> int:
-        """The quadrature grid size M."""
-        return harmonics_grid_size(self.harmonics, self.grid_points)
+        """The quadrature grid size M (found by the options' check)."""
+        return self._grid_size  # type: ignore[attr-defined, no-any-return]
 
     def kwargs(self) -> dict[str, Any]:
         """Keyword arguments of :func:`ringtire.solve_static`."""
@@ -154,8 +163,8 @@ class ContactOptions:
 
     @property
     def grid_size(self) -> int:
-        """The quadrature grid size M."""
-        return harmonics_grid_size(self.harmonics, self.grid_points)
+        """The quadrature grid size M (found by the options' check)."""
+        return self._grid_size  # type: ignore[attr-defined, no-any-return]
 
     def kwargs(self) -> dict[str, Any]:
         """Keyword arguments of :func:`~ringtire.contact.solve_contact` (deflection or load, and the options)."""
@@ -182,3 +191,21 @@ def checked(cls: type, **options: Any) -> Any:
         return _checked(cls, tuple((name, type(value), value) for name, value in sorted(options.items())))
     except TypeError:  # unhashable: construct it, so that its own check raises
         return cls(**options)
+
+
+def static_options(
+    harmonics: Any, method: Any, grid_points: Any, rtol: Any, max_iter: Any
+) -> StaticOptions:  # fmt: skip
+    """``checked(StaticOptions, ...)`` of a static solve's keywords, keyed by their values and types in a fixed order
+    (one call of the solver's: no keywords to sort)."""
+    try:
+        return _static_options(harmonics, type(harmonics), method, type(method), grid_points, type(grid_points), rtol,
+                               type(rtol), max_iter, type(max_iter))  # fmt: skip
+    except TypeError:  # unhashable: construct it, so that its own check raises
+        return StaticOptions(harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter)
+
+
+@lru_cache(maxsize=256)
+def _static_options(harmonics: Any, _h: type, method: Any, _m: type, grid_points: Any, _g: type, rtol: Any, _r: type,
+                    max_iter: Any, _i: type) -> StaticOptions:  # fmt: skip
+    return StaticOptions(harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import operator
 from collections.abc import Sequence
 from functools import cache
 from typing import Any
@@ -76,30 +77,20 @@ def _columns(values: list[tuple[Any, ...]], width: int) -> Any:
     return np.array(values, dtype=float).reshape(len(values), width).T
 
 
-def _stacked(column: Any) -> bool:
-    return type(column) is np.ndarray
+#: The context of the rules over one design's numbers (Python's numbers overflow to inf silently; array columns turn
+#: numpy's floating-point warnings off, an overflow being what some rules test). Reusable: it does nothing.
+_AS_IS = contextlib.nullcontext()
 
 
-def _quiet(stacked: bool) -> Any:
-    """numpy's floating-point warnings off for array columns (an overflow is what some rules test; Python's
-    numbers overflow to inf silently)."""
-    return np.errstate(all="ignore") if stacked else _AS_IS
-
-
-_AS_IS = contextlib.nullcontext()  # (reusable: it does nothing)
-
-
-def _py_max(a: Any, b: Any) -> Any:
+def _where_max(a: Any, b: Any) -> Any:
     """Python's ``max(a, b)``, elementwise over arrays (b where b > a, else a: NaN as the builtin takes it)."""
-    return np.where(b > a, b, a) if type(a) is np.ndarray or type(b) is np.ndarray else max(a, b)
+    return np.where(b > a, b, a)
 
 
-def _not(mask: Any) -> Any:
-    return np.logical_not(mask) if isinstance(mask, np.ndarray) else not mask
-
-
-def _finite(x: Any) -> Any:
-    return np.isfinite(x) if isinstance(x, np.ndarray) else math.isfinite(x)
+#: The elementwise operations of the rules, chosen once per stack: numpy's for array columns, Python's for one
+#: design's numbers (not, isfinite and max: the same results, without a type test at every use).
+_ARRAY_OPS = (np.logical_not, np.isfinite, _where_max)
+_NUMBER_OPS = (operator.not_, math.isfinite, max)
 
 
 def _flagged(mask: Any) -> list[int]:
@@ -125,17 +116,19 @@ def resolvable_errors(tires: Sequence[Tire]) -> list[ParameterError | None]:
     rows = [(t.ring.E_theta, t.ring.width, t.ring.thickness, t.ring.radius, t.ring.G, t.foundation.k_r,
              t.foundation.k_theta) for t in tires]  # fmt: skip
     E, b, h, R, G, k_r, k_t = _columns(rows, 7)
-    with _quiet(_stacked(E)):  # (an overflow is one of the rules)
+    stacked = type(E) is np.ndarray
+    not_, isfinite, _ = _ARRAY_OPS if stacked else _NUMBER_OPS
+    with np.errstate(all="ignore") if stacked else _AS_IS:  # (overflow: one of the rules; numbers overflow to inf)
         membrane = E * (b * h) / R  # E_θ A / R, A = b h (Ring.area)
         bending = E * (b * h**3 / 12.0) / R**3  # E_θ I / R³ (Ring.second_moment)
         ratio = G / E
         both = k_r + k_t
         rules = (
-            _not(_finite(membrane) & _finite(bending) & (bending > 0)),
-            _not((SHEAR_RATIO[0] <= ratio) & (ratio <= SHEAR_RATIO[1])),
-            (both > 0) & _not(both >= FOUNDATION_RATIO_MIN * membrane),
-            (k_t > 0) & _not(k_t >= FOUNDATION_RATIO_MIN * membrane),
-            _not(k_r <= BENDING_RATIO_MAX * bending),
+            not_(isfinite(membrane) & isfinite(bending) & (bending > 0)),
+            not_((SHEAR_RATIO[0] <= ratio) & (ratio <= SHEAR_RATIO[1])),
+            (both > 0) & not_(both >= FOUNDATION_RATIO_MIN * membrane),
+            (k_t > 0) & not_(k_t >= FOUNDATION_RATIO_MIN * membrane),
+            not_(k_r <= BENDING_RATIO_MAX * bending),
         )
     errors: list[ParameterError | None] = [None] * len(tires)
     for d in _flagged(rules[0] | rules[1] | rules[2] | rules[3] | rules[4]):
@@ -187,22 +180,23 @@ def load_errors(
     K_θ = 0, a net force with K_r = K_θ = 0; docs/model.md §4). None: they pass."""
     R, k_r, k_t, size = _columns([(t.ring.radius, t.foundation.k_r, t.foundation.k_theta, s)
                                   for t, s in zip(tires, size, strict=True)], 4)  # fmt: skip
-    stacked = _stacked(R)
+    stacked = type(R) is np.ndarray
+    not_, isfinite, py_max = _ARRAY_OPS if stacked else _NUMBER_OPS
     if stacked:
         rows = np.asarray(which, dtype=np.int64)
         q01, q02 = q[rows, 0, 1], q[rows, 0, 2]
     else:  # (Python's complex arithmetic: numpy's, operation for operation, without its scalars' overhead)
         rows = which
-        q01, q02 = complex(q[rows[0], 0, 1]), complex(q[rows[0], 0, 2])
+        q01, q02 = q[rows[0], 0, 1:].tolist()
     rotation, translation = free_modes(k_r, k_t)
-    with _quiet(stacked):
-        finite = _finite(size)
-        scale = size * _py_max(1.0, R) + 1e-300
+    with np.errstate(all="ignore") if stacked else _AS_IS:  # (numpy's warnings off for array columns)
+        finite = isfinite(size)
+        scale = size * py_max(1.0, R) + 1e-300
         # Projection onto the rigid rotation (v0, β0) ∝ (R, 1): F_θ,0 (R + lever), i.e. torque / 2π.
         torque = 2 * np.pi * (q01 * R + q02).real
         twisted = rotation & finite & (abs(torque) > RIGID_LOAD_TOL * 2 * np.pi * scale)
     errors: list[ParameterError | None] = [None] * len(tires)
-    for d in _flagged(_not(finite) | twisted | translation):
+    for d in _flagged(not_(finite) | twisted | translation):
         if not _at(finite, d):
             errors[d] = ParameterError(
                 "loads: their Fourier coefficients are not finite (a load beyond double precision)"
@@ -263,7 +257,8 @@ def design_errors(
     FINITE, GROSS, HUB_X, HUB_Z, LARGEST_R, LOAD_X, LOAD_Z, OFF_LAW, WORST, _ = _number_places()
     R, unilateral, compensation = _columns([(t.ring.radius, t.foundation.unilateral, m == "compensation")
                                             for t, m in zip(tires, methods, strict=True)], 3)  # fmt: skip
-    stacked = _stacked(R)
+    stacked = type(R) is np.ndarray
+    not_, _, py_max = _ARRAY_OPS if stacked else _NUMBER_OPS
     if stacked:
         nums = np.asarray(numbers, dtype=float).reshape(len(tires), -1).T
         rolling = np.asarray(rotating, dtype=bool)
@@ -271,16 +266,16 @@ def design_errors(
     else:  # (one design: its numbers as floats, the checks' arithmetic without numpy's scalars)
         nums, rolling = numbers.reshape(-1).tolist(), rotating[0]
         relaxed = 1e3 * rtol if compensation else 0.0
-    with _quiet(stacked):
+    with np.errstate(all="ignore") if stacked else _AS_IS:  # (numpy's warnings off for array columns)
         finite = nums[FINITE] != 0
-        large = finite & _not(nums[WORST] <= DISPLACEMENT_LIMIT * R)
-        balanced = finite & _not(large) & (unilateral | rolling)
-        unbalance = _py_max(abs(nums[HUB_X] - nums[LOAD_X]), abs(nums[HUB_Z] - nums[LOAD_Z]))
-        tol = _py_max(EQUILIBRIUM_TOL, relaxed)
-        out_of_balance = balanced & (unbalance > tol * _py_max(nums[GROSS], 1e-300))
+        large = finite & not_(nums[WORST] <= DISPLACEMENT_LIMIT * R)
+        balanced = finite & not_(large) & (unilateral | rolling)
+        unbalance = py_max(abs(nums[HUB_X] - nums[LOAD_X]), abs(nums[HUB_Z] - nums[LOAD_Z]))
+        tol = py_max(EQUILIBRIUM_TOL, relaxed)
+        out_of_balance = balanced & (unbalance > tol * py_max(nums[GROSS], 1e-300))
         off_law = balanced & (abs(nums[OFF_LAW]) >= 1)  # (a count: int() of it is non-zero)
     errors: list[RingtireError | None] = [None] * len(tires)
-    for d in _flagged(_not(finite) | large | out_of_balance | off_law):
+    for d in _flagged(not_(finite) | large | out_of_balance | off_law):
         row = [_at(n, d) for n in nums]
         if not _at(finite, d):
             errors[d] = ParameterError(

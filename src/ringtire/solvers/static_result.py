@@ -196,9 +196,10 @@ class StaticResult:
         """Keep the solver's grid values of this result, which it would compute the same to the bit
         (:mod:`ringtire.engine.statics`): (u_r, u_θ, β, load_r, load_θ) (M, 5) and, unless None, the foundation's
         forces (M, 2) of :meth:`spring_force`."""
-        self._once("_grid_all", lambda: grid)
-        if springs is not None:
-            self._once("_springs", lambda: springs)
+        for name, value in (("_grid_all", grid), ("_springs", springs)):
+            if value is not None and self.__dict__.get(name) is None:  # (as :meth:`_once` keeps a value)
+                value.flags.writeable = False
+                object.__setattr__(self, name, value)
 
     def grid_fields(self) -> NDArray[np.float64]:
         """(u_r, u_θ, β) on :attr:`theta`, (M, 3); computed once, read-only."""
