@@ -128,7 +128,7 @@ def _iterate(
         rho = distance(r_t - delta)
         g0 = np.ascontiguousarray(rho - r_t, dtype=float)
         # The sets of f + step ∂f/∂δ, P + step ∂P/∂δ (exact on the sets at the new δ): their w and gap, compiled.
-        new_chi, new_act, switched = next_sets(
+        new_chi, new_act, switched, _, _ = next_sets(
             f, df, p, dp, step, w_lin, op.transfer, m, side, u0, unilateral, chi, act, g0, everywhere, k_t
         )
         held = switched == 0

@@ -210,23 +210,21 @@ def _solve_at(
     tol = GAP_TOL * max(depth, 1e-12) if method == "lcp" else 1e3 * rtol * max(depth, 1e-12)
     if pb.unilateral:
         check_support(tire.foundation, chi)  # first, before refining on its sets: an unsupported state means nothing
-    # The gap on the window (0 off it), whether it penetrates by more than tol and where it carries pressure across a
-    # gap above tol: for the refinement and the checks below.
-    in_window = np.where(window_mask, g, 0.0)
-    penetrates, open_gap = bool(np.any(in_window < -tol)), window_mask & (p > 0) & (np.abs(in_window) > tol)
-    if method == "lcp" and (penetrates or open_gap.any()):
-        f, p, w, g, in_window = _refined(pb, f, p, chi, act, w, g, window_mask)
-        penetrates, open_gap = bool(np.any(in_window < -tol)), window_mask & (p > 0) & (np.abs(in_window) > tol)
-    _check_touches(tire, p, window_mask, g, delta)
-    if penetrates:  # (tol > 0: only then can the window's least gap be below −tol)
-        worst = float(np.min(np.where(window_mask, g, np.inf)))
-        if worst < -tol:
-            raise ConvergenceError(f"contact ({method}): penetration {-worst:.3e} m remains (> {tol:.1e} m)", history)
-    _check_ring_position(tire, w, delta, r_rim, stacklevel)
-    _check_complementarity(p, open_gap, method, tol, history)
-    static, numbers = _ring_solution(tire, pb, linear, f, p, chi, tuple(loads), foundation_method, history, rotation)
+    # The gap on the window (inf off it), whether it penetrates by more than tol, the points where it carries pressure
+    # across a gap above tol and the other numbers of the checks below, in one compiled pass.
+    numbers = _window_numbers(g, p, w, window_mask, tol)
+    if method == "lcp" and (numbers[1] or numbers[2]):
+        f, p, w, g = _refined(pb, f, p, chi, act)
+        numbers = _window_numbers(g, p, w, window_mask, tol)
+    gap, penetrates, crossing, touching, least, low, high, pulling = numbers
+    _check_touches(tire, touching, least, delta)
+    if penetrates and least < -tol:  # (tol > 0: only then can the window's least gap be below −tol)
+        raise ConvergenceError(f"contact ({method}): penetration {-least:.3e} m remains (> {tol:.1e} m)", history)
+    _check_ring_position(tire, w, (low, high), delta, r_rim, stacklevel)
+    _check_complementarity(pulling, crossing, method, tol, history)
+    static, found = _ring_solution(tire, pb, linear, f, p, chi, tuple(loads), foundation_method, history, rotation)
     try:
-        check_solution(static, rtol, numbers)
+        check_solution(static, rtol, found)
     except ConvergenceError as exc:
         raise ConvergenceError(f"contact ({method}): {exc.message}{_resolution(pb.g0, n_max)}", exc.history) from None
     if warm is not None:  # the next solve of a sweep or a load search starts here
@@ -236,7 +234,7 @@ def _solve_at(
         road=road,
         deflection=delta,
         pressure_force=p,
-        gap=np.where(window_mask, g, np.inf),
+        gap=gap,
         road_distance=rho,
         method=method,
         iterations=len(history),
@@ -372,13 +370,14 @@ def _solve_in_window(
     for _growth in range(MAX_WINDOW_GROWTH):
         window = window_mask.nonzero()[0]
         act = act & window_mask
+        state: dict[str, Any] = {}  # w and g where the set updates leave them (those computed here, to the bit)
         if method == "lcp":
-            f, p, chi, act, hist = lcp(pb, window, chi, act, max_iter or 100)
+            f, p, chi, act, hist = lcp(pb, window, chi, act, max_iter or 100, state)
         else:
             f, p, chi, act, hist = feedback(pb, window, chi, rtol, max_iter or 200_000, foundation_method)
         history += hist
-        w = contact_state(pb, f, p)
-        g = pb.g0 - w + p / pb.k_t
+        w = state["w"] if state else contact_state(pb, f, p)
+        g = state["g"] if state else pb.g0 - w + p / pb.k_t
         outside = np.isfinite(g) & ~window_mask & (g < 0)
         if not outside.any():
             return f, p, chi, act, window_mask, history, w, g
@@ -386,14 +385,11 @@ def _solve_in_window(
     raise ConvergenceError("contact: the contact window kept growing", history)
 
 
-def _check_touches(
-    tire: Tire, p: NDArray[np.float64], window: NDArray[np.bool_], g: NDArray[np.float64], delta: float
-) -> None:
-    """Some contact pressure: else the deformed ring does not touch the road (NoContactError, with the least gap on
-    the ``window`` of the gap ``g``)."""
-    if not np.any(p > 0):
+def _check_touches(tire: Tire, touching: bool, clearance: float, delta: float) -> None:
+    """Some contact pressure (``touching``: some P > 0): else the deformed ring does not touch the road
+    (NoContactError, with the ``clearance``, the least gap on the window)."""
+    if not touching:
         fnd = tire.foundation
-        clearance = float(np.min(np.where(window, g, np.inf)))
         raise NoContactError(
             f"deflection = {delta:g} m: the deformed ring does not touch the road (no contact pressure; the tread "
             f"clears it by {clearance:.4g} m): the ring moves away from the road by more than the deflection (e.g. "
@@ -402,9 +398,20 @@ def _check_touches(
         )
 
 
-def _check_ring_position(tire: Tire, w: NDArray[np.float64], delta: float, r_rim: float, stacklevel: int) -> None:
-    """The ring's inner surface stays outside the rim and the centre; a warning beyond small displacements."""
-    low, high = float(w.min()), float(w.max())
+def _window_numbers(g: Any, p: Any, w: Any, window: NDArray[np.bool_], tol: float) -> tuple[Any, ...]:
+    """:func:`ringtire.engine.setsolve.window_numbers` of the solution (compiled; its arrays contiguous floats)."""
+    from ..engine.setsolve import window_numbers  # compiled; importing numba is kept out of `import ringtire`
+
+    floats = [np.ascontiguousarray(a, dtype=float) for a in (g, p, w)]
+    return window_numbers(*floats, np.ascontiguousarray(window, dtype=bool), float(tol), PRESSURE_TOL)
+
+
+def _check_ring_position(
+    tire: Tire, w: NDArray[np.float64], extremes: tuple[float, float], delta: float, r_rim: float, stacklevel: int
+) -> None:
+    """The ring's inner surface stays outside the rim and the centre; a warning beyond small displacements.
+    ``extremes`` are (min w, max w)."""
+    low, high = map(float, extremes)
     if not (math.isfinite(low) and math.isfinite(high)):
         _check_inner_surface(tire, tire.ring.inner_radius + w, w, delta, r_rim)
         return
@@ -455,28 +462,22 @@ def _ring_solution(
     return res, state.numbers
 
 
-def _refined(
-    pb: ContactProblem, f: Any, p: Any, chi: Any, act: Any, w: Any, g: Any, window: np.ndarray
-) -> tuple[Any, Any, Any, Any, Any]:
-    """(f, P, w, g, g on the window), refined once on the converged sets, where a point of the window penetrates by
-    more than the gap tolerance or carries pressure across a gap above it: an ill-conditioned ring (a nearly free
-    translation)."""
+def _refined(pb: ContactProblem, f: Any, p: Any, chi: Any, act: Any) -> tuple[Any, Any, Any, Any]:
+    """(f, P, w, g), refined once on the converged sets, where a point of the window penetrates by more than the gap
+    tolerance or carries pressure across a gap above it: an ill-conditioned ring (a nearly free translation)."""
     f, p = refine(pb, f, p, chi, act)
     w = contact_state(pb, f, p)
-    g = pb.g0 - w + p / pb.k_t
-    return f, p, w, g, np.where(window, g, 0.0)
+    return f, p, w, pb.g0 - w + p / pb.k_t
 
 
-def _check_complementarity(p: np.ndarray, open_gap: np.ndarray, method: str, tol: float, history: list[float]) -> None:
-    """P >= 0 everywhere and no gap where P > 0 (Signorini), to the method's gap tolerance ``tol`` [m]; ``open_gap``
-    marks the points of the window that carry pressure across a gap above it."""
-    scale = max(float(np.abs(p).max()), 1e-300)
-    negative = p < -PRESSURE_TOL * scale
-    if negative.any() or (method == "lcp" and open_gap.any()):
+def _check_complementarity(pulling: int, crossing: int, method: str, tol: float, history: list[float]) -> None:
+    """P >= 0 everywhere and no gap where P > 0 (Signorini), to the method's gap tolerance ``tol`` [m]: ``pulling``
+    points have P < −PRESSURE_TOL · max|P|, ``crossing`` points of the window carry pressure across a gap above tol."""
+    if pulling or (method == "lcp" and crossing):
         raise ConvergenceError(
-            f"contact ({method}): the Signorini conditions fail: {int(negative.sum())} points pull (P < 0), "
-            f"{int(open_gap.sum())} carry pressure across a gap > {tol:.1e} m",
-            history or [float(negative.sum() + open_gap.sum())],
+            f"contact ({method}): the Signorini conditions fail: {pulling} points pull (P < 0), "
+            f"{crossing} carry pressure across a gap > {tol:.1e} m",
+            history or [float(pulling + crossing)],
         )
 
 

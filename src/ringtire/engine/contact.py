@@ -48,7 +48,17 @@ HESSIAN_SET_RATIO = 1.0
 #: the contact set I and the history of the solve.
 Solution = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], list[float]]
 
-__all__ = ["ContactProblem", "solve_sets", "lcp", "threshold_sets", "projected", "feedback", "contact_state", "refine"]
+__all__ = [
+    "ContactProblem",
+    "solve_sets",
+    "set_entry",
+    "lcp",
+    "threshold_sets",
+    "projected",
+    "feedback",
+    "contact_state",
+    "refine",
+]
 
 
 @dataclass
@@ -77,18 +87,29 @@ def solve_sets(
     right-hand sides where the sets are solved in Fourier coordinates (:func:`_hessian_sets`)."""
     cidx = chi.nonzero()[0] if pb.unilateral else np.zeros(0, dtype=np.intp)
     rhs_i = pb.w_lin[act] - pb.g0[act]
-    # Everything that depends on the sets only is cached on the operator: a rolling run (or a stiffness
-    # curve) revisits the same sets for many steps.
-    key = (chi.tobytes() if cidx.size else b"") + b"|" + act.tobytes()
-    entry = pb.op.schur.get(key)
-    if entry is None:
-        entry = pb.op.schur.put(key, _set_factors(pb, chi, cidx, act))
+    entry = set_entry(pb, chi, act, cidx)
     if entry[0] == "hessian":  # the sets in the Fourier coordinates of a symmetric operator (:func:`_hessian_sets`)
         return _hessian_solve(pb, entry[1], cidx, act, rhs_i, rate)
     f, p = _schur_solve(pb, entry, cidx, act, rhs_i, pb.w_lin, pb.beta)
     if rate is None:
         return f, p
     return f, p, *_schur_solve(pb, entry, cidx, act, -rate, np.zeros(pb.m), 0.0)  # w_lin = 0, β = 0, g0 = rate on I
+
+
+def set_entry(
+    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.intp], cidx: NDArray[np.intp] | None = None
+) -> tuple[Any, ...]:
+    """The factors of :func:`solve_sets` for the collapsed set ``chi`` (its points ``cidx``, found here when not
+    given) and the contact points ``act``. Everything that depends on the sets only is cached on the operator: a
+    rolling run (or a stiffness curve, a load search's prediction and its solve) revisits the same sets."""
+    collapsed = cidx.size > 0 if cidx is not None else bool(pb.unilateral) and bool(chi.any())
+    key = (chi.tobytes() if collapsed else b"") + b"|" + act.tobytes()
+    entry = pb.op.schur.get(key)
+    if entry is None:
+        if cidx is None:
+            cidx = chi.nonzero()[0] if pb.unilateral else np.zeros(0, dtype=np.intp)
+        entry = pb.op.schur.put(key, _set_factors(pb, chi, cidx, act))
+    return entry
 
 
 def _schur_solve(
@@ -288,9 +309,11 @@ def contact_state(pb: ContactProblem, f: NDArray[np.float64], p: NDArray[np.floa
 
 
 def lcp(
-    pb: ContactProblem, window: NDArray[np.intp], chi: NDArray[np.bool_], act: NDArray[np.bool_], max_iter: int
-) -> Solution:
-    """Joint primal-dual active set over the collapsed set and the contact set.
+    pb: ContactProblem, window: NDArray[np.intp], chi: NDArray[np.bool_], act: NDArray[np.bool_], max_iter: int,
+    state: dict[str, Any] | None = None,
+) -> Solution:  # fmt: skip
+    """Joint primal-dual active set over the collapsed set and the contact set; where the set updates end on the
+    solution returned, its w and gap g on the grid (those of :func:`contact_state`, to the bit) go to ``state``.
 
     Where the problem is an energy minimisation (statics: :func:`ringtire.engine.energy.applies`), a cycle,
     a trial set that does not hold the ring or the iteration limit hand over to the energy descent, which
@@ -299,10 +322,11 @@ def lcp(
     descent fails (a ring whose translation the foundation barely restrains is too ill-conditioned for it), the
     set updates go on.
     """
-    from .setsolve import next_sets  # compiled; importing numba is kept out of `import ringtire`
+    from .setsolve import hessian_update, next_sets  # compiled; importing numba is kept out of `import ringtire`
 
     history: list[float] = []
     seen: set[bytes] = set()
+    scalar_beta = np.ndim(pb.beta) == 0
     descent = energy.applies(pb.op, pb.beta)
     op, k_t, side, u0 = pb.op, float(pb.k_t), float(pb.op.law.side), float(pb.op.u0)
     w_lin, g0 = np.ascontiguousarray(pb.w_lin, dtype=float), np.ascontiguousarray(pb.g0, dtype=float)
@@ -322,17 +346,26 @@ def lcp(
             except ConvergenceError:  # (EquilibriumError included: the set updates have the last word)
                 pass
         try:
-            f, p = solve_sets(pb, chi, act.nonzero()[0])
+            entry = set_entry(pb, chi, act.nonzero()[0])
         except EquilibriumError:
             if not descent:
                 raise
             return _descend(pb, window, history)
-        # The sets of w = w_lin + H (f − P) and of the gap g0 − w + P/K_t on the window, compiled.
-        new_chi, new_act, switched = next_sets(
-            f, f, p, p, 0.0, w_lin, op.transfer, pb.m, side, u0, unilateral, chi, act, g0, in_window, k_t
-        )
+        if entry[0] == "hessian" and scalar_beta:  # the set solve and the next sets in one compiled call
+            f, p, new_chi, new_act, switched, w, g = hessian_update(
+                entry[1], op.spectral_root(), *op.columns(), chi, act, float(op.alpha), k_t, float(pb.beta), w_lin,
+                g0, op.transfer, side, u0, unilateral, in_window,
+            )  # fmt: skip
+        else:
+            f, p = solve_sets(pb, chi, act.nonzero()[0])
+            # The sets of w = w_lin + H (f − P) and of the gap g0 − w + P/K_t on the window, compiled.
+            new_chi, new_act, switched, w, g = next_sets(
+                f, f, p, p, 0.0, w_lin, op.transfer, pb.m, side, u0, unilateral, chi, act, g0, in_window, k_t
+            )
         history.append(float(switched))
         if switched == 0:
+            if state is not None:
+                state.update(w=w, g=g)
             return f, p, chi, act, history
         key = new_chi.tobytes() + new_act.tobytes()
         if key in seen and descent:

@@ -1,5 +1,6 @@
 """The compiled steps of the contact's set iterations (:mod:`ringtire.engine.contact`, :mod:`ringtire.contact.carry`):
-a symmetric operator's sets solved in its Fourier coordinates, and the sets that a solution on them gives.
+a symmetric operator's sets solved in its Fourier coordinates, the sets that a solution on them gives, and the numbers
+of a solved contact's checks.
 
 Numba functions, imported where they are called (numba is kept out of ``import ringtire``); with
 ``NUMBA_DISABLE_JIT=1`` the same source runs interpreted. They change no input array.
@@ -13,7 +14,7 @@ from ..jit import njit
 from ..model.blocks import cholesky_solve
 from .kernels import apply, reduced_into
 
-__all__ = ["fourier_sets_solve", "next_sets"]
+__all__ = ["fourier_sets_solve", "next_sets", "hessian_update", "window_numbers"]
 
 
 @njit(cache=True)
@@ -72,14 +73,15 @@ def fourier_sets_solve(c, root, harm, is_sin, norm, cidx, act, alpha, k_t, law_c
 
 @njit(cache=True)
 def next_sets(f, df, p, dp, step, w_lin, transfer, m, side, u0, unilateral, chi, act, g0, window, k_t):
-    """(collapsed set, contact set, the points whose state differs from ``chi`` and ``act``) of the solution on the
-    sets moved by ``step`` along its rates: f + step ∂f/∂δ and P + step ∂P/∂δ (exact on the sets when only the
+    """(collapsed set, contact set, the points whose state differs from ``chi`` and ``act``, w, g) of the solution on
+    the sets moved by ``step`` along its rates: f + step ∂f/∂δ and P + step ∂P/∂δ (exact on the sets when only the
     gap moves, ``g0`` the gap there; step = 0 for the solution itself), w = w_lin + H (f − P) on the grid of
     ``m`` (the rfft-domain ``transfer`` of H), the collapsed set of w by the law's ``side`` and pre-deformation
     ``u0`` (``chi`` without a unilateral foundation), the gap g = g0 − w + P/K_t and the contact set where the
     point is in ``window``, g is finite and P/K_t − g > 0: the set update of the joint active set
     (:func:`ringtire.engine.contact.lcp`) and of a load search's prediction, numpy's operations on the grid element
-    by element (the same roundings), in one call instead of a dozen on arrays of m points."""
+    by element (the same roundings), in one call instead of a dozen on arrays of m points. At step = 0, w and g are
+    :func:`ringtire.engine.contact.contact_state`'s and the contact driver's to the bit (f + 0 · f is f)."""
     n = f.size
     d = np.empty(n)
     for j in range(n):
@@ -94,10 +96,73 @@ def next_sets(f, df, p, dp, step, w_lin, transfer, m, side, u0, unilateral, chi,
     else:
         new_chi[:] = chi
     new_act = np.empty(n, dtype=np.bool_)
+    g = np.empty(n)
     switched = 0
     for j in range(n):
         tread = (p[j] + step * dp[j]) / k_t
         gap = g0[j] - w[j] + tread
+        g[j] = gap
         new_act[j] = window[j] and np.isfinite(gap) and tread - gap > 0
         switched += int(new_act[j] != act[j]) + int(new_chi[j] != chi[j])
-    return new_chi, new_act, switched
+    return new_chi, new_act, switched, w, g
+
+
+@njit(cache=True)
+def hessian_update(c, root, harm, is_sin, norm, chi, act, alpha, k_t, beta, w_lin, g0, transfer, side, u0, unilateral,
+                   window):  # fmt: skip
+    """One update of the joint active set (:func:`ringtire.engine.contact.lcp`) on sets solved in the Fourier
+    coordinates of a symmetric operator, in one call: f and P on the collapsed set ``chi`` and the contact set
+    ``act`` (grid masks) from their factor ``c`` (:func:`fourier_sets_solve`, β = ``beta`` on the collapsed points,
+    w_lin − g0 on the contact points), then the sets, w and g of that solution (:func:`next_sets` at step 0).
+    Returns (f, P, new collapsed set, new contact set, points switched, w, g)."""
+    m = w_lin.size
+    cidx = np.flatnonzero(chi) if unilateral else np.zeros(0, dtype=np.intp)
+    aidx = np.flatnonzero(act)
+    law_c = np.full(cidx.size, beta)
+    rhs_i = np.empty(aidx.size)
+    for a in range(aidx.size):
+        rhs_i[a] = w_lin[aidx[a]] - g0[aidx[a]]
+    f, p, _, _ = fourier_sets_solve(
+        c, root, harm, is_sin, norm, cidx, aidx, alpha, k_t, law_c, w_lin, rhs_i, np.zeros(0)
+    )
+    new_chi, new_act, switched, w, g = next_sets(f, f, p, p, 0.0, w_lin, transfer, m, side, u0, unilateral, chi, act, g0,
+                                                 window, k_t)  # fmt: skip
+    return f, p, new_chi, new_act, switched, w, g
+
+
+@njit(cache=True)
+def window_numbers(g, p, w, window, tol, pressure_tol):
+    """The numbers of a solved contact's checks (:func:`ringtire.contact.solver.solve_contact`) in one pass over the
+    grid, numpy's reductions element by element (the same values, NaN propagated as numpy's min and max do): the gap
+    on the ``window`` (inf off it: the result's), whether a point of the window penetrates by more than ``tol``, the
+    points of the window that carry pressure across a gap above ``tol``, whether some P > 0, the window's least gap,
+    min w and max w, and the points whose P < −``pressure_tol`` · max(max|P|, 1e-300) (they pull)."""
+    n = g.size
+    gap = np.empty(n)
+    penetrates = False
+    crossing = 0
+    touching = False
+    least = np.inf
+    low = high = w[0]
+    largest = 0.0
+    for j in range(n):
+        v = g[j] if window[j] else np.inf
+        gap[j] = v
+        if window[j]:
+            penetrates = penetrates or v < -tol
+            crossing += int(p[j] > 0 and abs(v) > tol)
+        if np.isnan(v) or v < least:  # (once NaN, it stays: numpy's min)
+            least = v if not np.isnan(least) else least
+        touching = touching or p[j] > 0
+        if np.isnan(w[j]) or np.isnan(low):
+            low = high = np.nan
+        else:
+            low, high = min(low, w[j]), max(high, w[j])
+        a = abs(p[j])
+        if np.isnan(a) or a > largest:
+            largest = a if not np.isnan(largest) else largest
+    scale = 1e-300 if 1e-300 > largest else largest  # Python's max(largest, 1e-300), NaN kept
+    pulling = 0
+    for j in range(n):
+        pulling += int(p[j] < -pressure_tol * scale)
+    return gap, penetrates, crossing, touching, least, low, high, pulling
