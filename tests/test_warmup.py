@@ -45,7 +45,7 @@ import json
 from ringtire import warmup
 from ringtire.demo import solve_demo
 from ringtire.engine import kernels, statics, steps
-from ringtire.engine.setsolve import fourier_sets_solve, hessian_update, next_sets, window_numbers
+from ringtire.engine.setsolve import fourier_sets_solve, hessian_update, next_sets, road_outputs, window_numbers
 from ringtire.enveloping import cam_maximum
 from ringtire.model.blocks import block_inverse, harmonic_blocks, rest_compliance, shift_modes, unshift_modes
 from ringtire.io.case_reading import read_case
@@ -59,7 +59,8 @@ compiled = [kernels.active_set, kernels.compensation, steps.unilateral_steps, st
             kernels.spectra, kernels.product, kernels.reduced_of, block_inverse, statics.linear_state,
             statics.finish, statics.spring_stack, statics.hub_forces, statics.state_numbers, harmonic_blocks,
             shift_modes, unshift_modes, statics.solve_designs, steps.linear_steps, next_sets, rest_compliance,
-            kernels.unsupported, fourier_sets_solve, hessian_update, window_numbers]
+            kernels.unsupported, fourier_sets_solve, hessian_update, window_numbers,
+            road_outputs]
 before = [len(k.signatures) for k in compiled]
 solve_demo()
 case = read_case({pulse!r})

@@ -65,7 +65,7 @@ def compile_solvers() -> None:
 
 def compile_core() -> None:
     """The active-set static solves (with the compiled compliance of a ring at rest, ``model.blocks.rest_compliance``),
-    the result's hub force and the contact on a treaded ring (at a deflection and at a load)."""
+    the result's hub force and the contact on a treaded ring (at a deflection and at a load, and its road outputs)."""
     import ringtire as rt
     from ringtire.contact import solve_contact
     from ringtire.params import Tread
@@ -76,7 +76,8 @@ def compile_core() -> None:
     assert res.hub_force  # the result's hub force (its pairwise sums), which the demo prints
     treaded = rt.Tire(ring=_ring(), foundation=foundation, tread=Tread(thickness=0.01, modulus=1.0e7))
     solve_contact(treaded, deflection=0.01, harmonics=16)
-    solve_contact(treaded, load=500.0, harmonics=16)  # a load search: its prediction's compiled step
+    res = solve_contact(treaded, load=500.0, harmonics=16)  # a load search: its prediction's compiled step
+    assert res.contact_length > 0 and res.peak_pressure > 0  # its road outputs (compiled): a study reads them
 
 
 def compile_side() -> None:

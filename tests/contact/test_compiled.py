@@ -9,11 +9,13 @@ import dataclasses
 import numpy as np
 import pytest
 
+from ringtire.contact import solve_contact
 from ringtire.contact.carry import grid_distance
 from ringtire.engine.contact import ContactProblem, contact_state, set_entry, solve_sets
 from ringtire.engine.operator import static_operator
 from ringtire.engine.setsolve import hessian_update, next_sets, window_numbers
 from ringtire.io.config import default_contact_case
+from ringtire.roads import Cleat
 from ringtire.solvers.options import harmonics_grid_size
 
 
@@ -129,3 +131,36 @@ def test_the_compiled_checks_have_numpys_numbers(spoil):
     np.testing.assert_array_equal(got[0], want[0])
     assert got[1:] == pytest.approx(want[1:], rel=0, abs=0, nan_ok=True)
     assert spoil != "none" or (want[1] and want[2] and want[7])  # the case exercises every count
+
+
+def numpy_pressure(res):
+    """The pressure along the road as numpy's operations on the result's arrays gave it: (x, p) in order of x."""
+    window = np.isfinite(res.gap)
+    idx = np.flatnonzero(window)
+    x, z = res.contact_points()
+    m, dth = res.theta.size, 2 * np.pi / res.theta.size
+    before, after = np.maximum(idx - 1, 0), np.minimum(idx + 1, m - 1)
+    step = np.where((idx > 0) & (idx < m - 1), 2.0 * dth, dth)
+    xw, zw = np.where(window, x, 0.0), np.where(window, z, 0.0)
+    ds = np.hypot((xw[after] - xw[before]) / step, (zw[after] - zw[before]) / step)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p = np.where(ds > 0, res.pressure_force[idx] / (res.tire.ring.width * ds), 0.0)
+    order = np.argsort(x[idx])
+    return x[idx][order], p[order]
+
+
+@pytest.mark.parametrize("road", [None, Cleat(shape="rectangular", height=0.01, width=0.03)])
+def test_the_compiled_road_outputs_have_numpys_pressure_and_edges(road):
+    """:func:`~ringtire.engine.setsolve.road_outputs` behind the result's pressure and contact edges: numpy's pressure
+    to the bit, the edges at the first and the last point where φ = P/K_t − g > 0."""
+    res = solve_contact(default_contact_case().tire, road, deflection=0.02, harmonics=32)
+    x, p = res.pressure()
+    want_x, want_p = numpy_pressure(res)
+    np.testing.assert_array_equal(x, want_x)
+    np.testing.assert_array_equal(p, want_p)
+    phi = res.pressure_force / res.tire.tread_stiffness - res.gap
+    inside = np.flatnonzero(np.isfinite(res.gap) & (phi > 0))
+    x_grid = res.contact_points()[0]
+    rear, front = res.contact_edges
+    assert x_grid[inside[0] - 1] < rear <= x_grid[inside[0]] < x_grid[inside[-1]] <= front < x_grid[inside[-1] + 1]
+    assert res.peak_pressure == want_p.max() > 0

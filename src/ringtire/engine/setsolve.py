@@ -1,6 +1,6 @@
 """The compiled steps of the contact's set iterations (:mod:`ringtire.engine.contact`, :mod:`ringtire.contact.carry`):
-a symmetric operator's sets solved in its Fourier coordinates, the sets that a solution on them gives, and the numbers
-of a solved contact's checks.
+a symmetric operator's sets solved in its Fourier coordinates, the sets that a solution on them gives, the numbers of
+a solved contact's checks and its road outputs.
 
 Numba functions, imported where they are called (numba is kept out of ``import ringtire``); with
 ``NUMBA_DISABLE_JIT=1`` the same source runs interpreted. They change no input array.
@@ -14,7 +14,7 @@ from ..jit import njit
 from ..model.blocks import cholesky_solve
 from .kernels import apply, reduced_into
 
-__all__ = ["fourier_sets_solve", "next_sets", "hessian_update", "window_numbers"]
+__all__ = ["fourier_sets_solve", "next_sets", "hessian_update", "window_numbers", "road_outputs"]
 
 
 @njit(cache=True)
@@ -166,3 +166,34 @@ def window_numbers(g, p, w, window, tol, pressure_tol):
     for j in range(n):
         pulling += int(p[j] < -pressure_tol * scale)
     return gap, penetrates, crossing, touching, least, low, high, pulling
+
+
+@njit(cache=True)
+def road_outputs(gap, force, k_t, x, z, width):
+    """A solved contact's road outputs (:class:`~ringtire.solvers.contact_result.ContactResult`) from its ``gap`` on
+    the grid (inf off the window), its contact force P and the rays' road points (``x``, ``z``), numpy's operations
+    element by element: the window's road x and its pressure p = P / (b ds/dθ) in grid order (b = ``width``; ds/dθ
+    by the central differences of the road points on the window, zero off it, one-sided at the grid's ends:
+    np.gradient's), and the first and the last point where φ = P/K_t − g > 0 (−1 without contact)."""
+    m = gap.size
+    dth = 2 * np.pi / m
+    idx = np.flatnonzero(np.isfinite(gap))
+    xi = np.empty(idx.size)
+    p = np.empty(idx.size)
+    first = last = -1
+    for a in range(idx.size):
+        j = idx[a]
+        before, after = max(j - 1, 0), min(j + 1, m - 1)
+        step = 2.0 * dth if 0 < j < m - 1 else dth
+        x_after = x[after] if np.isfinite(gap[after]) else 0.0
+        x_before = x[before] if np.isfinite(gap[before]) else 0.0
+        z_after = z[after] if np.isfinite(gap[after]) else 0.0
+        z_before = z[before] if np.isfinite(gap[before]) else 0.0
+        ds = np.hypot((x_after - x_before) / step, (z_after - z_before) / step)
+        xi[a] = x[j]
+        p[a] = force[j] / (width * ds) if ds > 0 else 0.0
+        if force[j] / k_t - gap[j] > 0:
+            last = j
+            if first < 0:
+                first = j
+    return xi, p, first, last

@@ -183,21 +183,24 @@ class ContactResult:
         return self._once("_pressure_along", self._compute_pressure)
 
     def _compute_pressure(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        window = np.isfinite(self.gap)
-        idx = np.flatnonzero(window)
-        x, z = self._road_points()
-        m = self.theta.size
-        dth = 2 * np.pi / m
         # ds/dθ by central differences of the road points along the grid (zero outside the window; one-sided at the
-        # grid's ends), on the window's points alone: np.gradient's differences, to the bit.
-        before, after = np.maximum(idx - 1, 0), np.minimum(idx + 1, m - 1)
-        step = np.where((idx > 0) & (idx < m - 1), 2.0 * dth, dth)
-        xw, zw = np.where(window, x, 0.0), np.where(window, z, 0.0)
-        ds = np.hypot((xw[after] - xw[before]) / step, (zw[after] - zw[before]) / step)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            p = np.where(ds > 0, self.pressure_force[idx] / (self.tire.ring.width * ds), 0.0)
-        order = np.argsort(x[idx])
-        return x[idx][order], p[order]
+        # grid's ends), on the window's points alone: np.gradient's differences, to the bit (compiled).
+        x, p = self._road_outputs()[:2]
+        order = np.argsort(x)
+        return x[order], p[order]
+
+    def _road_outputs(self) -> tuple[Any, ...]:
+        """(the window's road x, its pressure in grid order, the first and the last grid point in contact or −1) of
+        :func:`ringtire.engine.setsolve.road_outputs`, computed once (the pressure and the edges read them)."""
+        value = self.__dict__.get("_outputs")
+        if value is None:
+            from ..engine.setsolve import road_outputs  # compiled; importing numba is kept out of `import ringtire`
+
+            x, z = self._road_points()
+            gap, force, x, z = (np.array(a, dtype=float, order="C") for a in (self.gap, self.pressure_force, x, z))
+            value = road_outputs(gap, force, float(self.tire.tread_stiffness), x, z, float(self.tire.ring.width))
+            object.__setattr__(self, "_outputs", value)
+        return value
 
     @property
     def contact_edges(self) -> tuple[float, float]:
@@ -207,13 +210,11 @@ class ContactResult:
         interpolated between grid points.
         """
         gap, force, k_t = self.gap, self.pressure_force, self.tire.tread_stiffness
-        window = np.flatnonzero(np.isfinite(gap))  # φ = −inf off the window: on its points alone
-        inside = window[force[window] / k_t - gap[window] > 0]
-        if inside.size == 0:
+        first, last = self._road_outputs()[2:]
+        if first < 0:
             return (math.nan, math.nan)
         m = self.theta.size
         x, _ = self._road_points()
-        first, last = inside[0], inside[-1]
 
         def phi(j: int) -> Any:
             return force[j] / k_t - gap[j] if np.isfinite(gap[j]) else -np.inf
