@@ -97,12 +97,15 @@ def solve_sets(
 
 
 def set_entry(
-    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.intp], cidx: NDArray[np.intp] | None = None
-) -> tuple[Any, ...]:
+    pb: ContactProblem, chi: NDArray[np.bool_], act: NDArray[np.intp], cidx: NDArray[np.intp] | None = None,
+    collapsed: bool | None = None,
+) -> tuple[Any, ...]:  # fmt: skip
     """The factors of :func:`solve_sets` for the collapsed set ``chi`` (its points ``cidx``, found here when not
-    given) and the contact points ``act``. Everything that depends on the sets only is cached on the operator: a
-    rolling run (or a stiffness curve, a load search's prediction and its solve) revisits the same sets."""
-    collapsed = cidx.size > 0 if cidx is not None else bool(pb.unilateral) and bool(chi.any())
+    given; ``collapsed``: whether it has any on a unilateral foundation, when known) and the contact points ``act``.
+    Everything that depends on the sets only is cached on the operator: a rolling run (or a stiffness curve, a load
+    search's prediction and its solve) revisits the same sets."""
+    if collapsed is None:
+        collapsed = cidx.size > 0 if cidx is not None else bool(pb.unilateral) and bool(chi.any())
     key = (chi.tobytes() if collapsed else b"") + b"|" + act.tobytes()
     entry = pb.op.schur.get(key)
     if entry is None:
@@ -327,6 +330,7 @@ def lcp(
     history: list[float] = []
     seen: set[bytes] = set()
     scalar_beta = np.ndim(pb.beta) == 0
+    fourier: tuple[Any, ...] = ()  # (root, columns, α, β) of the Fourier coordinates, once a set is solved in them
     descent = energy.applies(pb.op, pb.beta)
     op, k_t, side, u0 = pb.op, float(pb.k_t), float(pb.op.law.side), float(pb.op.u0)
     w_lin, g0 = np.ascontiguousarray(pb.w_lin, dtype=float), np.ascontiguousarray(pb.g0, dtype=float)
@@ -336,7 +340,8 @@ def lcp(
     step_cost = float(pb.op.unknowns) ** 3 if descent else 0.0  # a descent step's Cholesky
     spent, early = 0.0, descent
     for it in range(max_iter):
-        spent += float(np.count_nonzero(chi) * pb.unilateral + np.count_nonzero(act)) ** 3  # with this update's
+        collapsed = np.count_nonzero(chi) if unilateral else 0
+        spent += float(collapsed + np.count_nonzero(act)) ** 3  # with this update's
         if early and (
             it == DESCENT_AFTER or (it >= DESCENT_MIN and spent > max(DESCENT_BUDGET * step_cost, DESCENT_FLOOR))
         ):
@@ -346,15 +351,18 @@ def lcp(
             except ConvergenceError:  # (EquilibriumError included: the set updates have the last word)
                 pass
         try:
-            entry = set_entry(pb, chi, act.nonzero()[0])
+            entry = set_entry(pb, chi, act.nonzero()[0], collapsed=collapsed > 0)
         except EquilibriumError:
             if not descent:
                 raise
             return _descend(pb, window, history)
         if entry[0] == "hessian" and scalar_beta:  # the set solve and the next sets in one compiled call
+            if not fourier:
+                fourier = (op.spectral_root(), *op.columns(), float(op.alpha), float(pb.beta))
+            root, harm, is_sin, norm, alpha, beta = fourier
             f, p, new_chi, new_act, switched, w, g = hessian_update(
-                entry[1], op.spectral_root(), *op.columns(), chi, act, float(op.alpha), k_t, float(pb.beta), w_lin,
-                g0, op.transfer, side, u0, unilateral, in_window,
+                entry[1], root, harm, is_sin, norm, chi, act, alpha, k_t, beta, w_lin, g0, op.transfer, side, u0,
+                unilateral, in_window,
             )  # fmt: skip
         else:
             f, p = solve_sets(pb, chi, act.nonzero()[0])
