@@ -77,33 +77,6 @@ def test_a_change_draws_the_curve_from_half_its_points_then_from_all():
         page.session.close()
 
 
-def test_in_a_browser_the_whole_curve_follows_once_the_browser_has_painted_the_first():
-    page = Page(Session())
-    doc = Document()
-    doc.add_root(page.attach(doc))
-    try:
-        page.complete()
-        source = page.figures.curve_rows.source
-        assert source.js_property_callbacks["change:data"]  # the browser says when a new line is painted
-        assert page.curve_painted.carrier in set(doc.models)
-        drawn: list[int] = []
-        rows = page.figures.curve_rows
-        set_rows = rows.set
-        rows.set = lambda **lines: (drawn.append(len(lines["curve"][0])), set_rows(**lines))[1]
-        page._in_browser = lambda: True  # a served page (its next-tick work run at once here)
-        page._on_doc = lambda fn: fn()
-        page.start_rolling = lambda: None
-        page.change("foundation.k_r", 1.1 * page.session.design.value("foundation.k_r"))
-        assert drawn == [CURVE_FIRST_POINTS + 1]  # the first line only, until the browser has painted it
-        page.curve_painted.carrier.drawn += 1  # the browser: painted
-        assert drawn == [CURVE_FIRST_POINTS + 1, CURVE_POINTS + 1]
-        page.curve_painted.carrier.drawn += 1  # the whole line painted: nothing more to draw
-        assert drawn == [CURVE_FIRST_POINTS + 1, CURVE_POINTS + 1]
-        assert np.array_equal(rows.source.data["ys"][rows.names.index("curve")], page.session.contact.curve[1])
-    finally:
-        page.session.close()
-
-
 class _Socket:
     def __init__(self) -> None:
         self.nodelay: list[bool] = []

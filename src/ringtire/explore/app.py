@@ -5,8 +5,7 @@ only modules of ringtire that import Bokeh (the optional extra ``app``). Every i
 units or a string with a unit, read by the case reader) with a slider under it, or a selection; a refused value
 shows the library's message under the input and the views keep the last good design. The fast views are redrawn in
 the change's callback by replacing the data of their sources (the contact views and the force-deflection line from
-half its points in one message to the browser, the whole line in a second once the browser has painted the first);
-the slow ones (critical speed, Campbell,
+half its points in one message to the browser, the whole line in a second); the slow ones (critical speed, Campbell,
 rolling resistance) come from the session's background runner, with a busy indicator, and are handed to the page on
 Bokeh's next tick.
 """
@@ -119,8 +118,6 @@ class Page:
         #: Run once the figures are sent (documents: the slow views, the warm-up, the next spare page).
         self.when_whole: Callable[[], None] = lambda: None
         self.stages = Stages(self._drawn)
-        #: The browser has painted a new force-deflection line: the whole line follows (:meth:`draw_curve`).
-        self.curve_painted = Stages(lambda _n: self._refine_curve())
         self.root = self.layout()
 
     def build_rest(self) -> None:
@@ -150,7 +147,6 @@ class Page:
         with self._figures_lock:  # (reentrant: the lines drawn here ask for the figures)
             if self._figures is None:
                 self._figures = Figures()
-                self.curve_painted.watch(self._figures.curve_rows.source, "data")
                 self._contact_lines()
                 self._curve_lines()
                 self.views = self._figures.grid(self.key_numbers)
@@ -297,7 +293,7 @@ class Page:
         self.draw_contact()
         self.draw_curve(started, first=True)
         self._mark_busy()
-        if self._in_browser():
+        if self.doc is not None and self.doc.session_context is not None:
             self.doc.add_timeout_callback(self.start_rolling, SLOW_DELAY_MS)
         else:
             self.start_rolling()
@@ -305,7 +301,7 @@ class Page:
     def _on_doc(self, fn: Any) -> None:
         """Run ``fn`` holding the document's lock, on the server's next tick (the figures' sources are plain Bokeh
         models that must change under it)."""
-        if self._in_browser():
+        if self.doc is not None and self.doc.session_context is not None:
             self.doc.add_next_tick_callback(fn)
         else:
             fn()
@@ -390,25 +386,15 @@ class Page:
     def draw_curve(self, started: float | None = None, first: bool = False) -> None:
         """The force-deflection view of the present design, its line and its point together (one repaint of the
         figure); with ``started``, the change's server time shown includes it. ``first``: the line from half its
-        points (:attr:`ContactView.first_curve`), then the whole line (:meth:`_refine_curve`): once the browser has
-        painted the first (its other half solved meanwhile would reach the browser while it draws the first, and be
-        drawn before the frame that shows the change: ~30-40 ms later), on the next tick without a browser."""
+        points (:attr:`ContactView.first_curve`), then, on the next tick, the whole line (the other half solved
+        while the browser draws the first)."""
         view = self.session.contact
         with held(self.doc):
             self._curve_lines(first)
             if started is not None:
                 self._show_time(started)
-        if first and not view.curve_ready and not self._in_browser():
-            self._on_doc(lambda: self.draw_curve() if self.session.contact is view else None)
-
-    def _refine_curve(self) -> None:
-        """The browser has painted a force-deflection line: the present design's whole line, unless it is drawn."""
-        if not self.session.contact.curve_ready:
-            self.draw_curve()
-
-    def _in_browser(self) -> bool:
-        """Whether the page is a browser's (its document in a server session), which says when it has painted."""
-        return self.doc is not None and self.doc.session_context is not None
+        if first and not view.curve_ready:
+            self._on_doc(lambda: self.draw_curve(started) if self.session.contact is view else None)
 
     def _numbers(self) -> None:
         ref = self.session.reference
@@ -506,7 +492,7 @@ class Page:
         source = html.escape(self.session.design.source)
         self.title = Div(text=f"<h2>{TITLE}</h2><span class='rt-source'>{source}</span>", disable_math=True)
         root = BkColumn(children=[self.title, self.notice.model, self.key_numbers],
-                        tags=[self.texts.carrier, self.stages.carrier, self.curve_painted.carrier])  # fmt: skip
+                        tags=[self.texts.carrier, self.stages.carrier])  # fmt: skip
         self.stages.watch(root)
         return root
 

@@ -66,9 +66,8 @@ class StageCarrier(DataModel):
 class Stages:
     """The page sent in parts, each once the browser has painted the last (a part sent sooner would be built before
     that one is painted, holding it up): ``.carrier`` (to place in the document, e.g. in a layout's tags) counts the
-    parts painted; :meth:`watch` a layout whose children a part changes (or any model's property, e.g. a source's
-    data), :meth:`watch_document` the first drawing; ``on_drawn(n)`` runs on the server when the ``n``-th is painted
-    (1: the document's first version)."""
+    parts painted; :meth:`watch` a layout whose children a part changes, :meth:`watch_document` the first drawing;
+    ``on_drawn(n)`` runs on the server when the ``n``-th is painted (1: the document's first version)."""
 
     def __init__(self, on_drawn: Callable[[int], None]) -> None:
         self.carrier = StageCarrier()
@@ -77,8 +76,8 @@ class Stages:
     def callback(self) -> CustomJS:
         return CustomJS(args={"stages": self.carrier}, code=_DRAWN_JS)
 
-    def watch(self, model: Any, attr: str = "children") -> None:
-        model.js_on_change(attr, self.callback())
+    def watch(self, layout: Any) -> None:
+        layout.js_on_change("children", self.callback())
 
     def watch_document(self, doc: Any) -> None:
         doc.js_on_event("document_ready", self.callback())
