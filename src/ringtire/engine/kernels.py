@@ -22,7 +22,7 @@ from ..model.blocks import cholesky_factor, cholesky_solve, lu_factor, lu_solve
 from .laws import THRESHOLD_RTOL
 
 try:  # rocket-fft registers numpy.fft for numba when imported (it is also found by numba's entry points)
-    import rocket_fft  # noqa: F401
+    from rocket_fft import c2r, r2c
 except ImportError:  # pragma: no cover - a dependency; numba then refuses np.fft with a clear typing error
     pass
 
@@ -45,6 +45,10 @@ __all__ = [
     "compensation",
     "sweeps",
     "gram",
+    "apply_into",
+    "nan_max",
+    "AXIS",
+    "THRESHOLD_RTOL",
 ]
 
 OK = 0
@@ -86,10 +90,25 @@ def reduced_set(side, d, scale=-1.0):
     return side * d < -THRESHOLD_RTOL * scale
 
 
+#: The axis argument of rocket-fft's transforms into given arrays (:func:`apply_into`).
+AXIS = np.zeros(1, dtype=np.int64)
+
+
 @njit(cache=True, inline="always")
 def apply(f, transfer, m):
     """H f on the grid."""
     return np.fft.irfft(np.fft.rfft(f) * transfer, m)
+
+
+@njit(cache=True, inline="always")
+def apply_into(f, transfer, spec, out):
+    """out = H f, :func:`apply`'s transforms (the same pocketfft calls and 1/m, bit for bit) into the work spectrum
+    ``spec`` (m/2 + 1,) and ``out`` (m,): no allocation in an iteration (~0.3 us a product of m = 432)."""
+    r2c(f, spec, AXIS, True, 1.0, 1)
+    for k in range(spec.size):
+        spec[k] = spec[k] * transfer[k]
+    c2r(spec, out, AXIS, False, 1.0 / out.size, 1)
+    return out
 
 
 @njit(cache=True)
@@ -128,7 +147,7 @@ def spectra(transfer, alpha, gamma, wave):
     gain = 0.0
     symmetric = True
     for k in range(size):
-        gain = _nan_max(gain, abs(transfer[k]))
+        gain = nan_max(gain, abs(transfer[k]))
         symmetric = symmetric and transfer[k].imag == 0.0
     slope_spectrum = np.empty(size, dtype=np.complex128)
     if gamma == 0.0:
@@ -143,7 +162,7 @@ def spectra(transfer, alpha, gamma, wave):
     for k in range(size):
         slope_spectrum[k] = alpha + 1j * gamma * wave[k]
         slope_transfer[k] = slope_spectrum[k] * transfer[k]
-        contraction = _nan_max(contraction, abs(slope_transfer[k]))
+        contraction = nan_max(contraction, abs(slope_transfer[k]))
     return slope_spectrum, kernel, np.fft.irfft(slope_transfer, m), gain, contraction, False
 
 
@@ -158,8 +177,10 @@ def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha,
     f = np.where(chi, f, 0.0)
     w = w_lin.copy()
     delta = np.empty(m)
+    spec = np.empty(m // 2 + 1, dtype=np.complex128)
+    hf = np.empty(m)
     for _ in range(max_iter):
-        hf = apply(f, transfer, m)
+        apply_into(f, transfer, spec, hf)
         for j in range(m):
             w[j] = w_lin[j] + hf[j]
         dw = w if gamma == 0.0 else slope(w, alpha, gamma, slope_spectrum, m)
@@ -375,8 +396,8 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
         largest = 0.0
         for j in range(m):
             w_new = w_lin[j] + hf[j]
-            change = _nan_max(change, abs(w_new - w[j]))
-            largest = _nan_max(largest, abs(w_new))
+            change = nan_max(change, abs(w_new - w[j]))
+            largest = nan_max(largest, abs(w_new))
             w[j] = w_new
         change = change / max(largest, 1e-300)
         history[it] = change
@@ -391,7 +412,7 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
 
 
 @njit(cache=True, inline="always")
-def _nan_max(a, b):
+def nan_max(a, b):
     """max(a, b) that keeps a NaN, as numpy's max does (a diverging iteration must not look converged)."""
     return b if b > a or b != b else a
 
@@ -401,7 +422,7 @@ def reduced_into(out, side, w, u0):
     """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
     largest = 0.0
     for j in range(w.size):
-        largest = _nan_max(largest, abs(w[j]))
+        largest = nan_max(largest, abs(w[j]))
     limit = -THRESHOLD_RTOL * max(largest, abs(u0))
     for j in range(w.size):
         out[j] = side * (w[j] + u0) < limit

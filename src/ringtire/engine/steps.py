@@ -93,6 +93,26 @@ def from_grid(f, dec_scale):
 
 
 @njit(cache=True, inline="always")
+def grid_into(c, syn_scale, spec, out):
+    """:func:`to_grid` into ``out`` (m,) through the work spectrum ``spec`` (m/2 + 1,): the same transform."""
+    for k in range(c.size):
+        spec[k] = c[k] * syn_scale[k]
+    for k in range(c.size, spec.size):
+        spec[k] = 0.0
+    kernels.c2r(spec, out, kernels.AXIS, False, 1.0 / out.size, 1)
+    return out
+
+
+@njit(cache=True, inline="always")
+def harmonics_into(f, dec_scale, spec, out):
+    """:func:`from_grid` into ``out`` (N+1,) through the work spectrum ``spec`` (m/2 + 1,): the same transform."""
+    kernels.r2c(f, spec, kernels.AXIS, True, 1.0, 1)
+    for k in range(out.size):
+        out[k] = spec[k] * dec_scale[k]
+    return out
+
+
+@njit(cache=True, inline="always")
 def linear_step(step_matrix, state, q, load, dt):
     """s1 = step_matrix · state + Σ_k q_k load_k per harmonic: the Newmark map of the linear ring.
 
@@ -126,20 +146,25 @@ def step_inputs(step, state, grid, fx, law):
     """
     m = grid.shape[1]
     s1 = linear_step(fx.step_matrix, state, fx.q_t[step], fx.load, law.dt)
-    beta = law.k_r * law.u0 - law.c_r * ((2 / law.dt) * grid[0] + grid[1])
-    w_lin = to_grid(s1[:, 0].copy(), fx.syn_scale, m)
-    return s1, w_lin, beta, 2 * grid[2] - grid[3]
+    beta, guess = np.empty(m), np.empty(m)
+    k_u0, cv = law.k_r * law.u0, 2 / law.dt
+    for j in range(m):  # the array expressions' operations in one pass
+        beta[j] = k_u0 - law.c_r * (cv * grid[0, j] + grid[1, j])
+        guess[j] = 2 * grid[2, j] - grid[3, j]
+    w_lin = grid_into(s1[:, 0], fx.syn_scale, np.empty(m // 2 + 1, dtype=np.complex128), np.empty(m))
+    return s1, w_lin, beta, guess
 
 
 @njit(cache=True, inline="always")
 def _add_grid_force(base, force, fx):
     """base + the state increment of the radial grid force ``force``, and the new w on the grid."""
-    fk = from_grid(force, fx.dec_scale)
+    spec = np.empty(force.size // 2 + 1, dtype=np.complex128)
+    fk = harmonics_into(force, fx.dec_scale, spec, np.empty(fx.dec_scale.size, dtype=np.complex128))
     s1 = base.copy()
     for n in range(base.shape[0]):
         for i in range(9):
             s1[n, i] += fx.comp_gain[n, i] * fk[n]
-    return s1, to_grid(s1[:, 0].copy(), fx.syn_scale, force.size)
+    return s1, grid_into(s1[:, 0], fx.syn_scale, spec, np.empty(force.size))
 
 
 @njit(cache=True)
@@ -157,6 +182,20 @@ def solve_set(w_lin, beta, chi, guess, fx, law, history):
     )  # fmt: skip
 
 
+@njit(cache=True, inline="always")
+def _off_set(out, side, w, u0, chi):
+    """out = (:func:`kernels.reduced_set` (side, w + u0) != chi) in two passes; whether any point is off."""
+    scale = 0.0
+    for j in range(w.size):
+        scale = kernels.nan_max(scale, abs(w[j] + u0))
+    limit = -kernels.THRESHOLD_RTOL * scale
+    any_off = False
+    for j in range(w.size):
+        out[j] = (side * (w[j] + u0) < limit) != chi[j]
+        any_off = any_off or out[j]
+    return any_off
+
+
 @njit(cache=True)
 def settle(s1, w_lin, beta, f, chi, its, fx, law):
     """Check a step's solved set against the exactly consistent w of its harmonic state, and settle it again
@@ -167,10 +206,10 @@ def settle(s1, w_lin, beta, f, chi, its, fx, law):
     """
     history = np.zeros(law.limit + 1)
     worst = 0.0
+    off = np.empty(chi.size, dtype=np.bool_)
     for attempt in range(law.set_checks):
         s_new, w1 = _add_grid_force(s1, f, fx)
-        off = kernels.reduced_set(law.side, w1 + law.u0) != chi
-        if law.compensation or not off.any():
+        if law.compensation or not _off_set(off, law.side, w1, law.u0, chi):
             return True, s_new, w1, f, chi, its, 0.0
         worst = np.abs(w1[off] + law.u0).max() / max(np.abs(w1).max(), 1e-300)
         if attempt == law.set_checks - 1:
@@ -263,8 +302,11 @@ def _record(step, s1, state, fx, out):
 @njit(cache=True, inline="always")
 def _commit_foundation(step, w1, f, chi, grid, fx, law, out):
     """ẇ on the grid (Newmark), the resultants of the stiffness and damping parts of f, and the reduced set."""
-    grid[1] = (2 / law.dt) * (w1 - grid[0]) - grid[1]
-    f_k = np.where(chi, law.k_r * (w1 + law.u0), 0.0)
+    cv = 2 / law.dt
+    f_k = np.empty(w1.size)
+    for j in range(w1.size):  # the array expressions' operations in one pass
+        grid[1, j] = cv * (w1[j] - grid[0, j]) - grid[1, j]
+        f_k[j] = law.k_r * (w1[j] + law.u0) if chi[j] else 0.0
     for r in range(2):
         out.comp[step, 0, r] = fx.trig[r] @ f_k
         out.comp[step, 1, r] = fx.trig[r] @ (f - f_k)
