@@ -19,6 +19,7 @@ import ringtire.engine.foundation as foundation
 import ringtire.solvers.dynamic as dyn
 import ringtire.solvers.steppers as steppers
 from ringtire.contact import solve_contact
+from ringtire.engine import steps
 from ringtire.model.rotating import Rotation
 from ringtire.roads import Cleat, Flat, Profile
 from ringtire.roads import Sine as SineRoad
@@ -166,3 +167,32 @@ def test_progress_counts_every_step_once(monkeypatch):
         Bar.n = 0
         res = solve_dynamic(tire(kind=kind, c_r=200.0), PULSE, t_end=0.05, dt=2e-4, harmonics=30, progress=True)
         assert Bar.n == res.t.size - 1
+
+
+#: The first product from the kept H f of the steps before and direct sums, against the transforms of the masked
+#: guess: the same linear map summed in another order (m terms of round-off 1e-16 relative each).
+FIRST_PRODUCT_RTOL = 1e-12
+
+
+@pytest.mark.parametrize("removed", [0, 3, steps.FIRST_PRODUCT_POINTS + 1])
+def test_first_product_is_the_product_of_the_masked_guess(removed):
+    """H (χ guess) from 2 H f_n − H f_{n−1} less the points the set χ removes; past FIRST_PRODUCT_POINTS removed
+    points it declines (the step then transforms)."""
+    m, rng = 64, np.random.default_rng(7)
+    transfer = np.zeros(m // 2 + 1, dtype=complex)
+    transfer[:9] = rng.standard_normal(9)
+    kernel = np.fft.irfft(transfer, m)
+    old = np.zeros(m, dtype=bool)
+    old[10:40] = True
+    f_n, f_before = np.where(old, rng.standard_normal(m), 0.0), np.where(old, rng.standard_normal(m), 0.0)
+    grid = np.zeros((6, m))
+    grid[4], grid[5] = np.fft.irfft(np.fft.rfft(f_n) * transfer, m), np.fft.irfft(np.fft.rfft(f_before) * transfer, m)
+    guess = 2 * f_n - f_before
+    chi = old.copy()
+    chi[10 : 10 + removed] = False
+    chi[50:52] = True  # points that join the set carry no guess
+    hf, ok = steps.first_product(grid, chi, guess, kernel)
+    assert ok == (removed <= steps.FIRST_PRODUCT_POINTS)
+    if ok:
+        exact = np.fft.irfft(np.fft.rfft(np.where(chi, guess, 0.0)) * transfer, m)
+        assert np.abs(hf - exact).max() <= FIRST_PRODUCT_RTOL * np.abs(exact).max()

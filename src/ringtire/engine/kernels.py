@@ -16,6 +16,7 @@ Statuses: :data:`OK`; :data:`CYCLE` (a set repeats: the safeguard's business); :
 from __future__ import annotations
 
 import numpy as np
+from numba.core import config as numba_config
 
 from ..jit import njit
 from ..model.blocks import cholesky_factor, cholesky_solve, lu_factor, lu_solve
@@ -25,6 +26,16 @@ try:  # rocket-fft registers numpy.fft for numba when imported (it is also found
     from rocket_fft import c2r, r2c
 except ImportError:  # pragma: no cover - a dependency; numba then refuses np.fft with a clear typing error
     pass
+if numba_config.DISABLE_JIT:  # rocket-fft's transforms into given arrays exist only compiled: numpy's, interpreted
+
+    def r2c(ain, aout, axes, forward, fct, nthreads):
+        """numpy's rfft into ``aout`` (the forward transform, fct = 1: the only use here)."""
+        aout[:] = np.fft.rfft(ain)
+
+    def c2r(ain, aout, axes, forward, fct, nthreads):
+        """numpy's irfft of length aout.size into ``aout`` (its 1/m: fct = 1/m, the only use here)."""
+        aout[:] = np.fft.irfft(ain, aout.size)
+
 
 __all__ = [
     "OK",
@@ -42,6 +53,7 @@ __all__ = [
     "gather",
     "scatter",
     "active_set",
+    "active_set_from",
     "compensation",
     "sweeps",
     "gram",
@@ -167,20 +179,24 @@ def spectra(transfer, alpha, gamma, wave):
 
 
 @njit(cache=True, inline="always")
-def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha, gamma, tol, max_iter):
+def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha, gamma, tol, max_iter, hf0, first):
     """f ← χ((α + γ∂θ)(w_lin + H f) + β) on a fixed set: a contraction by ρ = ‖Ĥ‖ (a Newmark step).
 
     Stops when ‖Δf‖² <= tol, the square of the bound that keeps w within rtol · max|w| (see
     :func:`active_set`). Returns (ok, f, w), w that of the previous iterate. An iteration is one transform
-    pair and single passes over the grid (the array expressions' operations, without their temporaries).
+    pair and single passes over the grid (the array expressions' operations, without their temporaries);
+    with ``first`` the first iteration takes H f from ``hf0`` (H χf known without a transform).
     """
     f = np.where(chi, f, 0.0)
     w = w_lin.copy()
     delta = np.empty(m)
     spec = np.empty(m // 2 + 1, dtype=np.complex128)
     hf = np.empty(m)
-    for _ in range(max_iter):
-        apply_into(f, transfer, spec, hf)
+    for it in range(max_iter):
+        if it == 0 and first:
+            hf[:] = hf0
+        else:
+            apply_into(f, transfer, spec, hf)
         for j in range(m):
             w[j] = w_lin[j] + hf[j]
         dw = w if gamma == 0.0 else slope(w, alpha, gamma, slope_spectrum, m)
@@ -307,6 +323,16 @@ def _direct_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, slope_kernel, 
 @njit(cache=True)
 def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, u0, side, rtol,
                limit, rho, gain, direct, symmetric, budget, history):  # fmt: skip
+    """:func:`active_set_from` without a known first product."""
+    return active_set_from(
+        w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, u0, side, rtol, limit, rho,
+        gain, direct, symmetric, budget, history, w_lin, False,
+    )  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m, alpha, gamma, u0, side, rtol,
+                    limit, rho, gain, direct, symmetric, budget, history, hf0, first):  # fmt: skip
     """Semi-smooth Newton on the reduced set (docs/model.md §6.3): solve on a trial set C, update C from the
     sign of d = w + u0, until C repeats.
 
@@ -316,6 +342,9 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
     ``history`` (>= limit) receives the points switched per iteration and, where the solve on a set fails,
     its residual in the entry of that iteration. ``budget`` bounds the conjugate gradients' products over all
     sets (inf: none): past it the iteration stops with NO_CONVERGENCE (the caller's energy descent is cheaper).
+
+    With ``first`` (the fixed point), ``hf0`` is H (χ0 f0), the first set's first product (a Newmark step's,
+    from the previous steps' H f: :func:`ringtire.engine.steps.first_product`).
 
     Returns (status, f, chi, new, iterations): on CYCLE, ``chi`` and ``new`` are the two sets that alternate.
     """
@@ -343,7 +372,7 @@ def active_set(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kernel, m,
                 return status, f, chi, chi, it
         else:
             ok, f, w = _fixed_point_on_set(
-                w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha, gamma, tol, 10 * limit
+                w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha, gamma, tol, 10 * limit, hf0, first and it == 0
             )
             if not ok:
                 history[it] = np.inf  # the fixed point on the set did not contract to its tolerance

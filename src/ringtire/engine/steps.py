@@ -12,8 +12,9 @@ Python safeguard, or raises with the history, through the same functions :func:`
 only when a step is finished, so a step handed back restarts from the same state.
 
 The fixed data come in three named tuples (:class:`Fixed`, :class:`Law`, :class:`Outputs`); the per-step
-state is ``state`` (N+1, 9), ``grid`` (4, m): w, ẇ and the last two compensation forces (rolling: f and P),
-and the sets ``chi`` (reduced) and ``act`` (contact).
+state is ``state`` (N+1, 9), ``grid`` (4, m): w, ẇ and the last two compensation forces (rolling: f and P;
+unilateral (6, m): also the last two H f = w − w_lin, for :func:`first_product`), and the sets ``chi`` (reduced)
+and ``act`` (contact).
 """
 
 from __future__ import annotations
@@ -37,6 +38,8 @@ __all__ = [
     "settle",
     "settle_threshold",
     "THRESHOLD_PASSES",
+    "FIRST_PRODUCT_POINTS",
+    "first_product",
     "commit_unilateral",
     "commit_contact",
     "update_contact_sets",
@@ -51,6 +54,10 @@ __all__ = [
 DONE = 0
 #: Kernel status: the returned step needs the Python path (safeguard, error reporting).
 NEEDS_PYTHON = 1
+
+#: Points of the guess that the first trial set's mask removes up to which :func:`first_product` sums them directly
+#: (m multiplications each) rather than transforming the masked guess (a transform pair, ~3 us at m = 432).
+FIRST_PRODUCT_POINTS = 6
 
 #: Passes of :func:`settle_threshold` before it gives up (each pass moves at least one point between states).
 THRESHOLD_PASSES = 100
@@ -167,18 +174,44 @@ def _add_grid_force(base, force, fx):
     return s1, grid_into(s1[:, 0], fx.syn_scale, spec, np.empty(force.size))
 
 
+@njit(cache=True, inline="always")
+def first_product(grid, chi, guess, kernel):
+    """(H (χ guess), ok) for a step's first trial set χ without a transform: the guess 2 f_n − f_{n−1} has
+    H guess = 2 H f_n − H f_{n−1}, kept on the grid (rows 4, 5: w − w_lin of the steps, the same product up to
+    round-off), less the direct sums over the points where χ removes a non-zero guess. Not ok (then transform)
+    when more than :data:`FIRST_PRODUCT_POINTS` points are removed."""
+    m = chi.size
+    removed = 0
+    for j in range(m):
+        removed += not chi[j] and guess[j] != 0.0
+    hf = np.empty(m)
+    if removed > FIRST_PRODUCT_POINTS:
+        return hf, False
+    for i in range(m):
+        hf[i] = 2 * grid[4, i] - grid[5, i]
+    for j in range(m):
+        if not chi[j] and guess[j] != 0.0:
+            g = guess[j]
+            for i in range(j):
+                hf[i] -= kernel[i - j + m] * g
+            for i in range(j, m):
+                hf[i] -= kernel[i - j] * g
+    return hf, True
+
+
 @njit(cache=True)
-def solve_set(w_lin, beta, chi, guess, fx, law, history):
-    """The step's reduced set by the law's method (:func:`kernels.active_set` or :func:`kernels.compensation`)."""
+def solve_set(w_lin, beta, chi, guess, fx, law, history, hf0, first):
+    """The step's reduced set by the law's method (:func:`kernels.active_set_from` or :func:`kernels.compensation`);
+    with ``first``, ``hf0`` is H (χ guess) (:func:`first_product`)."""
     m = w_lin.size
     if law.compensation:
         return kernels.compensation(
             w_lin, beta, guess, fx.transfer, fx.slope_spectrum, m, law.alpha, law.gamma, law.u0, law.side,
             law.rtol, law.limit, 0, history,
         )  # fmt: skip
-    return kernels.active_set(
+    return kernels.active_set_from(
         w_lin, beta, chi, guess, fx.transfer, fx.slope_spectrum, fx.slope_kernel, m, law.alpha, law.gamma, law.u0,
-        law.side, law.rtol, law.limit, law.rho, law.gain, law.direct, law.symmetric, np.inf, history,
+        law.side, law.rtol, law.limit, law.rho, law.gain, law.direct, law.symmetric, np.inf, history, hf0, first,
     )  # fmt: skip
 
 
@@ -214,7 +247,7 @@ def settle(s1, w_lin, beta, f, chi, its, fx, law):
         worst = np.abs(w1[off] + law.u0).max() / max(np.abs(w1).max(), 1e-300)
         if attempt == law.set_checks - 1:
             break
-        status, f_new, chi_new, _, n = solve_set(w_lin, beta, chi ^ off, f, fx, law, history)
+        status, f_new, chi_new, _, n = solve_set(w_lin, beta, chi ^ off, f, fx, law, history, w_lin, False)
         its += n
         if status != kernels.OK:  # e.g. points held at d = 0 by the safeguard, off their set by round-off
             return worst <= law.cycle_tol, s_new, w1, f, chi, its, worst
@@ -315,8 +348,11 @@ def _commit_foundation(step, w1, f, chi, grid, fx, law, out):
 
 
 @njit(cache=True)
-def commit_unilateral(step, s1, w1, f, chi, its, state, grid, sets, fx, law, out):
+def commit_unilateral(step, s1, w_lin, w1, f, chi, its, state, grid, sets, fx, law, out):
     """Commit a finished step on the unilateral foundation: state, grid rows, set, outputs."""
+    for j in range(w1.size):
+        grid[5, j] = grid[4, j]
+        grid[4, j] = w1[j] - w_lin[j]  # H f (:func:`first_product`)
     _commit_foundation(step, w1, f, chi, grid, fx, law, out)
     grid[3] = grid[2]
     grid[2] = f
@@ -338,15 +374,16 @@ def unilateral_steps(start, stop, state, grid, sets, fx, law, out):
         chi = sets[0].copy()
         if not chi.any() and not kernels.reduced_set(law.side, w_lin + law.u0).any():
             # Nothing reduced before or now: the step is linear (no compensation, no transforms).
-            commit_unilateral(step, s1, w_lin, np.zeros(m), chi, 0, state, grid, sets, fx, law, out)
+            commit_unilateral(step, s1, w_lin, w_lin, np.zeros(m), chi, 0, state, grid, sets, fx, law, out)
             continue
-        status, f, chi, _, its = solve_set(w_lin, beta, chi, guess, fx, law, history)
+        hf0, first = first_product(grid, chi, guess, fx.kernel)
+        status, f, chi, _, its = solve_set(w_lin, beta, chi, guess, fx, law, history, hf0, first)
         if status != kernels.OK:
             return step, NEEDS_PYTHON
         ok, s1, w1, f, chi, its, _ = settle(s1, w_lin, beta, f, chi, its, fx, law)
         if not ok:
             return step, NEEDS_PYTHON  # the set does not settle: Python raises with the detail
-        commit_unilateral(step, s1, w1, f, chi, its, state, grid, sets, fx, law, out)
+        commit_unilateral(step, s1, w_lin, w1, f, chi, its, state, grid, sets, fx, law, out)
     return stop + 1, DONE
 
 

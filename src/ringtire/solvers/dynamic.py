@@ -397,7 +397,8 @@ def _grid_stepper(
         road_force, pressure,
     )  # fmt: skip
     if ctx is None:
-        grid = np.stack([w_g, np.zeros(m), f_k0 + f_c0, f_k0 + f_c0])
+        hf0 = op.apply(f_k0 + f_c0)  # H f of the steps before (:func:`ringtire.engine.steps.first_product`)
+        grid = np.stack([w_g, np.zeros(m), f_k0 + f_c0, f_k0 + f_c0, hf0, hf0])
         args = (state, grid, chi[None, :], fx, law, out, t)
         return UnilateralStepper(*args, op=op, method=method, rtol=rtol, max_iter=max_iter), out
     road_force[0], pressure[0] = ctx["force"], p0[window]

@@ -144,13 +144,15 @@ class UnilateralStepper(_CompiledStepper):
             raise ConvergenceError(
                 f"the collapsed set does not settle (|w + u0| up to {worst:.1e} × max|w| off its set)", hist
             )
-        steps.commit_unilateral(step, s1, w1, f, chi, its, self.state, self.grid, self.sets, fx, law, self.out)
+        steps.commit_unilateral(step, s1, w_lin, w1, f, chi, its, self.state, self.grid, self.sets, fx, law, self.out)
 
     def _settle_cycle(self, w_lin, beta, guess, exc: ConvergenceError) -> tuple[Any, Any, list[float]]:
         """A cycle the threshold safeguard could not settle, by :func:`ringtire.engine.steps.settle_threshold`
         (the three states); any other failure is raised as it was."""
         history = np.zeros(self.law.limit + 1)
-        status, _, chi_a, chi_b, n = steps.solve_set(w_lin, beta, self.sets[0], guess, self.fx, self.law, history)
+        status, _, chi_a, chi_b, n = steps.solve_set(
+            w_lin, beta, self.sets[0], guess, self.fx, self.law, history, w_lin, False
+        )
         if status != kernels.CYCLE:
             raise exc
         hist = history[:n].tolist()
