@@ -28,12 +28,10 @@ except ImportError:  # pragma: no cover - a dependency; numba then refuses np.ff
     pass
 if numba_config.DISABLE_JIT:  # rocket-fft's transforms into given arrays exist only compiled: numpy's, interpreted
 
-    def r2c(ain, aout, axes, forward, fct, nthreads):
-        """numpy's rfft into ``aout`` (the forward transform, fct = 1: the only use here)."""
+    def r2c(ain, aout, axes, forward, fct, nthreads):  # forward, fct = 1 (the only use here)
         aout[:] = np.fft.rfft(ain)
 
-    def c2r(ain, aout, axes, forward, fct, nthreads):
-        """numpy's irfft of length aout.size into ``aout`` (its 1/m: fct = 1/m, the only use here)."""
+    def c2r(ain, aout, axes, forward, fct, nthreads):  # backward, fct = 1/m (numpy's irfft; the only use here)
         aout[:] = np.fft.irfft(ain, aout.size)
 
 
@@ -114,8 +112,7 @@ def apply(f, transfer, m):
 
 @njit(cache=True, inline="always")
 def apply_into(f, transfer, spec, out):
-    """out = H f, :func:`apply`'s transforms (the same pocketfft calls and 1/m, bit for bit) into the work spectrum
-    ``spec`` (m/2 + 1,) and ``out`` (m,): no allocation in an iteration (~0.3 us a product of m = 432)."""
+    """out = H f by :func:`apply`'s transforms (bit for bit) into the work arrays ``spec`` (m/2 + 1,) and ``out`` (m,)."""
     r2c(f, spec, AXIS, True, 1.0, 1)
     for k in range(spec.size):
         spec[k] = spec[k] * transfer[k]
@@ -127,9 +124,7 @@ def apply_into(f, transfer, spec, out):
 def reduced_of(side, w, u0):
     """The set a law of ``side`` reduces at the displacement w (m,) and pre-deformation u0 (:func:`reduced_into`):
     the set solvers' next trial set, and from Python :meth:`ringtire.engine.operator.GridOperator.reduced`."""
-    out = np.empty(w.size, dtype=np.bool_)
-    reduced_into(out, side, w, u0)
-    return out
+    return reduced_into(np.empty(w.size, dtype=np.bool_), side, w, u0)
 
 
 @njit(cache=True)
@@ -180,29 +175,27 @@ def spectra(transfer, alpha, gamma, wave):
 
 @njit(cache=True, inline="always")
 def _fixed_point_on_set(w_lin, beta, chi, f, transfer, slope_spectrum, m, alpha, gamma, tol, max_iter, hf0, first):
-    """f ← χ((α + γ∂θ)(w_lin + H f) + β) on a fixed set: a contraction by ρ = ‖Ĥ‖ (a Newmark step).
-
-    Stops when ‖Δf‖² <= tol, the square of the bound that keeps w within rtol · max|w| (see
-    :func:`active_set`). Returns (ok, f, w), w that of the previous iterate. An iteration is one transform
-    pair and single passes over the grid (the array expressions' operations, without their temporaries);
-    with ``first`` the first iteration takes H f from ``hf0`` (H χf known without a transform).
-    """
-    f = np.where(chi, f, 0.0)
-    w = w_lin.copy()
-    delta = np.empty(m)
-    spec = np.empty(m // 2 + 1, dtype=np.complex128)
-    hf = np.empty(m)
+    """f ← χ((α + γ∂θ)(w_lin + H f) + β) on a fixed set, a contraction by ρ = ‖Ĥ‖ (a Newmark step), until ‖Δf‖² <= tol
+    (the bound that keeps w within rtol · max|w|, :func:`active_set`). Returns (ok, f, w), w that of the previous
+    iterate. An iteration is one transform pair (with ``first`` the first none: H f is ``hf0``) and one pass."""
+    f, w, delta, work, spec = (
+        f.copy(),
+        w_lin.copy(),
+        np.empty(m),
+        np.empty(m),
+        np.empty(m // 2 + 1, dtype=np.complex128),
+    )
+    for j in range(m):  # np.where(chi, f, 0.0) (a loop: ~0.1 against 0.5 us)
+        f[j] = f[j] if chi[j] else 0.0
     for it in range(max_iter):
-        if it == 0 and first:
-            hf[:] = hf0
-        else:
-            apply_into(f, transfer, spec, hf)
-        for j in range(m):
+        hf = hf0 if it == 0 and first else apply_into(f, transfer, spec, work)
+        for j in range(m if gamma != 0.0 else 0):
             w[j] = w_lin[j] + hf[j]
         dw = w if gamma == 0.0 else slope(w, alpha, gamma, slope_spectrum, m)
-        for j in range(m):
-            law = (alpha * w[j] if gamma == 0.0 else dw[j]) + beta[j]
-            f_new = law if chi[j] else 0.0
+        for j in range(m):  # without γ one pass: w, then the force (its ∂θ w needs the whole w first)
+            if gamma == 0.0:
+                w[j] = w_lin[j] + hf[j]
+            f_new = ((alpha * w[j] if gamma == 0.0 else dw[j]) + beta[j]) if chi[j] else 0.0
             delta[j] = f_new - f[j]
             f[j] = f_new
         if delta @ delta <= tol:
@@ -343,8 +336,7 @@ def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kerne
     its residual in the entry of that iteration. ``budget`` bounds the conjugate gradients' products over all
     sets (inf: none): past it the iteration stops with NO_CONVERGENCE (the caller's energy descent is cheaper).
 
-    With ``first`` (the fixed point), ``hf0`` is H (χ0 f0), the first set's first product (a Newmark step's,
-    from the previous steps' H f: :func:`ringtire.engine.steps.first_product`).
+    With ``first``, ``hf0`` is H (χ0 f0), the fixed point's first product (:func:`ringtire.engine.steps.first_product`).
 
     Returns (status, f, chi, new, iterations): on CYCLE, ``chi`` and ``new`` are the two sets that alternate.
     """
@@ -353,9 +345,13 @@ def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kerne
     seen = np.empty((limit + 1, m), dtype=np.bool_)
     seen[0] = chi
     n_seen = 1
-    scale = max(np.abs(w_lin).max(), abs(u0), 1e-300)
+    scale = 0.0
+    for j in range(m):
+        scale = nan_max(scale, abs(w_lin[j]))
+    scale = max(scale, abs(u0), 1e-300)
     tol = (rtol * scale * (1 - rho) / (rho * gain)) ** 2 if rho > 0 else np.inf
     spent = 0.0
+    new = np.empty(m, dtype=np.bool_)
     for it in range(limit):
         if spent > budget:
             return NO_CONVERGENCE, f, chi, chi, it
@@ -377,8 +373,7 @@ def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kerne
             if not ok:
                 history[it] = np.inf  # the fixed point on the set did not contract to its tolerance
                 return INNER_FAIL, f, chi, chi, it
-        new = reduced_of(side, w, u0)
-        switched = np.count_nonzero(new != chi)
+        switched = switched_into(new, side, w, u0, chi)
         history[it] = switched
         if switched == 0:
             return OK, f, chi, new, it + 1
@@ -387,7 +382,7 @@ def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kerne
                 return CYCLE, f, chi, new, it + 1
         seen[n_seen] = new
         n_seen += 1
-        chi = new
+        chi = new.copy()
     return NO_CONVERGENCE, f, chi, chi, limit
 
 
@@ -447,14 +442,24 @@ def nan_max(a, b):
 
 
 @njit(cache=True, inline="always")
-def reduced_into(out, side, w, u0):
-    """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
+def switched_into(out, side, w, u0, chi):
+    """:func:`reduced_into`, and the number of points where ``out`` differs from ``chi`` (``out`` itself: none)."""
     largest = 0.0
     for j in range(w.size):
         largest = nan_max(largest, abs(w[j]))
     limit = -THRESHOLD_RTOL * max(largest, abs(u0))
+    switched = 0
     for j in range(w.size):
         out[j] = side * (w[j] + u0) < limit
+        switched += out[j] != chi[j]
+    return switched
+
+
+@njit(cache=True, inline="always")
+def reduced_into(out, side, w, u0):
+    """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
+    switched_into(out, side, w, u0, out)
+    return out
 
 
 @njit(cache=True)

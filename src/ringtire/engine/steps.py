@@ -130,13 +130,16 @@ def linear_step(step_matrix, state, q, load, dt):
     s1 = np.empty_like(state)
     cv, ca = 2 / dt, 4 / dt**2
     for n in range(state.shape[0]):
-        for i in range(3):
-            acc = 0j
-            for j in range(9):
-                acc += step_matrix[n, i, j] * state[n, j]
-            for k in range(q.size):
-                acc += q[k] * load[k, n, i]
-            s1[n, i] = acc
+        a0 = a1 = a2 = 0j  # the three rows' sums side by side, each in its order (their additions overlap)
+        for j in range(9):
+            a0 += step_matrix[n, 0, j] * state[n, j]
+            a1 += step_matrix[n, 1, j] * state[n, j]
+            a2 += step_matrix[n, 2, j] * state[n, j]
+        for k in range(q.size):
+            a0 += q[k] * load[k, n, 0]
+            a1 += q[k] * load[k, n, 1]
+            a2 += q[k] * load[k, n, 2]
+        s1[n, 0], s1[n, 1], s1[n, 2] = a0, a1, a2
         for i in range(3):
             dx = s1[n, i] - state[n, i]
             s1[n, 3 + i] = cv * dx - state[n, 3 + i]
@@ -167,10 +170,10 @@ def _add_grid_force(base, force, fx):
     """base + the state increment of the radial grid force ``force``, and the new w on the grid."""
     spec = np.empty(force.size // 2 + 1, dtype=np.complex128)
     fk = harmonics_into(force, fx.dec_scale, spec, np.empty(fx.dec_scale.size, dtype=np.complex128))
-    s1 = base.copy()
+    s1 = np.empty_like(base)
     for n in range(base.shape[0]):
         for i in range(9):
-            s1[n, i] += fx.comp_gain[n, i] * fk[n]
+            s1[n, i] = base[n, i] + fx.comp_gain[n, i] * fk[n]
     return s1, grid_into(s1[:, 0], fx.syn_scale, spec, np.empty(force.size))
 
 
@@ -237,7 +240,6 @@ def settle(s1, w_lin, beta, f, chi, its, fx, law):
     Returns (ok, s1, w1, f, chi, iterations, worst): not ok when the set does not settle: points stay off
     their set by more than ``cycle_tol`` (``worst``: max |w1 + u0| over them, relative to max|w1|).
     """
-    history = np.zeros(law.limit + 1)
     worst = 0.0
     off = np.empty(chi.size, dtype=np.bool_)
     for attempt in range(law.set_checks):
@@ -247,6 +249,7 @@ def settle(s1, w_lin, beta, f, chi, its, fx, law):
         worst = np.abs(w1[off] + law.u0).max() / max(np.abs(w1).max(), 1e-300)
         if attempt == law.set_checks - 1:
             break
+        history = np.zeros(law.limit + 1)
         status, f_new, chi_new, _, n = solve_set(w_lin, beta, chi ^ off, f, fx, law, history, w_lin, False)
         its += n
         if status != kernels.OK:  # e.g. points held at d = 0 by the safeguard, off their set by round-off
@@ -336,13 +339,14 @@ def _record(step, s1, state, fx, out):
 def _commit_foundation(step, w1, f, chi, grid, fx, law, out):
     """ẇ on the grid (Newmark), the resultants of the stiffness and damping parts of f, and the reduced set."""
     cv = 2 / law.dt
-    f_k = np.empty(w1.size)
+    f_k, f_c = np.empty(w1.size), np.empty(w1.size)
     for j in range(w1.size):  # the array expressions' operations in one pass
         grid[1, j] = cv * (w1[j] - grid[0, j]) - grid[1, j]
         f_k[j] = law.k_r * (w1[j] + law.u0) if chi[j] else 0.0
+        f_c[j] = f[j] - f_k[j]
     for r in range(2):
         out.comp[step, 0, r] = fx.trig[r] @ f_k
-        out.comp[step, 1, r] = fx.trig[r] @ (f - f_k)
+        out.comp[step, 1, r] = fx.trig[r] @ f_c
     out.collapsed[step] = chi
     grid[0] = w1
 
