@@ -25,6 +25,7 @@ __all__ = ["njit", "SOURCES", "DIGEST_FILE", "refresh_caches"]
 
 #: The compiled modules and the modules their compiled functions read names from (relative to the package).
 SOURCES = (
+    "engine/gridloops.py",
     "engine/kernels.py",
     "engine/laws.py",
     "engine/setsolve.py",

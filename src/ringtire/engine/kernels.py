@@ -20,6 +20,7 @@ from numba.core import config as numba_config
 
 from ..jit import njit
 from ..model.blocks import cholesky_factor, cholesky_solve, lu_factor, lu_solve
+from .gridloops import gather, largest_abs, nan_max, reduced_into, same_set, scatter, switched_into
 from .laws import THRESHOLD_RTOL
 
 try:  # rocket-fft registers numpy.fft for numba when imported (it is also found by numba's entry points)
@@ -72,23 +73,6 @@ UNSUPPORTED = 4
 DENSE_MAX_POINTS = 64
 #: Relative residual of the conjugate-gradient solve on a set (round-off level of the FFT products).
 CG_RTOL = 1e-13
-
-
-@njit(cache=True, inline="always")
-def gather(x, idx):
-    """x[idx] for an index array, as a loop: numba's fancy indexing costs seconds to compile per use."""
-    out = np.empty(idx.size, dtype=x.dtype)
-    for k in range(idx.size):
-        out[k] = x[idx[k]]
-    return out
-
-
-@njit(cache=True, inline="always")
-def scatter(out, idx, values):
-    """out[idx] = values, as a loop (see :func:`gather`); returns ``out``."""
-    for k in range(idx.size):
-        out[idx[k]] = values[k]
-    return out
 
 
 @njit(cache=True, inline="always")
@@ -345,10 +329,7 @@ def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kerne
     seen = np.empty((limit + 1, m), dtype=np.bool_)
     seen[0] = chi
     n_seen = 1
-    scale = 0.0
-    for j in range(m):
-        scale = nan_max(scale, abs(w_lin[j]))
-    scale = max(scale, abs(u0), 1e-300)
+    scale = max(largest_abs(w_lin, 0.0), abs(u0), 1e-300)
     tol = (rtol * scale * (1 - rho) / (rho * gain)) ** 2 if rho > 0 else np.inf
     spent = 0.0
     new = np.empty(m, dtype=np.bool_)
@@ -378,7 +359,7 @@ def active_set_from(w_lin, beta, chi0, f0, transfer, slope_spectrum, slope_kerne
         if switched == 0:
             return OK, f, chi, new, it + 1
         for k in range(n_seen):
-            if np.all(seen[k] == new):
+            if same_set(seen[k], new):
                 return CYCLE, f, chi, new, it + 1
         seen[n_seen] = new
         n_seen += 1
@@ -433,33 +414,6 @@ def compensation(w_lin, beta, f0, transfer, slope_spectrum, m, alpha, gamma, u0,
             if not change < past or it + window * np.log(rtol / change) / np.log(change / past) > limit:
                 return NO_CONVERGENCE, f, chi_old, chi_old, it + 1
     return NO_CONVERGENCE, f, chi_old, chi_old, limit
-
-
-@njit(cache=True, inline="always")
-def nan_max(a, b):
-    """max(a, b) that keeps a NaN, as numpy's max does (a diverging iteration must not look converged)."""
-    return b if b > a or b != b else a
-
-
-@njit(cache=True, inline="always")
-def switched_into(out, side, w, u0, chi):
-    """:func:`reduced_into`, and the number of points where ``out`` differs from ``chi`` (``out`` itself: none)."""
-    largest = 0.0
-    for j in range(w.size):
-        largest = nan_max(largest, abs(w[j]))
-    limit = -THRESHOLD_RTOL * max(largest, abs(u0))
-    switched = 0
-    for j in range(w.size):
-        out[j] = side * (w[j] + u0) < limit
-        switched += out[j] != chi[j]
-    return switched
-
-
-@njit(cache=True, inline="always")
-def reduced_into(out, side, w, u0):
-    """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
-    switched_into(out, side, w, u0, out)
-    return out
 
 
 @njit(cache=True)

@@ -185,13 +185,12 @@ def first_product(grid, chi, guess, kernel):
     when more than :data:`FIRST_PRODUCT_POINTS` points are removed."""
     m = chi.size
     removed = 0
-    for j in range(m):
-        removed += not chi[j] and guess[j] != 0.0
     hf = np.empty(m)
+    for j in range(m):
+        hf[j] = 2 * grid[4, j] - grid[5, j]
+        removed += not chi[j] and guess[j] != 0.0
     if removed > FIRST_PRODUCT_POINTS:
         return hf, False
-    for i in range(m):
-        hf[i] = 2 * grid[4, i] - grid[5, i]
     for j in range(m):
         if not chi[j] and guess[j] != 0.0:
             g = guess[j]
@@ -221,10 +220,7 @@ def solve_set(w_lin, beta, chi, guess, fx, law, history, hf0, first):
 @njit(cache=True, inline="always")
 def _off_set(out, side, w, u0, chi):
     """out = (:func:`kernels.reduced_set` (side, w + u0) != chi) in two passes; whether any point is off."""
-    scale = 0.0
-    for j in range(w.size):
-        scale = kernels.nan_max(scale, abs(w[j] + u0))
-    limit = -kernels.THRESHOLD_RTOL * scale
+    limit = -kernels.THRESHOLD_RTOL * kernels.largest_abs(w, u0)
     any_off = False
     for j in range(w.size):
         out[j] = (side * (w[j] + u0) < limit) != chi[j]
