@@ -34,6 +34,31 @@ def test_first_views_are_computed_then_read_back_from_the_cache(cache):
     assert "curve" in vars(read[0])  # the force-deflection curve too (part of the first page)
 
 
+def test_a_page_is_built_while_the_second_process_computes_its_first_views_and_takes_them_from_it(cache):
+    pytest.importorskip("bokeh")
+    from ringtire.explore.documents import Spares
+
+    forked = startup.views_ahead(None)  # a cold start: forked
+    assert forked.computing
+    built: list[bool] = []
+
+    def wait() -> None:  # the page is built (its inputs too) before the views are waited for
+        built.append(bool(session._FIRST_VIEWS))
+        forked()
+
+    spares = Spares(None, first=startup.FirstViews(wait, computing=True))
+    page = spares.spare.result(timeout=120)
+    try:
+        assert built == [False]  # nothing kept when the page was built
+        kept = session._FIRST_VIEWS[page.session.design.to_toml()]  # the second process's views, not computed again
+        assert page.session.contact is kept[0] and page.sliders
+        number = kept[0].numbers["vertical_stiffness"]
+        assert f"{number:.6g}" in page.numbers.text and "computing" not in page.numbers.text.split("lowest")[0]
+        assert startup.views_ahead(None).computing is False  # the next start reads them from the cache
+    finally:
+        page.session.close()
+
+
 def test_a_broken_cache_file_is_computed_anew(cache):
     startup.views_ahead(None)()
     [path] = cache.glob("first-views-*.pickle")

@@ -120,6 +120,13 @@ class Page:
         self.stages = Stages(self._drawn)
         self.root = self.layout()
 
+    def take_first_views(self) -> None:
+        """A page built before its session's first views (:class:`~ringtire.explore.session.Session` ``pending``,
+        the inputs built meanwhile): the views, its key numbers and the model's warnings on them."""
+        self.session.take_first_views()
+        self.notice.text = self._notice_html()
+        self._numbers()
+
     def build_rest(self) -> None:
         """The inputs and the figures (see the class docstring), each once: in the thread that built the page, while
         its first version is on its way to the browser (they touch no model of that version: every text box is in

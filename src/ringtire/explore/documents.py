@@ -93,8 +93,17 @@ class Spares:
         self.refill(first)
 
     def build(self, before: Callable[[], None] = lambda: None) -> Page:
+        """A page, once ``before()`` has kept the first views; built (with its inputs) while ``before()`` waits for a
+        second process that computes them (``before.computing``, :class:`~ringtire.explore.startup.FirstViews`):
+        this process is otherwise idle then, and the page's ~0.1 s of building is off the start's critical path."""
+        if not getattr(before, "computing", False):
+            before()
+            return Page(Session(self.case_path))
+        page = Page(Session(self.case_path, pending=True))
+        page.build_inputs()
         before()
-        return Page(Session(self.case_path))
+        page.take_first_views()
+        return page
 
     def refill(self, before: Callable[[], None] = lambda: None) -> None:
         if self.spare is None:

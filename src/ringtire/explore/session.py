@@ -159,18 +159,28 @@ class Snapshot:
 
 class Session:
     """A user's exploration (see the module docstring). ``case_path``: the case file to start from (None: the
-    demo tire); when it does not load, the demo tire is shown and :attr:`notice` says why."""
+    demo tire); when it does not load, the demo tire is shown and :attr:`notice` says why. ``pending``: its first
+    views are still being computed elsewhere (a second process, see :mod:`~ringtire.explore.startup`):
+    :attr:`contact` is None until :meth:`take_first_views`."""
 
-    def __init__(self, case_path: str | Path | None = None) -> None:
+    def __init__(self, case_path: str | Path | None = None, *, pending: bool = False) -> None:
         self.design, self.notice = start_design(case_path)
         #: The model's warnings on the present design (e.g. a deflection beyond the small-displacement range).
         self.warnings: tuple[str, ...] = ()
-        self.contact: ContactView
-        self.contact, self.warnings = first_views(self.design)
+        self.contact: ContactView | None = None
+        if not pending:
+            self.take_first_views()
         self.rolling: RollingView | None = None
         self.rolling_error: str | None = None
         self.reference: Snapshot | None = None
         self.runner = LatestOnly()
+
+    def take_first_views(self) -> ContactView:
+        """The first views of the starting design (computed here unless kept, :func:`keep_first_views`), unless the
+        session has its views already."""
+        if self.contact is None:
+            self.contact, self.warnings = first_views(self.design)
+        return self.contact
 
     # ------------------------------------------------------------------ changes
     def change(self, key: str, value: Any) -> str | None:
@@ -229,8 +239,9 @@ class Session:
 
     # ------------------------------------------------------------------ numbers and downloads
     def numbers(self) -> dict[str, float]:
-        """The key numbers of the present design (SI; the slow ones once computed)."""
-        out = dict(self.contact.numbers)
+        """The key numbers of the present design (SI; the slow ones once computed; none while its first views are
+        pending)."""
+        out = {} if self.contact is None else dict(self.contact.numbers)
         if self.rolling is not None:
             out.update(self.rolling.numbers)
         return {k: out[k] for k in NUMBERS if k in out}

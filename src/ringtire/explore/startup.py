@@ -35,6 +35,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "views_ahead",
+    "FirstViews",
     "warm_up",
     "keep_demo_views",
     "cache_dir",
@@ -172,10 +173,22 @@ def _keep_for_sessions(payload: bytes, demo: bool) -> bool:
     return True
 
 
-def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
-    """The first views of ``case_path``'s design: from the cache, or being computed in a forked process; the
-    function returned waits for them and keeps them for the sessions (and in the cache; a child that failed
-    leaves the sessions to compute them). Without ``os.fork`` (Windows) and no cache the function does nothing.
+class FirstViews:
+    """What :func:`views_ahead` returns: calling it waits for the first views and keeps them for the sessions;
+    :attr:`computing` says whether a second process computes them (else they are read from the cache, or there are
+    none: the sessions compute them)."""
+
+    def __init__(self, wait: Callable[[], None], computing: bool) -> None:
+        self._wait, self.computing = wait, computing
+
+    def __call__(self) -> None:
+        self._wait()
+
+
+def views_ahead(case_path: str | Path | None) -> FirstViews:
+    """The first views of ``case_path``'s design: from the cache, or being computed in a forked process; calling
+    what is returned waits for them and keeps them for the sessions (and in the cache; a child that failed
+    leaves the sessions to compute them). Without ``os.fork`` (Windows) and no cache it does nothing.
 
     Only the cache's file is looked up here, by the case file's text (no library imported: the server listens
     next); the function returned loads the views and the library (the server calls it in a background thread).
@@ -189,9 +202,9 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         def load() -> None:
             _keep_for_sessions(cached, case_path is None)
 
-        return load
+        return FirstViews(load, computing=False)
     if not hasattr(os, "fork"):
-        return lambda: None
+        return FirstViews(lambda: None, computing=False)
     # Forked before the library is imported: the child imports what its solves need (~0.2 s) beside the server's
     # import of Bokeh, rather than after it in the server's process, where it held up the child's start (the views
     # are what a cold start waits for; the server imports the same modules later, on the other core).
@@ -221,7 +234,7 @@ def views_ahead(case_path: str | Path | None) -> Callable[[], None]:
         if payload and _keep_for_sessions(payload, case_path is None):
             _keep(path, pickle.dumps(key, protocol=pickle.HIGHEST_PROTOCOL) + payload)
 
-    return collect
+    return FirstViews(collect, computing=True)
 
 
 def keep_demo_views() -> bool:
