@@ -15,7 +15,7 @@ from .laws import THRESHOLD_RTOL
 __all__ = ["gather", "scatter", "nan_max", "largest_abs", "same_set", "switched_into", "reduced_into"]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def gather(x, idx):
     """x[idx] for an index array, as a loop: numba's fancy indexing costs seconds to compile per use."""
     out = np.empty(idx.size, dtype=x.dtype)
@@ -24,7 +24,7 @@ def gather(x, idx):
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def scatter(out, idx, values):
     """out[idx] = values, as a loop (see :func:`gather`); returns ``out``."""
     for k in range(idx.size):
@@ -32,13 +32,13 @@ def scatter(out, idx, values):
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def nan_max(a, b):
     """max(a, b) that keeps a NaN, as numpy's max does (a diverging iteration must not look converged)."""
     return b if b > a or b != b else a
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def switched_into(out, side, w, u0, chi):
     """:func:`reduced_into`, and the number of points where ``out`` differs from ``chi`` (``out`` itself: none)."""
     limit = -THRESHOLD_RTOL * max(largest_abs(w, 0.0), abs(u0))
@@ -49,14 +49,14 @@ def switched_into(out, side, w, u0, chi):
     return switched
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def reduced_into(out, side, w, u0):
     """out = :func:`reduced_set` (side, w + u0, max(max|w|, |u0|)) in place: one pass for the scale, one for the set."""
     switched_into(out, side, w, u0, out)
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def largest_abs(x, shift):
     """max |x + shift| with numpy's NaN (:func:`nan_max`), four partial maxima side by side (the same value: a maximum
     is exact; one chain of dependent comparisons took four times as long)."""
@@ -70,7 +70,7 @@ def largest_abs(x, shift):
     return nan_max(nan_max(a, b), nan_max(c, d))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def same_set(a, b):
     """np.all(a == b) for two sets, stopping at the first difference."""
     for j in range(a.size):

@@ -94,7 +94,7 @@ def apply(f, transfer, m):
     return np.fft.irfft(np.fft.rfft(f) * transfer, m)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def apply_into(f, transfer, spec, out):
     """out = H f by :func:`apply`'s transforms (bit for bit) into the work arrays ``spec`` (m/2 + 1,) and ``out`` (m,)."""
     r2c(f, spec, AXIS, True, 1.0, 1)

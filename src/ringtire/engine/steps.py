@@ -99,7 +99,7 @@ def from_grid(f, dec_scale):
     return np.fft.rfft(f)[: dec_scale.size] * dec_scale
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def grid_into(c, syn_scale, spec, out):
     """:func:`to_grid` into ``out`` (m,) through the work spectrum ``spec`` (m/2 + 1,): the same transform."""
     for k in range(c.size):
@@ -110,7 +110,7 @@ def grid_into(c, syn_scale, spec, out):
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def harmonics_into(f, dec_scale, spec, out):
     """:func:`from_grid` into ``out`` (N+1,) through the work spectrum ``spec`` (m/2 + 1,): the same transform."""
     kernels.r2c(f, spec, kernels.AXIS, True, 1.0, 1)
@@ -177,7 +177,7 @@ def _add_grid_force(base, force, fx):
     return s1, grid_into(s1[:, 0], fx.syn_scale, spec, np.empty(force.size))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def first_product(grid, chi, guess, kernel):
     """(H (χ guess), ok) for a step's first trial set χ without a transform: the guess 2 f_n − f_{n−1} has
     H guess = 2 H f_n − H f_{n−1}, kept on the grid (rows 4, 5: w − w_lin of the steps, the same product up to
@@ -217,7 +217,7 @@ def solve_set(w_lin, beta, chi, guess, fx, law, history, hf0, first):
     )  # fmt: skip
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _off_set(out, side, w, u0, chi):
     """out = (:func:`kernels.reduced_set` (side, w + u0) != chi) in two passes; whether any point is off."""
     limit = -kernels.THRESHOLD_RTOL * kernels.largest_abs(w, u0)
