@@ -12,7 +12,7 @@ import numpy as np
 from ..jit import njit
 from .laws import THRESHOLD_RTOL
 
-__all__ = ["gather", "scatter", "nan_max", "largest_abs", "same_set", "switched_into", "reduced_into"]
+__all__ = ["gather", "scatter", "nan_max", "nan_min", "largest_abs", "same_set", "switched_into", "reduced_into"]
 
 
 @njit(cache=True)
@@ -36,6 +36,12 @@ def scatter(out, idx, values):
 def nan_max(a, b):
     """max(a, b) that keeps a NaN, as numpy's max does (a diverging iteration must not look converged)."""
     return b if b > a or b != b else a
+
+
+@njit(cache=True)
+def nan_min(a, b):
+    """min(a, b) that keeps a NaN, as numpy's min does (see :func:`nan_max`)."""
+    return b if b < a or b != b else a
 
 
 @njit(cache=True)

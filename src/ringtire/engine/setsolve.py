@@ -12,7 +12,8 @@ import numpy as np
 
 from ..jit import njit
 from ..model.blocks import cholesky_solve
-from .kernels import apply, reduced_into
+from .gridloops import nan_max, nan_min, reduced_into
+from .kernels import apply
 
 __all__ = ["fourier_sets_solve", "next_sets", "hessian_update", "window_numbers", "road_outputs"]
 
@@ -151,17 +152,11 @@ def window_numbers(g, p, w, window, tol, pressure_tol):
         if window[j]:
             penetrates = penetrates or v < -tol
             crossing += int(p[j] > 0 and abs(v) > tol)
-        if np.isnan(v) or v < least:  # (once NaN, it stays: numpy's min)
-            least = v if not np.isnan(least) else least
+        least = nan_min(least, v)
         touching = touching or p[j] > 0
-        if np.isnan(w[j]) or np.isnan(low):
-            low = high = np.nan
-        else:
-            low, high = min(low, w[j]), max(high, w[j])
-        a = abs(p[j])
-        if np.isnan(a) or a > largest:
-            largest = a if not np.isnan(largest) else largest
-    scale = 1e-300 if 1e-300 > largest else largest  # Python's max(largest, 1e-300), NaN kept
+        low, high = nan_min(low, w[j]), nan_max(high, w[j])
+        largest = nan_max(largest, abs(p[j]))
+    scale = nan_max(largest, 1e-300)  # (Python's max(largest, 1e-300), NaN kept)
     pulling = 0
     for j in range(n):
         pulling += int(p[j] < -pressure_tol * scale)
