@@ -160,12 +160,14 @@ class ContactResult:
         return rho * s, -rho * c
 
     def _once(self, name: str, compute: Any) -> Any:
-        """``compute()`` the first time, its arrays kept read-only on the (immutable) result and returned after."""
+        """``compute()`` the first time (a tuple), its arrays kept read-only on the (immutable) result and returned
+        after."""
         value = self.__dict__.get(name)
         if value is None:
             value = compute()
             for a in value:
-                a.flags.writeable = False
+                if isinstance(a, np.ndarray):
+                    a.flags.writeable = False
             object.__setattr__(self, name, value)
         return value
 
@@ -192,15 +194,14 @@ class ContactResult:
     def _road_outputs(self) -> tuple[Any, ...]:
         """(the window's road x, its pressure in grid order, the first and the last grid point in contact or −1) of
         :func:`ringtire.engine.setsolve.road_outputs`, computed once (the pressure and the edges read them)."""
-        value = self.__dict__.get("_outputs")
-        if value is None:
-            from ..engine.setsolve import road_outputs  # compiled; importing numba is kept out of `import ringtire`
+        return self._once("_outputs", self._compute_road_outputs)
 
-            x, z = self._road_points()
-            gap, force, x, z = (np.array(a, dtype=float, order="C") for a in (self.gap, self.pressure_force, x, z))
-            value = road_outputs(gap, force, float(self.tire.tread_stiffness), x, z, float(self.tire.ring.width))
-            object.__setattr__(self, "_outputs", value)
-        return value
+    def _compute_road_outputs(self) -> tuple[Any, ...]:
+        from ..engine.setsolve import road_outputs  # compiled; importing numba is kept out of `import ringtire`
+
+        x, z = self._road_points()
+        gap, force, x, z = (np.array(a, dtype=float, order="C") for a in (self.gap, self.pressure_force, x, z))
+        return road_outputs(gap, force, float(self.tire.tread_stiffness), x, z, float(self.tire.ring.width))
 
     @property
     def contact_edges(self) -> tuple[float, float]:
