@@ -27,7 +27,6 @@ __all__ = [
     "harmonics_grid_size",
     "is_integer",
     "checked",
-    "static_options",
 ]
 
 #: Largest cut-off harmonic: 8 (N + 1) grid points and the per-harmonic matrices stay within memory, and no
@@ -187,25 +186,8 @@ def checked(cls: type, **options: Any) -> Any:
     Unhashable values (which are always invalid) go straight to the class, which names them in its error.
     """
     try:
-        # The type is part of the key: 1, 1.0 and True are equal (and hash alike) but not equally valid.
-        return _checked(cls, tuple((name, type(value), value) for name, value in sorted(options.items())))
+        # The type is part of the key: 1, 1.0 and True are equal (and hash alike) but not equally valid. The names
+        # are in the call's order (a call site passes them in one order: unsorted, no work of sorting per call).
+        return _checked(cls, tuple((name, type(value), value) for name, value in options.items()))
     except TypeError:  # unhashable: construct it, so that its own check raises
         return cls(**options)
-
-
-def static_options(
-    harmonics: Any, method: Any, grid_points: Any, rtol: Any, max_iter: Any
-) -> StaticOptions:  # fmt: skip
-    """``checked(StaticOptions, ...)`` of a static solve's keywords, keyed by their values and types in a fixed order
-    (one call of the solver's: no keywords to sort)."""
-    try:
-        return _static_options(harmonics, type(harmonics), method, type(method), grid_points, type(grid_points), rtol,
-                               type(rtol), max_iter, type(max_iter))  # fmt: skip
-    except TypeError:  # unhashable: construct it, so that its own check raises
-        return StaticOptions(harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter)
-
-
-@lru_cache(maxsize=256)
-def _static_options(harmonics: Any, _h: type, method: Any, _m: type, grid_points: Any, _g: type, rtol: Any, _r: type,
-                    max_iter: Any, _i: type) -> StaticOptions:  # fmt: skip
-    return StaticOptions(harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter)

@@ -51,7 +51,7 @@ from ..loads import fourier_sum
 from ..model import harmonics as fourier
 from ..model.ring import UR, compliance
 from ..params import Tire
-from .options import StaticOptions, harmonics_grid_size, static_options
+from .options import StaticOptions, checked, harmonics_grid_size
 from .results import StaticResult, _as_tuple, edge_lever
 from .static_checks import (
     COMPLEMENTARITY_TOL,
@@ -135,7 +135,9 @@ def solve_static(
     t_start = time.perf_counter()
     if not isinstance(tire, Tire):
         raise ParameterError(f"tire must be a ringtire.Tire, got {type(tire).__name__}")
-    opts = static_options(harmonics, method, grid_points, rtol, max_iter)
+    opts = checked(
+        StaticOptions, harmonics=harmonics, method=method, grid_points=grid_points, rtol=rtol, max_iter=max_iter
+    )
     n_max, m = opts.harmonics, opts.grid_size
     loads = _as_tuple(loads)
     fnd = tire.foundation
