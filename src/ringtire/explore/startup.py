@@ -191,7 +191,7 @@ def views_ahead(case_path: str | Path | None) -> FirstViews:
     leaves the sessions to compute them). Without ``os.fork`` (Windows) and no cache it does nothing.
 
     Only the cache's file is looked up here, by the case file's text (no library imported: the server listens
-    next); the function returned loads the views and the library (the server calls it in a background thread).
+    next); calling what is returned loads the views and the library (the server calls it in a background thread).
     The sessions key the views by their design, so a design that differs from the one cached (a file it refers
     to has changed) is computed by its session."""
     key = _start_key(case_path)
